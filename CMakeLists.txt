@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because PCL's CMake config pulls in VTK, whose MPI targets need it.
+project(pilepick VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PILEPICK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PILEPICK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+
+# Modules in floor order: each depends only on floors below it.
+foreach(module core scene viz sensor pipeline)
+  add_subdirectory(modules/${module})
+endforeach()
+add_subdirectory(apps/pilepick)
+
+if(PILEPICK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

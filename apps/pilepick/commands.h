@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand registers itself on the top-level app; its callback may throw
+// InputError (exit 2) or anything else (exit 1).
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace pilepick::cli {
+
+/// The built-in catalog, configs/catalog.yaml of the source tree.
+std::string defaultCatalog();
+
+void addRender(CLI::App& app);
+
+}  // namespace pilepick::cli

@@ -1,0 +1,34 @@
+// pilepick: one program, one subcommand per stage of the picking stack.
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.h"
+#include "pilepick/core/error.h"
+
+namespace pilepick::cli {
+
+std::string defaultCatalog() {
+  if (const char* dir = std::getenv("PILEPICK_DATA_DIR")) return std::string(dir) + "/configs/catalog.yaml";
+  return PILEPICK_DATA_DIR "/configs/catalog.yaml";
+}
+
+}  // namespace pilepick::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"pilepick: occlusion-aware picking from a pile seen by a depth camera"};
+  app.require_subcommand(1);
+  pilepick::cli::addRender(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const pilepick::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

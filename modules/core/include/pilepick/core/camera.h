@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// \brief A pinhole depth camera: intrinsics, pose, working range and noise model.
+#include <Eigen/Geometry>
+
+namespace pilepick {
+
+/// \brief Depth noise of a structured-light / stereo sensor.
+/// Axial sigma(z) = axial_a + axial_b (z - axial_z0)^2 (Nguyen et al., 2012, for the Kinect),
+/// lateral jitter in pixels, and dropout of pixels on depth discontinuities.
+struct DepthNoise {
+  bool enabled = false;
+  double axial_a = 0.0012;
+  double axial_b = 0.0019;
+  double axial_z0 = 0.4;
+  double lateral_px = 0.8;
+  double edge_threshold = 0.01;  ///< depth jump (m) to a 4-neighbour that makes a pixel an edge
+  double edge_dropout = 0.5;     ///< probability that an edge pixel has no return
+  unsigned seed = 0;
+};
+
+/// \brief Pinhole camera in OpenCV convention (x right, y down, z forward).
+/// Pixel (u, v) sees the ray through camera point ((u - cx) / fx, (v - cy) / fy, 1).
+struct CameraModel {
+  int width = 640;
+  int height = 480;
+  double fx = 615, fy = 615, cx = 320, cy = 240;
+  double near = 0.3, far = 1.5;  ///< valid Z-depth range in metres
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_T_camera
+  DepthNoise noise;
+};
+
+/// \brief world_T_camera for a camera at `eye` looking at `target`, with `up` (world)
+/// pointing to the top of the image. Throws std::invalid_argument when degenerate.
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                         const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
+
+}  // namespace pilepick

@@ -1,0 +1,25 @@
+#include "pilepick/core/camera.h"
+
+#include <stdexcept>
+
+namespace pilepick {
+
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                         const Eigen::Vector3d& up) {
+  Eigen::Vector3d z = target - eye;
+  if (z.norm() < 1e-12) throw std::invalid_argument("lookAt: eye equals target");
+  z.normalize();
+  // Image up is -y, so x = (-up) x z; it vanishes when up is parallel to the view.
+  Eigen::Vector3d x = (-up).cross(z);
+  if (x.norm() < 1e-9) throw std::invalid_argument("lookAt: up is parallel to the viewing direction");
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = y;
+  pose.linear().col(2) = z;
+  pose.translation() = eye;
+  return pose;
+}
+
+}  // namespace pilepick

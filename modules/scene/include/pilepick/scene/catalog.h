@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// \brief The object catalog: every class pilepick knows, its shape and its look.
+#include <string>
+#include <vector>
+
+#include "pilepick/core/mesh.h"
+#include "pilepick/scene/appearance.h"
+
+namespace pilepick {
+
+/// \brief One object class: a stable id, a closed mesh in metres centred on its
+/// bounding box, and an appearance.
+struct ObjectClass {
+  int id = 0;
+  std::string name;
+  std::string shape;     ///< procedural shape type, or "mesh" for a user mesh file
+  bool concave = false;  ///< has cavities (bowl, mug, cup): physics needs a decomposition
+  TriangleMesh mesh;
+  Appearance appearance;
+};
+
+/// \brief The classes of `configs/catalog.yaml` (or a user's file), with procedural
+/// shapes generated and user meshes loaded at load time.
+class Catalog {
+public:
+  /// \brief Reads and validates a catalog file. Throws InputError on any problem.
+  static Catalog load(const std::string& path);
+
+  /// \brief The class of this name, or nullptr.
+  const ObjectClass* find(const std::string& name) const;
+  /// \brief The class of this id, or nullptr.
+  const ObjectClass* findId(int id) const;
+  const std::vector<ObjectClass>& classes() const { return classes_; }
+  /// \brief Comma-separated class names, for messages.
+  std::string names() const;
+
+private:
+  std::vector<ObjectClass> classes_;
+};
+
+}  // namespace pilepick

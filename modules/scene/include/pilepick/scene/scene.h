@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// \brief A scene: the bin on its table, the camera, and the objects placed in the bin.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pilepick/core/camera.h"
+#include "pilepick/core/mesh.h"
+
+namespace pilepick {
+
+class Catalog;
+
+/// \brief An open box standing on a table. Its frame has z up, the origin at the
+/// centre of the inner floor.
+struct Bin {
+  Eigen::Vector2d inner_size{0.40, 0.30};
+  double wall_height = 0.15;
+  double wall_thickness = 0.01;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_T_bin
+  Eigen::Vector2d table_size{1.2, 1.0};                    ///< 0 x 0: no table
+};
+
+/// \brief One object of the scene, an instance of a catalog class.
+struct SceneObject {
+  std::string class_name;
+  int class_id = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_T_object
+  double scale = 1.0;
+  std::optional<Eigen::Vector3f> colour;  ///< overrides the class's base colour
+};
+
+/// \brief Everything needed to render one view of a pile.
+struct Scene {
+  unsigned seed = 0;
+  Bin bin;
+  CameraModel camera;
+  std::vector<SceneObject> objects;
+};
+
+/// \brief Reads and validates a scene YAML file against `catalog`. Throws InputError
+/// ("file: field: problem") on unknown keys, unknown classes, rotations that cannot be
+/// normalised, objects outside the bin, bad intrinsics and missing files.
+Scene loadScene(const std::string& path, const Catalog& catalog);
+
+/// \brief The scene as YAML that loadScene reads back to the same values.
+std::string encodeScene(const Scene& scene);
+
+/// \brief The bin's floor and four walls (world frame).
+TriangleMesh binMesh(const Bin& bin);
+
+/// \brief The table top under the bin (world frame); empty when the table has no size.
+TriangleMesh tableMesh(const Bin& bin);
+
+/// \brief World mesh of an object: its class mesh scaled and posed.
+TriangleMesh objectMesh(const SceneObject& object, const Catalog& catalog);
+
+}  // namespace pilepick

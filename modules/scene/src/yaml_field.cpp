@@ -1,0 +1,73 @@
+#include "yaml_field.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace pilepick::yaml {
+
+Field Field::load(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "", std::string("cannot open file (") + std::strerror(errno) + ")");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    YAML::Node root = YAML::Load(text.str());
+    if (!root.IsDefined() || root.IsNull()) throw InputError(file, "", "empty document");
+    return Field(root, file, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML (" + e.msg + ")");
+  }
+}
+
+void Field::requireMapWith(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a map");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
+    if (!known) Field(kv.second, file_, child(key)).fail("unknown key");
+  }
+}
+
+void Field::requireSequence() const {
+  if (!node_.IsSequence()) fail("expected a list");
+}
+
+double Field::asDouble() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  double v = 0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("expected a number, got '" + node_.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail("not a finite number");
+  return v;
+}
+
+long Field::asInt() const {
+  if (!node_.IsScalar()) fail("expected an integer");
+  try {
+    return node_.as<long>();
+  } catch (const YAML::Exception&) {
+    fail("expected an integer, got '" + node_.Scalar() + "'");
+  }
+}
+
+bool Field::asBool() const {
+  if (!node_.IsScalar()) fail("expected true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail("expected true or false, got '" + node_.Scalar() + "'");
+  }
+}
+
+std::string Field::asString() const {
+  if (!node_.IsScalar()) fail("expected a string");
+  return node_.Scalar();
+}
+
+}  // namespace pilepick::yaml

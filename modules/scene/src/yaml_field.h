@@ -1,0 +1,73 @@
+#pragma once
+// Validated access to a YAML document: every read knows its file and field path, so
+// each problem becomes one InputError line "file: objects[3].class: problem".
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilepick/core/error.h"
+
+namespace pilepick::yaml {
+
+class Field {
+public:
+  Field(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  /// Parses a whole file; throws InputError when it is missing or not YAML.
+  static Field load(const std::string& file);
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  bool isMap() const { return node_.IsMap(); }
+  bool isSequence() const { return node_.IsSequence(); }
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InputError(file_, path_, problem); }
+
+  /// Requires a map whose keys all appear in `allowed`.
+  void requireMapWith(std::initializer_list<const char*> allowed) const;
+  void requireSequence() const;
+  bool has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
+  Field operator[](const std::string& key) const { return Field(node_[key], file_, child(key)); }
+  Field operator[](std::size_t i) const {
+    return Field(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  }
+  std::size_t size() const { return node_.size(); }
+
+  double asDouble() const;
+  long asInt() const;
+  bool asBool() const;
+  std::string asString() const;
+  template <std::size_t N>
+  std::array<double, N> asDoubles() const {
+    if (!node_.IsSequence() || node_.size() != N) fail("expected a list of " + std::to_string(N) + " numbers");
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = (*this)[i].asDouble();
+    return out;
+  }
+
+  double getDouble(const std::string& key, double fallback) const { return has(key) ? (*this)[key].asDouble() : fallback; }
+  long getInt(const std::string& key, long fallback) const { return has(key) ? (*this)[key].asInt() : fallback; }
+  bool getBool(const std::string& key, bool fallback) const { return has(key) ? (*this)[key].asBool() : fallback; }
+  std::string getString(const std::string& key, const std::string& fallback) const {
+    return has(key) ? (*this)[key].asString() : fallback;
+  }
+  /// A required key.
+  Field require(const std::string& key) const {
+    if (!has(key)) Field(YAML::Node(), file_, child(key)).fail("missing");
+    return (*this)[key];
+  }
+
+private:
+  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace pilepick::yaml
