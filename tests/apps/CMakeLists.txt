@@ -1,0 +1,16 @@
+# PCL's CMake config needs MPI's C targets (through VTK).
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common io)
+find_package(nlohmann_json 3 REQUIRED)
+
+pilepick_test(cli_test render_cli_test.cpp bad_input_cli_test.cpp)
+target_link_libraries(cli_test PRIVATE pilepick::viz nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE PILEPICK_EXE="$<TARGET_FILE:pilepick>")
+add_dependencies(cli_test pilepick)
+
+# The cloud must open in PCL itself, not only in our own reader.
+pilepick_test(pcd_compat_test pcd_compat_test.cpp)
+target_include_directories(pcd_compat_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(pcd_compat_test PRIVATE ${PCL_LIBRARIES})
+target_compile_definitions(pcd_compat_test PRIVATE PILEPICK_EXE="$<TARGET_FILE:pilepick>")
+add_dependencies(pcd_compat_test pilepick)

@@ -53,8 +53,14 @@ TriangleMesh readObj(const std::string& path, const std::string& text) {
     ls >> tag;
     const std::string where = "line " + std::to_string(n);
     if (tag == "v") {
+      // strtof, unlike operator>>, reads "nan" and "inf", which validate() then reports.
       Eigen::Vector3f v;
-      if (!(ls >> v.x() >> v.y() >> v.z())) throw InputError(path, where, "vertex needs 3 numbers");
+      for (int k = 0; k < 3; ++k) {
+        std::string item;
+        char* end = nullptr;
+        if (ls >> item) v[k] = std::strtof(item.c_str(), &end);
+        if (!end || *end != '\0') throw InputError(path, where, "vertex needs 3 numbers");
+      }
       m.vertices.push_back(v);
     } else if (tag == "f") {
       std::vector<long> poly;

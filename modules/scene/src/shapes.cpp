@@ -110,8 +110,8 @@ TriangleMesh handle(double arc, double tube, int segments) {
   auto idx = [around](int i, int k) { return static_cast<std::uint32_t>(i * around + (k % around)); };
   for (int i = 0; i < along; ++i)
     for (int k = 0; k < around; ++k) {
-      m.triangles.emplace_back(idx(i, k), idx(i + 1, k), idx(i + 1, k + 1));
-      m.triangles.emplace_back(idx(i, k), idx(i + 1, k + 1), idx(i, k + 1));
+      m.triangles.emplace_back(idx(i, k), idx(i + 1, k + 1), idx(i + 1, k));
+      m.triangles.emplace_back(idx(i, k), idx(i, k + 1), idx(i + 1, k + 1));
     }
   // Caps: a fan around the centre of each end circle.
   for (int end = 0; end < 2; ++end) {
