@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE pilepick::sensor benchmark::benchmark)
+target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(render_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

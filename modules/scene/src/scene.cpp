@@ -227,17 +227,19 @@ std::string encodeScene(const Scene& scene) {
   return std::string(out.c_str()) + "\n";
 }
 
-TriangleMesh binMesh(const Bin& bin) {
+TriangleMesh binMesh(const Bin& bin, BinPart part) {
   const double ix = bin.inner_size.x(), iy = bin.inner_size.y(), t = bin.wall_thickness, h = bin.wall_height;
   TriangleMesh m;
   auto add = [&](double sx, double sy, double sz, double x, double y, double z) {
     m.append(transformed(shapes::box(sx, sy, sz), Eigen::Isometry3d(Eigen::Translation3d(x, y, z))));
   };
-  add(ix + 2 * t, iy + 2 * t, t, 0, 0, -t / 2);  // floor, its top at z = 0
-  add(t, iy + 2 * t, h, -(ix + t) / 2, 0, h / 2);
-  add(t, iy + 2 * t, h, (ix + t) / 2, 0, h / 2);
-  add(ix, t, h, 0, -(iy + t) / 2, h / 2);
-  add(ix, t, h, 0, (iy + t) / 2, h / 2);
+  if (part != BinPart::Walls) add(ix + 2 * t, iy + 2 * t, t, 0, 0, -t / 2);  // floor, its top at z = 0
+  if (part != BinPart::Floor) {
+    add(t, iy + 2 * t, h, -(ix + t) / 2, 0, h / 2);
+    add(t, iy + 2 * t, h, (ix + t) / 2, 0, h / 2);
+    add(ix, t, h, 0, -(iy + t) / 2, h / 2);
+    add(ix, t, h, 0, (iy + t) / 2, h / 2);
+  }
   return transformed(m, bin.pose);
 }
 

@@ -30,16 +30,21 @@ int threadCount(int requested) {
   return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-// The nearest surface along a ray and the set of objects the ray passes through.
-// Extends the intersect context so the filter can reach the ray's record.
+// Camera rays go to Embree in packets of 16 neighbouring pixels of a row: coherent
+// rays share most of their BVH traversal.
+constexpr int kLanes = 16;
+
+// Per lane of a packet: the nearest surface and the set of objects the ray passes
+// through. Extends the intersect context so the filter can reach it.
 struct AllHitsContext {
   RTCIntersectContext base;
   const std::uint16_t* instance_of_geometry;
-  std::uint64_t* objects;  // bit (instance - 1) set when the ray meets that object
-  float t;
-  unsigned geom;
-  unsigned prim;
-  float ng[3];
+  std::size_t words;       // 64-bit words of object bits per lane
+  std::uint64_t* objects;  // lane * words + (instance - 1) / 64: bit set when the ray meets it
+  float t[kLanes];
+  unsigned geom[kLanes];
+  unsigned prim[kLanes];
+  float ng[kLanes][3];
 };
 
 // Records the hit and rejects it, so traversal goes on to every surface on the ray.
@@ -48,21 +53,69 @@ void collectAllHits(const RTCFilterFunctionNArguments* args) {
   auto* ctx = reinterpret_cast<AllHitsContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
     if (!args->valid[i]) continue;
+    // In a packet call, lane i of the hit is lane i of the packet.
     const unsigned g = RTCHitN_geomID(args->hit, args->N, i);
     const unsigned p = RTCHitN_primID(args->hit, args->N, i);
     const float t = RTCRayN_tfar(args->ray, args->N, i);
     const std::uint16_t inst = ctx->instance_of_geometry[g];
-    if (inst) ctx->objects[(inst - 1) >> 6] |= std::uint64_t{1} << ((inst - 1) & 63);
-    if (t < ctx->t || (t == ctx->t && (g < ctx->geom || (g == ctx->geom && p < ctx->prim)))) {
-      ctx->t = t;
-      ctx->geom = g;
-      ctx->prim = p;
-      ctx->ng[0] = RTCHitN_Ng_x(args->hit, args->N, i);
-      ctx->ng[1] = RTCHitN_Ng_y(args->hit, args->N, i);
-      ctx->ng[2] = RTCHitN_Ng_z(args->hit, args->N, i);
+    if (inst) ctx->objects[i * ctx->words + ((inst - 1) >> 6)] |= std::uint64_t{1} << ((inst - 1) & 63);
+    if (t < ctx->t[i] || (t == ctx->t[i] && (g < ctx->geom[i] || (g == ctx->geom[i] && p < ctx->prim[i])))) {
+      ctx->t[i] = t;
+      ctx->geom[i] = g;
+      ctx->prim[i] = p;
+      ctx->ng[i][0] = RTCHitN_Ng_x(args->hit, args->N, i);
+      ctx->ng[i][1] = RTCHitN_Ng_y(args->hit, args->N, i);
+      ctx->ng[i][2] = RTCHitN_Ng_z(args->hit, args->N, i);
     }
     args->valid[i] = 0;
   }
+}
+
+// Resizes to w x h x c and fills, reusing the storage already there.
+template <typename T>
+void reset(Image<T>& img, int w, int h, int c, T fill) {
+  img.width = w;
+  img.height = h;
+  img.channels = c;
+  img.data.assign(static_cast<std::size_t>(w) * h * c, fill);
+}
+
+// Sets the size, keeping the storage and leaving values unset.
+template <typename T>
+void shape(Image<T>& img, int w, int h, int c) {
+  img.width = w;
+  img.height = h;
+  img.channels = c;
+  img.data.resize(static_cast<std::size_t>(w) * h * c);
+}
+
+// Writes row v of the organized cloud from the depth image (NaN stays NaN).
+void backProjectRow(Frame& frame, int v) {
+  const CameraModel& c = frame.camera;
+  const auto sx = static_cast<float>(1 / c.fx), sy = static_cast<float>((v - c.cy) / c.fy);
+  const auto cx = static_cast<float>(c.cx);
+  float* p = &frame.cloud.at(0, v);
+  for (int u = 0; u < c.width; ++u, p += 3) {
+    const float z = frame.depth.at(u, v);
+    p[0] = z * (static_cast<float>(u) - cx) * sx;
+    p[1] = z * sy;
+    p[2] = z;
+  }
+}
+
+void attachMesh(RTCScene scene, const TriangleMesh& mesh, unsigned id) {
+  RTCGeometry geom = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh.vertices.size()));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = mesh.vertices[i][k];
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) idx[3 * i + k] = mesh.triangles[i][k];
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(scene, geom, id);
+  rtcReleaseGeometry(geom);
 }
 
 // Linear shading value to 8-bit sRGB.
@@ -75,7 +128,9 @@ std::uint8_t toSrgb8(float linear) {
 }  // namespace
 
 struct DepthCamera::Impl {
-  RTCScene scene = nullptr;
+  RTCScene scene = nullptr;             // every body
+  RTCScene backdrop_scene = nullptr;    // bin floor and table
+  RTCScene foreground_scene = nullptr;  // objects and walls
   std::vector<Body> bodies;                  // index = geometry id
   std::vector<std::uint16_t> instance_of;    // geometry id -> instance (0 = background)
   std::vector<Eigen::Isometry3f> local_of;   // geometry id -> local_T_world
@@ -105,6 +160,23 @@ struct DepthCamera::Impl {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
+
+  void initLane(RTCRayHit16& rh, int l, const Eigen::Vector3f& dir, const CameraModel& c) const {
+    rh.ray.org_x[l] = origin.x();
+    rh.ray.org_y[l] = origin.y();
+    rh.ray.org_z[l] = origin.z();
+    rh.ray.dir_x[l] = dir.x();
+    rh.ray.dir_y[l] = dir.y();
+    rh.ray.dir_z[l] = dir.z();
+    rh.ray.tnear[l] = static_cast<float>(c.near);
+    rh.ray.tfar[l] = static_cast<float>(c.far);
+    rh.ray.mask[l] = 0xffffffffu;
+    rh.ray.flags[l] = 0;
+    rh.ray.time[l] = 0;
+    rh.ray.id[l] = static_cast<unsigned>(l);
+    rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+  }
 };
 
 DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies)
@@ -124,139 +196,173 @@ DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies)
     throw std::invalid_argument("DepthCamera: instances must be 1..N without gaps");
   m.objects = seen.size();
 
+  // Three structures over the same geometry ids: everything (first hits, the bare
+  // reference), the backdrop alone (where each ray ends), and all else (the all-hits
+  // walk, cut at the backdrop so it never visits the floor's underside or the table).
   m.scene = rtcNewScene(device());
-  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  m.backdrop_scene = rtcNewScene(device());
+  m.foreground_scene = rtcNewScene(device());
+  rtcSetSceneFlags(m.foreground_scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   for (std::size_t g = 0; g < m.bodies.size(); ++g) {
-    const TriangleMesh& mesh = m.bodies[g].mesh;
-    RTCGeometry geom = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), mesh.vertices.size()));
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-      for (int k = 0; k < 3; ++k) v[3 * i + k] = mesh.vertices[i][k];
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), mesh.triangles.size()));
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-      for (int k = 0; k < 3; ++k) idx[3 * i + k] = mesh.triangles[i][k];
-    rtcCommitGeometry(geom);
-    rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(g));
-    rtcReleaseGeometry(geom);
-    m.instance_of.push_back(m.bodies[g].instance);
-    m.local_of.push_back(m.bodies[g].pose.inverse().cast<float>());
+    const Body& b = m.bodies[g];
+    attachMesh(m.scene, b.mesh, static_cast<unsigned>(g));
+    attachMesh(b.backdrop ? m.backdrop_scene : m.foreground_scene, b.mesh, static_cast<unsigned>(g));
+    m.instance_of.push_back(b.instance);
+    m.local_of.push_back(b.pose.inverse().cast<float>());
   }
-  rtcCommitScene(m.scene);
+  for (RTCScene scene : {m.scene, m.backdrop_scene, m.foreground_scene}) rtcCommitScene(scene);
 }
 
 DepthCamera::~DepthCamera() {
-  if (impl_ && impl_->scene) rtcReleaseScene(impl_->scene);
+  if (!impl_) return;
+  for (RTCScene scene : {impl_->scene, impl_->backdrop_scene, impl_->foreground_scene})
+    if (scene) rtcReleaseScene(scene);
 }
 
-void DepthCamera::castBare(std::vector<float>& t, int threads) const {
+void DepthCamera::castBare(std::vector<float>& t, int threads, bool packets) const {
   const CameraModel& c = camera_;
+  const Impl& m = *impl_;
   t.assign(static_cast<std::size_t>(c.width) * c.height, 0.f);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threadCount(threads))
   for (int v = 0; v < c.height; ++v) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    for (int u = 0; u < c.width; ++u) {
-      RTCRayHit rh;
-      impl_->initRay(rh, impl_->direction(c, u, v), c);
-      rtcIntersect1(impl_->scene, &ctx, &rh);
-      t[static_cast<std::size_t>(v) * c.width + u] = rh.ray.tfar;
+    float* row = &t[static_cast<std::size_t>(v) * c.width];
+    if (!packets) {
+      for (int u = 0; u < c.width; ++u) {
+        RTCRayHit rh;
+        m.initRay(rh, m.direction(c, u, v), c);
+        rtcIntersect1(m.scene, &ctx, &rh);
+        row[u] = rh.ray.tfar;
+      }
+      continue;
+    }
+    for (int u0 = 0; u0 < c.width; u0 += kLanes) {
+      const int lanes = std::min(kLanes, c.width - u0);
+      alignas(64) int valid[kLanes];
+      alignas(64) RTCRayHit16 rh;
+      for (int l = 0; l < kLanes; ++l) {
+        valid[l] = l < lanes ? -1 : 0;
+        m.initLane(rh, l, m.direction(c, u0 + std::min(l, lanes - 1), v), c);
+      }
+      rtcIntersect16(valid, m.scene, &ctx, &rh);
+      for (int l = 0; l < lanes; ++l) row[u0 + l] = rh.ray.tfar[l];
     }
   }
 }
 
 Frame DepthCamera::render(const RenderOptions& options) const {
+  Frame frame;
+  render(options, frame);
+  return frame;
+}
+
+void DepthCamera::render(const RenderOptions& options, Frame& frame) const {
   const Impl& m = *impl_;
   const CameraModel& c = camera_;
   const int w = c.width, h = c.height;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  Frame frame;
   frame.camera = c;
-  frame.depth = Image<float>(w, h, 1, nan);
-  const bool need_hits = options.masks || options.rgb;  // which surface each pixel sees
-  const std::size_t words = (m.objects + 63) / 64;
-  std::vector<std::uint64_t> object_bits(options.masks ? frame.depth.pixels() * words : 0, 0);
-  std::vector<unsigned> nearest_geom(need_hits ? frame.depth.pixels() : 0, RTC_INVALID_GEOMETRY_ID);
-  std::vector<Eigen::Vector3f> normal(options.rgb ? frame.depth.pixels() : 0);
+  // Every pixel of depth, cloud and the visible map is written below: no fill needed.
+  shape(frame.depth, w, h, 1);
+  shape(frame.cloud, w, h, 3);
+  if (options.rgb)
+    reset(frame.rgb, w, h, 3, std::uint8_t{0});
+  else
+    frame.rgb = {};
+  frame.objects.resize(options.masks ? m.objects : 0);
+  std::vector<std::uint8_t*> full(frame.objects.size());
+  if (options.masks) {
+    shape(frame.visible, w, h, 1);
+    for (const Body& b : m.bodies) {
+      if (!b.instance) continue;
+      FrameObject& o = frame.objects[b.instance - 1];
+      o.class_name = b.class_name;
+      o.class_id = b.class_id;
+      reset(o.full, w, h, 1, std::uint8_t{0});
+      full[b.instance - 1] = o.full.data.data();
+    }
+  } else {
+    frame.visible = {};
+  }
+  const std::size_t words = std::max<std::size_t>(1, (m.objects + 63) / 64);
+  // Lambert + ambient under a light from above and slightly behind the camera.
+  const Eigen::Vector3f light = Eigen::Vector3f(0.25f, -0.35f, 1.f).normalized();
 
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threadCount(options.threads))
   for (int v = 0; v < h; ++v) {
+    std::vector<std::uint64_t> bits(words * kLanes);
     AllHitsContext ctx;
     rtcInitIntersectContext(&ctx.base);
     ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    ctx.base.filter = options.masks ? collectAllHits : nullptr;
+    ctx.base.filter = collectAllHits;
     ctx.instance_of_geometry = m.instance_of.data();
-    for (int u = 0; u < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      RTCRayHit rh;
-      m.initRay(rh, m.direction(c, u, v), c);
-      if (!options.masks) {  // first hit is enough without full masks
-        rtcIntersect1(m.scene, &ctx.base, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-        frame.depth.data[i] = rh.ray.tfar;
-        if (need_hits) nearest_geom[i] = rh.hit.geomID;
-        if (options.rgb) normal[i] = Eigen::Vector3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-        continue;
+    ctx.words = words;
+    ctx.objects = bits.data();
+    RTCIntersectContext plain;
+    rtcInitIntersectContext(&plain);
+    plain.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int u0 = 0; u0 < w; u0 += kLanes) {
+      const int lanes = std::min(kLanes, w - u0);
+      alignas(64) int valid[kLanes];  // Embree requires packet-aligned masks
+      alignas(64) RTCRayHit16 rh;
+      Eigen::Vector3f dir[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        valid[l] = l < lanes ? -1 : 0;
+        dir[l] = m.direction(c, u0 + std::min(l, lanes - 1), v);
+        m.initLane(rh, l, dir[l], c);
       }
-      ctx.objects = &object_bits[i * words];
-      ctx.t = std::numeric_limits<float>::infinity();
-      ctx.geom = RTC_INVALID_GEOMETRY_ID;
-      ctx.prim = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(m.scene, &ctx.base, &rh);
-      if (ctx.geom == RTC_INVALID_GEOMETRY_ID) continue;
-      frame.depth.data[i] = ctx.t;
-      nearest_geom[i] = ctx.geom;
-      if (options.rgb) normal[i] = Eigen::Vector3f(ctx.ng[0], ctx.ng[1], ctx.ng[2]);
-    }
-  }
-
-  if (options.masks) {
-    frame.visible = Image<std::uint16_t>(w, h, 1, 0);
-    for (std::size_t i = 0; i < nearest_geom.size(); ++i)
-      if (nearest_geom[i] != RTC_INVALID_GEOMETRY_ID) frame.visible.data[i] = m.instance_of[nearest_geom[i]];
-    frame.objects.resize(m.objects);
-    for (const Body& b : m.bodies)
-      if (b.instance) frame.objects[b.instance - 1] = {b.class_name, b.class_id, Mask(w, h, 1, 0)};
-    for (std::size_t i = 0; i < frame.depth.pixels(); ++i)
-      for (std::size_t k = 0; k < words; ++k)
-        for (std::uint64_t bits = object_bits[i * words + k]; bits; bits &= bits - 1)
-          frame.objects[k * 64 + __builtin_ctzll(bits)].full.data[i] = 1;
-  }
-
-  if (options.rgb) {
-    // Lambert + ambient under a light from above and slightly behind the camera.
-    const Eigen::Vector3f light = Eigen::Vector3f(0.25f, -0.35f, 1.f).normalized();
-    frame.rgb = Image<std::uint8_t>(w, h, 3, 0);
-#pragma omp parallel for schedule(dynamic, 8) num_threads(threadCount(options.threads))
-    for (int v = 0; v < h; ++v)
-      for (int u = 0; u < w; ++u) {
-        const std::size_t i = static_cast<std::size_t>(v) * w + u;
-        const unsigned g = nearest_geom[i];
-        if (g == RTC_INVALID_GEOMETRY_ID) continue;
-        const Eigen::Vector3f dir = m.direction(c, u, v);
-        Eigen::Vector3f n = normal[i].normalized();
-        if (n.dot(dir) > 0) n = -n;  // inner faces of bowls and cups face the camera too
-        const Eigen::Vector3f world = m.origin + frame.depth.data[i] * dir;
-        const Body& body = m.bodies[g];
-        const Eigen::Vector3f albedo = body.appearance.albedo(m.local_of[g] * world, body.local_box);
-        const float shade = 0.35f + 0.65f * std::max(0.f, n.dot(light));
-        for (int k = 0; k < 3; ++k) frame.rgb.data[i * 3 + k] = toSrgb8(albedo[k] * shade);
+      if (options.masks) {
+        // Where each ray ends (bin floor, table), then every object and wall in front.
+        rtcIntersect16(valid, m.backdrop_scene, &plain, &rh);
+        std::fill(bits.begin(), bits.end(), 0);
+        for (int l = 0; l < kLanes; ++l) {
+          const bool ends = rh.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
+          ctx.t[l] = ends ? rh.ray.tfar[l] : std::numeric_limits<float>::infinity();
+          ctx.geom[l] = rh.hit.geomID[l];
+          ctx.prim[l] = rh.hit.primID[l];
+          ctx.ng[l][0] = rh.hit.Ng_x[l], ctx.ng[l][1] = rh.hit.Ng_y[l], ctx.ng[l][2] = rh.hit.Ng_z[l];
+          rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, m.foreground_scene, &ctx.base, &rh);
+      } else {  // the first hit is enough without full masks
+        rtcIntersect16(valid, m.scene, &plain, &rh);
+        for (int l = 0; l < kLanes; ++l) {
+          ctx.t[l] = rh.ray.tfar[l];
+          ctx.geom[l] = rh.hit.geomID[l];
+          ctx.ng[l][0] = rh.hit.Ng_x[l], ctx.ng[l][1] = rh.hit.Ng_y[l], ctx.ng[l][2] = rh.hit.Ng_z[l];
+        }
       }
+      for (int l = 0; l < lanes; ++l) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u0 + l;
+        if (options.masks)
+          for (std::size_t k = 0; k < words; ++k)
+            for (std::uint64_t b = bits[l * words + k]; b; b &= b - 1) full[k * 64 + __builtin_ctzll(b)][i] = 1;
+        const unsigned geom = ctx.geom[l];
+        const bool hit = geom != RTC_INVALID_GEOMETRY_ID;
+        if (options.masks) frame.visible.data[i] = hit ? m.instance_of[geom] : 0;
+        frame.depth.data[i] = hit ? ctx.t[l] : nan;
+        if (!hit) continue;
+        const float t = ctx.t[l];
+        if (options.rgb) {
+          Eigen::Vector3f n = Eigen::Vector3f(ctx.ng[l][0], ctx.ng[l][1], ctx.ng[l][2]).normalized();
+          if (n.dot(dir[l]) > 0) n = -n;  // inner faces of bowls and cups face the camera too
+          const Body& body = m.bodies[geom];
+          const Eigen::Vector3f local = m.local_of[geom] * (m.origin + t * dir[l]);
+          const Eigen::Vector3f albedo = body.appearance.albedo(local, body.local_box);
+          const float shade = 0.35f + 0.65f * std::max(0.f, n.dot(light));
+          for (int k = 0; k < 3; ++k) frame.rgb.data[i * 3 + k] = toSrgb8(albedo[k] * shade);
+        }
+      }
+    }
+    if (!c.noise.enabled) backProjectRow(frame, v);  // while the row is still in cache
   }
 
-  if (c.noise.enabled) frame.depth = applyDepthNoise(frame.depth, c.noise);
-  frame.cloud = Image<float>(w, h, 3, nan);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const float z = frame.depth.at(u, v);
-      if (std::isnan(z)) continue;
-      frame.cloud.at(u, v, 0) = static_cast<float>(z * (u - c.cx) / c.fx);
-      frame.cloud.at(u, v, 1) = static_cast<float>(z * (v - c.cy) / c.fy);
-      frame.cloud.at(u, v, 2) = z;
-    }
-  return frame;
+  if (c.noise.enabled) {
+    frame.depth = applyDepthNoise(frame.depth, c.noise);
+    for (int v = 0; v < h; ++v) backProjectRow(frame, v);
+  }
 }
 
 std::vector<Body> bodiesOf(const Scene& scene, const Catalog& catalog) {
@@ -267,8 +373,9 @@ std::vector<Body> bodiesOf(const Scene& scene, const Catalog& catalog) {
   bin_look.label_colour = {0.26f, 0.33f, 0.42f};
   bin_look.pattern = LabelPattern::Checker;
   bin_look.count = 40;
-  const TriangleMesh bin = binMesh(scene.bin);
-  bodies.push_back({bin, bin_look, scene.bin.pose, bounds(transformed(bin, scene.bin.pose.inverse())), 0, "bin", 0});
+  const Eigen::AlignedBox3f bin_box = bounds(transformed(binMesh(scene.bin), scene.bin.pose.inverse()));
+  for (BinPart part : {BinPart::Floor, BinPart::Walls})
+    bodies.push_back({binMesh(scene.bin, part), bin_look, scene.bin.pose, bin_box, 0, part == BinPart::Floor, "bin", 0});
   const TriangleMesh table = tableMesh(scene.bin);
   if (!table.triangles.empty()) {
     Appearance wood;
@@ -276,7 +383,7 @@ std::vector<Body> bodiesOf(const Scene& scene, const Catalog& catalog) {
     wood.label_colour = {0.50f, 0.36f, 0.23f};
     wood.pattern = LabelPattern::Stripes;
     wood.count = 3;
-    bodies.push_back({table, wood, scene.bin.pose, bounds(transformed(table, scene.bin.pose.inverse())), 0, "table", 0});
+    bodies.push_back({table, wood, scene.bin.pose, bounds(transformed(table, scene.bin.pose.inverse())), 0, true, "table", 0});
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];

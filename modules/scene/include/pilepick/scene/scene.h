@@ -49,8 +49,11 @@ Scene loadScene(const std::string& path, const Catalog& catalog);
 /// \brief The scene as YAML that loadScene reads back to the same values.
 std::string encodeScene(const Scene& scene);
 
-/// \brief The bin's floor and four walls (world frame).
-TriangleMesh binMesh(const Bin& bin);
+/// \brief Which part of the bin a mesh holds.
+enum class BinPart { Floor, Walls, All };
+
+/// \brief The bin's floor, its four walls, or both (world frame).
+TriangleMesh binMesh(const Bin& bin, BinPart part = BinPart::All);
 
 /// \brief The table top under the bin (world frame); empty when the table has no size.
 TriangleMesh tableMesh(const Bin& bin);

@@ -28,6 +28,7 @@ struct Body {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_T_local, for the label pattern
   Eigen::AlignedBox3f local_box;                           ///< bounds of the mesh in its local frame
   std::uint16_t instance = 0;                              ///< object index + 1; 0 for bin and table
+  bool backdrop = false;  ///< nothing of interest lies behind it (bin floor, table): rays end there
   std::string class_name;
   int class_id = 0;
 };
@@ -51,9 +52,13 @@ public:
   /// \brief Renders one frame; the camera's noise model applies to depth and cloud.
   Frame render(const RenderOptions& options = {}) const;
 
-  /// \brief Reference for benchmarks: a bare rtcIntersect1 loop over the same rays on
-  /// `threads` threads, storing only the hit distance.
-  void castBare(std::vector<float>& t, int threads = 0) const;
+  /// \brief Renders into `frame`, reusing its storage: the way to render many views.
+  void render(const RenderOptions& options, Frame& frame) const;
+
+  /// \brief Reference for benchmarks: a bare first-hit loop over the same rays on
+  /// `threads` threads, storing only the hit distance; one rtcIntersect1 per ray, or
+  /// rtcIntersect16 over packets of 16 pixels as render() casts them.
+  void castBare(std::vector<float>& t, int threads = 0, bool packets = false) const;
 
   const CameraModel& camera() const { return camera_; }
 
