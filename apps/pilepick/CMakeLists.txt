@@ -2,7 +2,8 @@ find_package(CLI11 REQUIRED)
 
 add_executable(pilepick
   main.cpp
+  pile_command.cpp
   render_command.cpp
 )
-target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)
+target_link_libraries(pilepick PRIVATE pilepick::pipeline pilepick::physics CLI11::CLI11)
 target_compile_definitions(pilepick PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,5 +11,6 @@ namespace pilepick::cli {
 std::string defaultCatalog();
 
 void addRender(CLI::App& app);
+void addPile(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app{"pilepick: occlusion-aware picking from a pile seen by a depth camera"};
   app.require_subcommand(1);
   pilepick::cli::addRender(app);
+  pilepick::cli::addPile(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,7 +19,7 @@ double positive(const yaml::Field& f, const std::string& key) {
 }
 
 // Procedural shapes: each type's parameters, sized in metres.
-TriangleMesh makeShape(const yaml::Field& f, bool& concave) {
+TriangleMesh makeShape(const yaml::Field& f, bool& concave, std::vector<shapes::ConvexPart>& parts) {
   const std::string type = f.require("type").asString();
   concave = false;
   try {
@@ -37,19 +37,22 @@ TriangleMesh makeShape(const yaml::Field& f, bool& concave) {
     if (type == "vessel") {
       f.requireMapWith({"type", "bottom_radius", "top_radius", "height", "wall", "rounding"});
       concave = true;
-      TriangleMesh m = shapes::vessel(positive(f, "bottom_radius"), positive(f, "top_radius"), positive(f, "height"),
-                                      positive(f, "wall"), f.getDouble("rounding", 0), kSegments);
-      return m;
+      return shapes::vessel(positive(f, "bottom_radius"), positive(f, "top_radius"), positive(f, "height"),
+                            positive(f, "wall"), f.getDouble("rounding", 0), kSegments, &parts);
     }
     if (type == "mug") {
       f.requireMapWith({"type", "radius", "height", "wall", "handle_arc", "handle_tube"});
       concave = true;
       const double r = positive(f, "radius"), h = positive(f, "height"), w = positive(f, "wall");
-      TriangleMesh m = shapes::vessel(r, r, h, w, 0, kSegments);
-      TriangleMesh handle = shapes::handle(positive(f, "handle_arc"), positive(f, "handle_tube"), kSegments);
+      TriangleMesh m = shapes::vessel(r, r, h, w, 0, kSegments, &parts);
+      std::vector<shapes::ConvexPart> handle_parts;
+      TriangleMesh handle = shapes::handle(positive(f, "handle_arc"), positive(f, "handle_tube"), kSegments, &handle_parts);
       // The handle's ends sit inside the wall, so the union stays one solid.
-      m.append(transformed(handle, Eigen::Isometry3d(Eigen::Translation3d(r - w / 2, 0, 0))));
-      shapes::centre(m);
+      const Eigen::Vector3f at(static_cast<float>(r - w / 2), 0, 0);
+      m.append(transformed(handle, Eigen::Isometry3d(Eigen::Translation3d(at.cast<double>()))));
+      shapes::translate(handle_parts, at);
+      parts.insert(parts.end(), handle_parts.begin(), handle_parts.end());
+      shapes::centre(m, &parts);
       return m;
     }
     if (type == "bottle" || type == "spray_bottle") {
@@ -117,7 +120,7 @@ Catalog Catalog::load(const std::string& path) {
     if (c.has("shape") == c.has("mesh")) c.fail("needs exactly one of 'shape' and 'mesh'");
     if (c.has("shape")) {
       oc.shape = c["shape"].require("type").asString();
-      oc.mesh = makeShape(c["shape"], oc.concave);
+      oc.mesh = makeShape(c["shape"], oc.concave, oc.convex_parts);
     } else {
       std::filesystem::path file = c["mesh"].asString();
       if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;

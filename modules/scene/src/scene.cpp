@@ -95,7 +95,7 @@ DepthNoise readNoise(const yaml::Field& f) {
 }
 
 CameraModel readCamera(const yaml::Field& f, const Bin& bin) {
-  CameraModel c;
+  CameraModel c = defaultCamera(bin);
   f.requireMapWith({"width", "height", "fx", "fy", "cx", "cy", "near", "far", "pose", "noise"});
   for (const char* key : {"width", "height"}) {
     const long v = f.getInt(key, key[0] == 'w' ? c.width : c.height);
@@ -110,19 +110,14 @@ CameraModel readCamera(const yaml::Field& f, const Bin& bin) {
   c.near = positive(f, "near", c.near);
   c.far = positive(f, "far", c.far);
   if (c.far <= c.near) f["far"].fail("must be greater than near");
-  // Default view: 0.60 m above the bin floor's centre, looking straight down.
-  c.pose = bin.pose * lookAt({0, 0, 0.6}, {0, 0, 0});
   if (f.has("pose")) c.pose = readPose(f["pose"], true);
   if (f.has("noise")) c.noise = readNoise(f["noise"]);
   return c;
 }
 
 void checkInsideBin(const yaml::Field& f, const TriangleMesh& world_mesh, const Bin& bin) {
-  const Eigen::AlignedBox3f b = bounds(transformed(world_mesh, bin.pose.inverse()));
-  const Eigen::Vector2f half = (bin.inner_size / 2 + Eigen::Vector2d::Constant(kInsideTolerance)).cast<float>();
-  const bool inside = b.min().x() >= -half.x() && b.max().x() <= half.x() && b.min().y() >= -half.y() &&
-                      b.max().y() <= half.y() && b.min().z() >= -kInsideTolerance;
-  if (!inside) {
+  if (!insideBin(world_mesh, bin, kInsideTolerance)) {
+    const Eigen::AlignedBox3f b = bounds(transformed(world_mesh, bin.pose.inverse()));
     std::ostringstream s;
     s.precision(3);
     s << "object outside the bin (extends over x " << b.min().x() << ".." << b.max().x() << ", y " << b.min().y()
@@ -144,6 +139,12 @@ void emitPose(YAML::Emitter& out, const Eigen::Isometry3d& pose) {
 }
 
 }  // namespace
+
+CameraModel defaultCamera(const Bin& bin) {
+  CameraModel c;
+  c.pose = bin.pose * lookAt({0, 0, 0.6}, {0, 0, 0});
+  return c;
+}
 
 Scene loadScene(const std::string& path, const Catalog& catalog) {
   const yaml::Field root = yaml::Field::load(path);
@@ -248,6 +249,13 @@ TriangleMesh tableMesh(const Bin& bin) {
   const double thick = 0.02;
   const TriangleMesh top = shapes::box(bin.table_size.x(), bin.table_size.y(), thick);
   return transformed(top, bin.pose * Eigen::Translation3d(0, 0, -bin.wall_thickness - thick / 2));
+}
+
+bool insideBin(const TriangleMesh& world_mesh, const Bin& bin, double tolerance) {
+  const Eigen::AlignedBox3f b = bounds(transformed(world_mesh, bin.pose.inverse()));
+  const Eigen::Vector2f half = (bin.inner_size / 2 + Eigen::Vector2d::Constant(tolerance)).cast<float>();
+  return b.min().x() >= -half.x() && b.max().x() <= half.x() && b.min().y() >= -half.y() && b.max().y() <= half.y() &&
+         b.min().z() >= -tolerance;
 }
 
 TriangleMesh objectMesh(const SceneObject& object, const Catalog& catalog) {

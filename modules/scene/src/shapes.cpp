@@ -67,7 +67,7 @@ TriangleMesh cylinder(double radius, double height, int segments) {
 }
 
 TriangleMesh vessel(double bottom_radius, double top_radius, double height, double wall,
-                    double rounding, int segments) {
+                    double rounding, int segments, std::vector<ConvexPart>* parts) {
   if (wall <= 0 || wall * 2 >= std::min(bottom_radius, top_radius) || wall >= height)
     throw std::invalid_argument("vessel: wall too thick for its size");
   // Outer wall from the foot up to the rim, then the inner wall back down; the
@@ -90,11 +90,42 @@ TriangleMesh vessel(double bottom_radius, double top_radius, double height, doub
   profile.emplace_back(r_floor - wall, wall);
   profile.emplace_back(0, wall);
   TriangleMesh m = revolution(profile, segments);
-  centre(m);
+  if (parts) {
+    // Base: the slab between the foot ring and the inner floor's ring.
+    constexpr int kSectors = 8, kBands = 2;
+    auto ring = [](double r, double z, double a) {
+      return Eigen::Vector3f(r * std::cos(a), r * std::sin(a), z);
+    };
+    ConvexPart base;
+    for (int k = 0; k < kSectors; ++k) {
+      const double a = 2 * M_PI * k / kSectors;
+      base.push_back(ring(bottom_radius, 0, a));
+      base.push_back(ring(r_floor - wall, wall, a));
+    }
+    parts->push_back(base);
+    // Wall: patches of 1/kBands of the profile by 1/kSectors of the turn. Each holds the
+    // outer and inner surface at the sector's two edges and the outer surface at its
+    // middle, so that its hull covers the outside of the wall and fills little cavity.
+    for (int j = 0; j < kBands; ++j)
+      for (int k = 0; k < kSectors; ++k) {
+        ConvexPart patch;
+        const double a0 = 2 * M_PI * k / kSectors, a1 = 2 * M_PI * (k + 1) / kSectors;
+        for (int i = j * steps / kBands; i <= (j + 1) * steps / kBands; ++i) {
+          const auto [r, z] = outer[i];
+          for (double a : {a0, a1}) {
+            patch.push_back(ring(r, z, a));
+            patch.push_back(ring(std::max(r - wall, 0.0), std::max(z, wall), a));
+          }
+          patch.push_back(ring(r, z, (a0 + a1) / 2));
+        }
+        parts->push_back(patch);
+      }
+  }
+  centre(m, parts);
   return m;
 }
 
-TriangleMesh handle(double arc, double tube, int segments) {
+TriangleMesh handle(double arc, double tube, int segments, std::vector<ConvexPart>* parts) {
   TriangleMesh m;
   const int along = segments / 2, around = std::max(8, segments / 4);
   for (int i = 0; i <= along; ++i) {
@@ -126,6 +157,15 @@ TriangleMesh handle(double arc, double tube, int segments) {
         m.triangles.emplace_back(c, idx(i, k + 1), idx(i, k));
   }
   orientOutward(m);
+  if (parts) {
+    // Four pieces along the arc, each the hull of the tube rings that bound it.
+    for (int piece = 0; piece < 4; ++piece) {
+      ConvexPart p;
+      for (int i = piece * along / 4; i <= (piece + 1) * along / 4; ++i)
+        for (int k = 0; k < around; ++k) p.push_back(m.vertices[idx(i, k)]);
+      parts->push_back(p);
+    }
+  }
   return m;
 }
 
@@ -148,9 +188,16 @@ TriangleMesh bottle(double radius, double height, double neck_radius, double nec
   return m;
 }
 
-void centre(TriangleMesh& mesh) {
-  const Eigen::Vector3f c = bounds(mesh).center();
-  for (auto& v : mesh.vertices) v -= c;
+Eigen::Vector3f centre(TriangleMesh& mesh, std::vector<ConvexPart>* parts) {
+  const Eigen::Vector3f offset = -bounds(mesh).center();
+  for (auto& v : mesh.vertices) v += offset;
+  if (parts) translate(*parts, offset);
+  return offset;
+}
+
+void translate(std::vector<ConvexPart>& parts, const Eigen::Vector3f& offset) {
+  for (auto& part : parts)
+    for (auto& p : part) p += offset;
 }
 
 }  // namespace pilepick::shapes

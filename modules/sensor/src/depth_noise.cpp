@@ -6,21 +6,13 @@
 #include <limits>
 #include <utility>
 
+#include "pilepick/core/random.h"
+
 namespace pilepick {
 namespace {
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// Uniform in (0, 1) from the k-th draw of one pixel.
-double uniform(std::uint64_t seed, std::size_t pixel, int k) {
-  const std::uint64_t h = splitmix(seed * 0x100000001b3ull ^ splitmix(pixel * 8 + k));
-  return (static_cast<double>(h >> 11) + 0.5) / 9007199254740992.0;
-}
+// Draw k of one pixel: hashed from (seed, pixel), so the order of pixels is irrelevant.
+double uniform(std::uint64_t seed, std::size_t pixel, int k) { return unitFromHash(seedFor(seed, pixel * 8 + k)); }
 
 double gaussian(std::uint64_t seed, std::size_t pixel, int k) {
   return std::sqrt(-2 * std::log(uniform(seed, pixel, k))) * std::cos(2 * M_PI * uniform(seed, pixel, k + 1));

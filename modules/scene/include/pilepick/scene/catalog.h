@@ -17,6 +17,9 @@ struct ObjectClass {
   std::string shape;     ///< procedural shape type, or "mesh" for a user mesh file
   bool concave = false;  ///< has cavities (bowl, mug, cup): physics needs a decomposition
   TriangleMesh mesh;
+  /// \brief For concave classes: point sets whose convex hulls together approximate the
+  /// solid (physics collides with these); empty for convex classes.
+  std::vector<std::vector<Eigen::Vector3f>> convex_parts;
   Appearance appearance;
 };
 

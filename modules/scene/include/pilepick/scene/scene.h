@@ -41,6 +41,10 @@ struct Scene {
   std::vector<SceneObject> objects;
 };
 
+/// \brief The reference camera for a bin: 0.60 m above the centre of its floor, looking
+/// straight down, image top towards the bin's +y.
+CameraModel defaultCamera(const Bin& bin);
+
 /// \brief Reads and validates a scene YAML file against `catalog`. Throws InputError
 /// ("file: field: problem") on unknown keys, unknown classes, rotations that cannot be
 /// normalised, objects outside the bin, bad intrinsics and missing files.
@@ -57,6 +61,10 @@ TriangleMesh binMesh(const Bin& bin, BinPart part = BinPart::All);
 
 /// \brief The table top under the bin (world frame); empty when the table has no size.
 TriangleMesh tableMesh(const Bin& bin);
+
+/// \brief True when the mesh (world frame) lies inside the bin's inner walls and above
+/// its floor, within `tolerance` metres.
+bool insideBin(const TriangleMesh& world_mesh, const Bin& bin, double tolerance = 0.002);
 
 /// \brief World mesh of an object: its class mesh scaled and posed.
 TriangleMesh objectMesh(const SceneObject& object, const Catalog& catalog);

@@ -1,0 +1,92 @@
+#pragma once
+/// \file
+/// \brief Physically plausible piles: objects dropped into the bin with Bullet and left
+/// to settle, and the two ways the robot changes a pile (a pick and a sweep).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilepick/scene/scene.h"
+
+namespace pilepick {
+
+class Catalog;
+
+/// \brief Simulation settings; the defaults suit household items in the reference bin.
+struct PhysicsConfig {
+  double time_step = 1.0 / 240;
+  double max_settle_time = 6.0;   ///< simulated seconds before giving up on rest
+  double rest_duration = 0.25;    ///< window over which a pile at rest moves less than:
+  double rest_motion = 0.001;     ///< metres, for every body
+  double rest_rotation = 0.02;    ///< radians, for every body
+  double friction = 0.6;
+  double restitution = 0.05;
+  double density = 400;           ///< kg/m^3, to give every body a mass
+  int batch = 4;                  ///< objects released together
+  double batch_interval = 0.3;    ///< simulated seconds between releases
+  int max_redrops = 3;            ///< times an object that left the bin is dropped again
+};
+
+/// \brief How a settle ended.
+struct SettleReport {
+  bool at_rest = false;
+  double simulated_time = 0;
+  int steps = 0;
+};
+
+/// \brief A pile drop's outcome.
+struct DropReport {
+  std::vector<SceneObject> objects;  ///< settled objects, all inside the bin
+  SettleReport settle;
+  int redropped = 0;                 ///< drops repeated because the object left the bin
+  std::vector<std::string> lost;     ///< classes that left the bin every time
+  double max_penetration = 0;        ///< deepest object-object overlap at the end (m)
+};
+
+/// \brief A Bullet world holding the static bin and the pile's bodies. Convex classes
+/// collide as their convex hull (boxes and cylinders as exact primitives), concave ones
+/// (bowl, mug, cup) as a compound of convex pieces, so a can can rest inside a bowl.
+/// Deterministic: the same calls give the same poses.
+class PileSimulator {
+public:
+  PileSimulator(const Bin& bin, const Catalog& catalog, const PhysicsConfig& config = {});
+  ~PileSimulator();
+  PileSimulator(const PileSimulator&) = delete;
+  PileSimulator& operator=(const PileSimulator&) = delete;
+
+  /// \brief Adds a dynamic body at the object's pose; returns its index.
+  std::size_t add(const SceneObject& object);
+  /// \brief Removes body `index` (a pick); later indices shift down by one.
+  void remove(std::size_t index);
+  /// \brief Steps until every body is at rest or the time cap is reached.
+  SettleReport settle();
+  /// \brief Steps a fixed simulated time.
+  void step(double seconds);
+  /// \brief Moves a kinematic paddle (a box of `size`: thickness along the motion, width
+  /// across it, height) from `start` to `end` (world, the paddle's centre) at `speed`,
+  /// then removes it and settles. A sweep of the pile.
+  SettleReport sweep(const Eigen::Vector3d& start, const Eigen::Vector3d& end, const Eigen::Vector3d& size,
+                     double speed = 0.15);
+
+  /// \brief The bodies as scene objects with their current poses.
+  std::vector<SceneObject> objects() const;
+  std::size_t size() const;
+  /// \brief Deepest penetration between two objects' collision shapes now (m, >= 0).
+  double maxPenetration() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// \brief Drops objects of the given classes into the bin in batches, from random places
+/// and orientations just above the pile; settles; and drops again (up to max_redrops)
+/// any that left the bin.
+DropReport dropPile(const Bin& bin, const Catalog& catalog, const std::vector<std::string>& classes,
+                    std::uint64_t seed, const PhysicsConfig& config = {});
+
+/// \brief `count` class names drawn uniformly from `pool` with the generator seeded by `seed`.
+std::vector<std::string> drawClasses(const std::vector<std::string>& pool, int count, std::uint64_t seed);
+
+}  // namespace pilepick
