@@ -2,8 +2,9 @@ find_package(CLI11 REQUIRED)
 
 add_executable(pilepick
   main.cpp
+  dataset_command.cpp
   pile_command.cpp
   render_command.cpp
 )
-target_link_libraries(pilepick PRIVATE pilepick::pipeline pilepick::physics CLI11::CLI11)
+target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)
 target_compile_definitions(pilepick PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

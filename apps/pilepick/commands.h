@@ -12,5 +12,6 @@ std::string defaultCatalog();
 
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);
+void addDataset(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   pilepick::cli::addRender(app);
   pilepick::cli::addPile(app);
+  pilepick::cli::addDataset(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,8 @@ add_library(pilepick_core
   src/mask.cpp
   src/mesh.cpp
   src/pcd_writer.cpp
+  src/progress.cpp
+  src/rle.cpp
 )
 add_library(pilepick::core ALIAS pilepick_core)
 target_include_directories(pilepick_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

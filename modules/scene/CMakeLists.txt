@@ -3,6 +3,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(pilepick_scene
   src/appearance.cpp
   src/catalog.cpp
+  src/dataset_config.cpp
   src/mesh_io.cpp
   src/scene.cpp
   src/shapes.cpp

@@ -301,8 +301,7 @@ void DepthCamera::render(const RenderOptions& options, Frame& frame) const {
     frame.visible = {};
   }
   const std::size_t words = std::max<std::size_t>(1, (m.objects + 63) / 64);
-  // Lambert + ambient under a light from above and slightly behind the camera.
-  const Eigen::Vector3f light = Eigen::Vector3f(0.25f, -0.35f, 1.f).normalized();
+  const Eigen::Vector3f light = options.lighting.direction.normalized();
 
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threadCount(options.threads))
   for (int v = 0; v < h; ++v) {
@@ -365,7 +364,7 @@ void DepthCamera::render(const RenderOptions& options, Frame& frame) const {
           const Body& body = m.bodies[geom];
           const Eigen::Vector3f local = m.local_of[geom] * (m.origin + t * dir[l]);
           const Eigen::Vector3f albedo = body.appearance.albedo(local, body.local_box);
-          const float shade = 0.35f + 0.65f * std::max(0.f, n.dot(light));
+          const float shade = options.lighting.ambient + options.lighting.diffuse * std::max(0.f, n.dot(light));
           for (int k = 0; k < 3; ++k) frame.rgb.data[i * 3 + k] = toSrgb8(albedo[k] * shade);
         }
       }

@@ -33,8 +33,16 @@ struct Body {
   int class_id = 0;
 };
 
+/// \brief A directional light plus ambient light (Lambert shading).
+struct Lighting {
+  Eigen::Vector3f direction{0.25f, -0.35f, 1.f};  ///< towards the light, world frame
+  float ambient = 0.35f;
+  float diffuse = 0.65f;
+};
+
 /// \brief What one render computes. Depth and the cloud are always computed.
 struct RenderOptions {
+  Lighting lighting;
   bool masks = true;  ///< visible map and full masks (all-hits traversal)
   bool rgb = true;    ///< shaded colour image
   int threads = 0;    ///< 0: all cores

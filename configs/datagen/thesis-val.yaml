@@ -1,0 +1,13 @@
+# The thesis's validation set: 200 images of 9 objects.
+name: thesis-val
+split: val
+piles: 200
+views_per_pile: 1
+objects: 9
+classes: all
+seed: 2021
+camera: {width: 640, height: 480, fx: 615, fy: 615, cx: 320, cy: 240, near: 0.3, far: 1.5, distance: 0.6, max_tilt_deg: 15, target_jitter: 0.02}
+noise: {enabled: false}
+lighting_jitter: 0.15
+colour_jitter: 0.08
+min_visible_fraction: 0.0075

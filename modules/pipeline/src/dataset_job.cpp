@@ -1,0 +1,217 @@
+#include "pilepick/pipeline/dataset_job.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/atomic_file.h"
+#include "pilepick/core/error.h"
+#include "pilepick/core/progress.h"
+#include "pilepick/core/random.h"
+#include "pilepick/dataset/bop_writer.h"
+#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/dataset_config.h"
+#include "pilepick/sensor/depth_camera.h"
+
+namespace pilepick {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kMarker = "scene_coco_amodal.json";  // written last: the scene is complete
+
+std::string id6(int i) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%06d", i);
+  return buf;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Everything that decides the dataset's bytes; a folder holds one dataset only.
+std::string infoJson(const DatasetConfig& c) {
+  const CameraModel& k = c.camera;
+  const DepthNoise& n = k.noise;
+  const nlohmann::json j = {
+      {"generator", "pilepick dataset generate"},
+      {"format", "BOP + COCO-amodal"},
+      {"config",
+       {{"name", c.name}, {"split", c.split}, {"piles", c.piles}, {"views_per_pile", c.views_per_pile},
+        {"objects", c.objects}, {"classes", c.classes}, {"seed", c.seed},
+        {"camera", {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                    {"near", k.near}, {"far", k.far}, {"distance", c.camera_distance},
+                    {"max_tilt_deg", c.max_tilt_deg}, {"target_jitter", c.target_jitter}}},
+        {"noise", {{"enabled", n.enabled}, {"axial_a", n.axial_a}, {"axial_b", n.axial_b}, {"axial_z0", n.axial_z0},
+                   {"lateral_px", n.lateral_px}, {"edge_threshold", n.edge_threshold}, {"edge_dropout", n.edge_dropout}}},
+        {"lighting_jitter", c.lighting_jitter}, {"colour_jitter", c.colour_jitter},
+        {"min_visible_fraction", c.min_visible_fraction}}}};
+  return j.dump(2) + "\n";
+}
+
+// The camera of view `v`: the nominal top-down view at `distance`, tilted up to
+// max_tilt in a random direction, aimed near the bin's centre, turned about its axis.
+CameraModel viewCamera(const DatasetConfig& c, const Bin& bin, Rng& rng) {
+  CameraModel cam = c.camera;
+  const double tilt = c.max_tilt_deg * M_PI / 180 * std::sqrt(rng.uniform());
+  const double azimuth = rng.uniform(0, 2 * M_PI), roll = rng.uniform(0, 2 * M_PI);
+  const Eigen::Vector3d target(rng.uniform(-1, 1) * c.target_jitter, rng.uniform(-1, 1) * c.target_jitter, 0);
+  const Eigen::Vector3d eye =
+      target + c.camera_distance * Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
+  cam.pose = bin.pose * lookAt(eye, target, Eigen::Vector3d(std::cos(roll), std::sin(roll), 0));
+  return cam;
+}
+
+struct Stage {
+  std::atomic<long long> physics{0}, render{0}, write{0};
+  static long long ns(Clock::time_point since) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - since).count();
+  }
+};
+
+// Makes scene `index` into its folder: pile, views, files; the marker last.
+void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& root, int index, Stage& stage) {
+  const std::uint64_t seed = seedFor(c.seed, static_cast<std::uint64_t>(index));
+  auto t = Clock::now();
+  const Bin bin;
+  const DropReport pile = dropPile(bin, catalog, drawClasses(c.classes, c.objects, seed), seed);
+  Scene scene;
+  scene.bin = bin;
+  scene.objects = pile.objects;
+  Rng rng(seedFor(seed, 3));
+  for (SceneObject& o : scene.objects) {
+    Eigen::Vector3f colour = catalog.find(o.class_name)->appearance.colour;
+    for (int k = 0; k < 3; ++k) colour[k] = std::clamp(colour[k] * static_cast<float>(1 + rng.uniform(-1, 1) * c.colour_jitter), 0.f, 1.f);
+    o.colour = colour;
+  }
+  stage.physics += Stage::ns(t);
+
+  t = Clock::now();
+  std::vector<AnnotatedView> views;
+  for (int v = 0; v < c.views_per_pile; ++v) {
+    scene.camera = viewCamera(c, bin, rng);
+    scene.camera.noise.seed = static_cast<unsigned>(seedFor(seed, 100 + v));
+    RenderOptions options;
+    options.threads = 1;  // scenes run in parallel already
+    options.lighting.ambient *= static_cast<float>(1 + rng.uniform(-1, 1) * c.lighting_jitter);
+    options.lighting.diffuse *= static_cast<float>(1 + rng.uniform(-1, 1) * c.lighting_jitter);
+    options.lighting.direction += Eigen::Vector3f(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0);
+    AnnotatedView view;
+    view.frame = renderScene(scene, catalog, options);
+    view.objects = annotate(view.frame, scene.objects, c.min_visible_fraction);
+    views.push_back(std::move(view));
+  }
+  stage.render += Stage::ns(t);
+
+  t = Clock::now();
+  const std::string rel = c.split + "/" + id6(index);
+  const std::string fragment =
+      writeBopScene(root / rel, rel, index, views, static_cast<long>(index) * c.views_per_pile);
+  writeFileAtomically(root / rel / kMarker, fragment);
+  stage.write += Stage::ns(t);
+}
+
+void checkOutputFolder(const fs::path& out, const std::string& info, bool may_continue) {
+  if (!fs::exists(out)) return;
+  if (!fs::is_directory(out)) throw InputError(out.string(), "", "exists and is not a folder");
+  if (fs::is_empty(out)) return;
+  const fs::path info_path = out / "dataset_info.json";
+  if (!fs::exists(info_path))
+    throw InputError(out.string(), "", "folder is not empty and holds no pilepick dataset; choose a new folder");
+  if (readText(info_path) != info)
+    throw InputError(info_path.string(), "config", "the folder holds another dataset (its config differs); choose a new folder");
+  if (!may_continue)
+    throw InputError(out.string(), "", "already holds this dataset; add --resume to continue it");
+}
+
+}  // namespace
+
+GenerateReport generateDataset(const GenerateOptions& o) {
+  const auto start = Clock::now();
+  const Catalog catalog = Catalog::load(o.catalog_path);
+  DatasetConfig c = loadDatasetConfig(o.config_path, catalog);
+  if (o.min_visible_fraction) {
+    if (*o.min_visible_fraction < 0 || *o.min_visible_fraction > 1)
+      throw InputError("--min-visible-fraction", "", "must lie in [0, 1]");
+    c.min_visible_fraction = *o.min_visible_fraction;
+  }
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
+    throw InputError("--shard", "", "must be K/N with 0 <= K < N");
+  const fs::path root = o.out;
+  const std::string info = infoJson(c);
+  checkOutputFolder(root, info, o.resume || o.shard_count > 1);
+  writeFileAtomically(root / "dataset_info.json", info);
+
+  GenerateReport report;
+  report.scenes = c.piles;
+  std::vector<int> todo;
+  for (int i = o.shard_index; i < c.piles; i += o.shard_count) {
+    if (fs::exists(root / c.split / id6(i) / kMarker))
+      ++report.kept;
+    else
+      todo.push_back(i);
+  }
+  Stage stage;
+  Progress progress("scenes", todo.size(), o.quiet);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const int threads = std::max(1, std::min<int>(o.threads > 0 ? o.threads : std::thread::hardware_concurrency(),
+                                                static_cast<int>(todo.size())));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (std::size_t k; (k = next++) < todo.size();) {
+        try {
+          makeScene(c, catalog, root, todo[k], stage);
+          progress.tick();
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          next = todo.size();
+        }
+      }
+    });
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (!todo.empty()) progress.finish();
+  report.made = static_cast<int>(todo.size());
+
+  // Merge once every scene of every shard is there.
+  std::vector<std::string> fragments;
+  for (int i = 0; i < c.piles; ++i) {
+    const fs::path marker = root / c.split / id6(i) / kMarker;
+    if (!fs::exists(marker)) {
+      ++report.missing;
+      continue;
+    }
+    fragments.push_back(readText(marker));
+  }
+  if (report.missing == 0) {
+    writeBopModels(root, c.camera, catalog, c.classes);
+    writeFileAtomically(root / ("coco_" + c.split + ".json"), mergeCocoAmodal(fragments, catalog, c.classes, c.name));
+    report.merged = true;
+  }
+  report.physics_seconds = stage.physics / 1e9;
+  report.render_seconds = stage.render / 1e9;
+  report.write_seconds = stage.write / 1e9;
+  report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,84 @@
+#include "pilepick/scene/dataset_config.h"
+
+#include "pilepick/scene/catalog.h"
+#include "yaml_field.h"
+
+namespace pilepick {
+namespace {
+
+long boundedInt(const yaml::Field& f, const std::string& key, long fallback, long lo, long hi) {
+  const long v = f.getInt(key, fallback);
+  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+double boundedDouble(const yaml::Field& f, const std::string& key, double fallback, double lo, double hi) {
+  const double v = f.getDouble(key, fallback);
+  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+}  // namespace
+
+DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog) {
+  const yaml::Field root = yaml::Field::load(path);
+  root.requireMapWith({"name", "split", "piles", "views_per_pile", "objects", "classes", "seed", "camera", "noise",
+                       "lighting_jitter", "colour_jitter", "min_visible_fraction"});
+  DatasetConfig c;
+  c.name = root.require("name").asString();
+  c.split = root.getString("split", c.split);
+  if (c.split.empty() || c.split.find_first_of("/\\. ") != std::string::npos)
+    root["split"].fail("must be a plain folder name");
+  c.piles = static_cast<int>(boundedInt(root, "piles", c.piles, 1, 1000000));
+  c.views_per_pile = static_cast<int>(boundedInt(root, "views_per_pile", c.views_per_pile, 1, 1000));
+  c.objects = static_cast<int>(boundedInt(root, "objects", c.objects, 1, 200));
+  const long seed = root.getInt("seed", 0);
+  if (seed < 0) root["seed"].fail("must not be negative");
+  c.seed = static_cast<std::uint64_t>(seed);
+  if (!root.has("classes") || (root["classes"].node().IsScalar() && root["classes"].asString() == "all")) {
+    for (const auto& k : catalog.classes()) c.classes.push_back(k.name);
+  } else {
+    const yaml::Field list = root["classes"];
+    list.requireSequence();
+    if (list.size() == 0) list.fail("no classes");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string name = list[i].asString();
+      if (!catalog.find(name)) list[i].fail("unknown class '" + name + "' (known: " + catalog.names() + ")");
+      c.classes.push_back(name);
+    }
+  }
+  if (root.has("camera")) {
+    const yaml::Field cam = root["camera"];
+    cam.requireMapWith({"width", "height", "fx", "fy", "cx", "cy", "near", "far", "distance", "max_tilt_deg",
+                        "target_jitter"});
+    c.camera.width = static_cast<int>(boundedInt(cam, "width", c.camera.width, 1, 8192));
+    c.camera.height = static_cast<int>(boundedInt(cam, "height", c.camera.height, 1, 8192));
+    c.camera.fx = boundedDouble(cam, "fx", c.camera.fx, 1e-6, 1e7);
+    c.camera.fy = boundedDouble(cam, "fy", c.camera.fy, 1e-6, 1e7);
+    c.camera.cx = cam.getDouble("cx", c.camera.width / 2.0);
+    c.camera.cy = cam.getDouble("cy", c.camera.height / 2.0);
+    c.camera.near = boundedDouble(cam, "near", c.camera.near, 1e-4, 100);
+    c.camera.far = boundedDouble(cam, "far", c.camera.far, c.camera.near, 1000);
+    c.camera_distance = boundedDouble(cam, "distance", c.camera_distance, c.camera.near, c.camera.far);
+    c.max_tilt_deg = boundedDouble(cam, "max_tilt_deg", c.max_tilt_deg, 0, 60);
+    c.target_jitter = boundedDouble(cam, "target_jitter", c.target_jitter, 0, 0.2);
+  }
+  if (root.has("noise")) {
+    const yaml::Field n = root["noise"];
+    n.requireMapWith({"enabled", "axial_a", "axial_b", "axial_z0", "lateral_px", "edge_threshold", "edge_dropout"});
+    DepthNoise& d = c.camera.noise;
+    d.enabled = n.getBool("enabled", true);
+    d.axial_a = boundedDouble(n, "axial_a", d.axial_a, 0, 1);
+    d.axial_b = boundedDouble(n, "axial_b", d.axial_b, 0, 1);
+    d.axial_z0 = boundedDouble(n, "axial_z0", d.axial_z0, 0, 10);
+    d.lateral_px = boundedDouble(n, "lateral_px", d.lateral_px, 0, 10);
+    d.edge_threshold = boundedDouble(n, "edge_threshold", d.edge_threshold, 0, 1);
+    d.edge_dropout = boundedDouble(n, "edge_dropout", d.edge_dropout, 0, 1);
+  }
+  c.lighting_jitter = boundedDouble(root, "lighting_jitter", c.lighting_jitter, 0, 0.9);
+  c.colour_jitter = boundedDouble(root, "colour_jitter", c.colour_jitter, 0, 0.9);
+  c.min_visible_fraction = boundedDouble(root, "min_visible_fraction", c.min_visible_fraction, 0, 1);
+  return c;
+}
+
+}  // namespace pilepick
