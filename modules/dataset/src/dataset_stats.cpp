@@ -218,7 +218,7 @@ DatasetStats computeStats(const std::vector<StatsObject>& objects, std::uint64_t
   const double top = std::ceil(max_full / 1000.0) * 1000.0;
   s.full_px = histogram(full, 0, top, 20);
   s.visible_px = histogram(visible, 0, top, 20);
-  s.visible_ratio = histogram(ratio, 0, 1.0000001, 20);
+  s.visible_ratio = histogram(ratio, 0, 1, 20);  // 1.0 falls in the last bin
   s.visible_image_ratio = histogram(image_ratio, 0, 0.15, 20);  // first bin: below 0.75 %
   return s;
 }

@@ -1,0 +1,44 @@
+#include <gtest/gtest.h>
+
+#include "pilepick/core/error.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/dataset_config.h"
+#include "temp_dir.h"
+
+using namespace pilepick;
+using pilepick::testing::sourcePath;
+
+TEST(DatasetConfig, ThesisPresetsHaveTheThesisSizes) {
+  const Catalog catalog = Catalog::load(sourcePath("configs/catalog.yaml"));
+  struct Expect {
+    const char* name;
+    int images, objects;
+  };
+  for (const Expect& e : {Expect{"thesis-train", 1000, 9}, Expect{"thesis-val", 200, 9}, Expect{"thesis-test", 100, 12}}) {
+    const DatasetConfig c = loadDatasetConfig(sourcePath(std::string("configs/datagen/") + e.name + ".yaml"), catalog);
+    EXPECT_EQ(c.piles * c.views_per_pile, e.images) << e.name;
+    EXPECT_EQ(c.objects, e.objects) << e.name;
+    EXPECT_EQ(c.classes.size(), 13u);
+    EXPECT_EQ(c.camera.width, 640);
+    EXPECT_DOUBLE_EQ(c.min_visible_fraction, 0.0075);
+  }
+}
+
+TEST(DatasetConfig, BadValuesNameTheField) {
+  const Catalog catalog = Catalog::load(sourcePath("configs/catalog.yaml"));
+  pilepick::testing::TempDir dir;
+  auto error = [&](const std::string& text) -> std::string {
+    const std::string path = dir.write("d.yaml", text);
+    try {
+      loadDatasetConfig(path, catalog);
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error("name: x\npiles: 0\n"), ": piles: must be in 1..1000000");
+  EXPECT_EQ(error("name: x\nclasses: [soda_can, cann]\n").substr(0, 34), ": classes[1]: unknown class 'cann'");
+  EXPECT_EQ(error("name: x\nobject: 3\n"), ": object: unknown key");
+  EXPECT_EQ(error("piles: 3\n"), ": name: missing");
+  EXPECT_EQ(error("name: x\nsplit: ../up\n"), ": split: must be a plain folder name");
+}
