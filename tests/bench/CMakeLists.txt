@@ -4,3 +4,7 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE pilepick::sensor benchmark::benchmark)
 target_include_directories(render_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(dataset_bench dataset_bench.cpp)
+target_link_libraries(dataset_bench PRIVATE pilepick::dataset pilepick::physics pilepick::sensor benchmark::benchmark)
+target_compile_definitions(dataset_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
