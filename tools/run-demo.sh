@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # The main job on the built-in default scene: installs what is missing, builds
-# Release, and renders datasets/scenes/demo.yaml into out/demo/.
+# Release, renders datasets/scenes/demo.yaml into out/demo/, drops and renders a
+# simulated pile (out/pile/), and generates the smoke dataset with its statistics
+# (out/smoke/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
-build/release/apps/pilepick/pilepick render datasets/scenes/demo.yaml --out out/demo
-echo "open out/demo/overlay.png; frame.json lists every object"
+pilepick=build/release/apps/pilepick/pilepick
+$pilepick render datasets/scenes/demo.yaml --out out/demo
+$pilepick pile --objects 12 --seed 7 --out out/pile/scene.yaml
+$pilepick render out/pile/scene.yaml --out out/pile
+rm -rf out/smoke
+$pilepick dataset generate --config configs/datagen/smoke.yaml --out out/smoke
+$pilepick dataset stats out/smoke
+echo "open out/demo/overlay.png, out/pile/overlay.png and out/smoke/stats.html"
