@@ -13,5 +13,6 @@ std::string defaultCatalog();
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);
 void addDataset(CLI::App& app);
+void addTrain(CLI::App& app);
 
 }  // namespace pilepick::cli

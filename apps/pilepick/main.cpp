@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addRender(app);
   pilepick::cli::addPile(app);
   pilepick::cli::addDataset(app);
+  pilepick::cli::addTrain(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(pilepick_dataset
   src/annotation.cpp
   src/bop_writer.cpp
+  src/coco_amodal_reader.cpp
   src/dataset_stats.cpp
 )
 add_library(pilepick::dataset ALIAS pilepick_dataset)

@@ -7,6 +7,7 @@ add_library(pilepick_scene
   src/mesh_io.cpp
   src/scene.cpp
   src/shapes.cpp
+  src/train_config.cpp
   src/yaml_field.cpp
 )
 add_library(pilepick::scene ALIAS pilepick_scene)

@@ -1,0 +1,109 @@
+#include "pilepick/dataset/coco_amodal_reader.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/error.h"
+#include "pilepick/viz/png.h"
+
+namespace pilepick {
+namespace {
+
+using nlohmann::json;
+
+Rle readRle(const json& j, const std::string& path, const std::string& field, int h, int w) {
+  if (!j.is_object() || !j.contains("counts") || !j.contains("size")) throw InputError(path, field, "expected an RLE {size, counts}");
+  Rle r;
+  r.height = j["size"].at(0).get<int>();
+  r.width = j["size"].at(1).get<int>();
+  if (r.height != h || r.width != w)
+    throw InputError(path, field + ".size", "is " + std::to_string(r.height) + "x" + std::to_string(r.width) +
+                                                 ", the image " + std::to_string(h) + "x" + std::to_string(w));
+  try {
+    if (j["counts"].is_string())
+      r.counts = rleCountsFromString(j["counts"].get<std::string>());
+    else
+      r.counts = j["counts"].get<std::vector<std::uint32_t>>();
+    std::uint64_t total = 0;
+    for (auto c : r.counts) total += c;
+    if (total != static_cast<std::uint64_t>(h) * w) throw std::invalid_argument("runs do not cover the image");
+  } catch (const std::exception& e) {
+    throw InputError(path, field + ".counts", e.what());
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<GtImage> readCocoAmodal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+  if (!j.is_object() || !j.contains("images") || !j.contains("annotations"))
+    throw InputError(path, "", "not a COCO file (needs images and annotations)");
+  std::vector<GtImage> images;
+  std::map<long, std::size_t> index;
+  try {
+    for (std::size_t i = 0; i < j["images"].size(); ++i) {
+      const json& im = j["images"][i];
+      GtImage g;
+      g.id = im.at("id").get<long>();
+      g.file_name = im.at("file_name").get<std::string>();
+      g.depth_file_name = im.value("depth_file_name", "");
+      g.width = im.at("width").get<int>();
+      g.height = im.at("height").get<int>();
+      g.depth_scale = im.value("depth_scale", 0.1);
+      if (g.width <= 0 || g.height <= 0 || g.width > 8192 || g.height > 8192)
+        throw InputError(path, "images[" + std::to_string(i) + "]", "bad image size");
+      index[g.id] = images.size();
+      images.push_back(std::move(g));
+    }
+    for (std::size_t i = 0; i < j["annotations"].size(); ++i) {
+      const json& a = j["annotations"][i];
+      const std::string f = "annotations[" + std::to_string(i) + "]";
+      const auto it = index.find(a.at("image_id").get<long>());
+      if (it == index.end()) throw InputError(path, f + ".image_id", "no such image");
+      GtImage& g = images[it->second];
+      GtObject o;
+      o.id = a.value("id", 0L);
+      o.class_id = a.at("category_id").get<int>();
+      o.full = readRle(a.at("segmentation"), path, f + ".segmentation", g.height, g.width);
+      if (a.contains("visible_mask")) o.visible = readRle(a["visible_mask"], path, f + ".visible_mask", g.height, g.width);
+      o.ignore = a.value("ignore", 0) != 0 || a.value("iscrowd", 0) != 0;
+      g.objects.push_back(std::move(o));
+    }
+  } catch (const json::exception& e) {
+    throw InputError(path, "", std::string("malformed COCO file (") + e.what() + ")");
+  }
+  return images;
+}
+
+Image<std::uint8_t> loadRgb(const GtImage& image, const std::string& root) {
+  Image<std::uint8_t> rgb = readPng(root + "/" + image.file_name);
+  if (rgb.channels != 3 || rgb.width != image.width || rgb.height != image.height)
+    throw InputError(root + "/" + image.file_name, "", "not an RGB image of the annotated size");
+  return rgb;
+}
+
+Image<float> loadDepth(const GtImage& image, const std::string& root) {
+  if (image.depth_file_name.empty()) return {};
+  const Image<std::uint16_t> raw = readPng16(root + "/" + image.depth_file_name);
+  if (raw.width != image.width || raw.height != image.height)
+    throw InputError(root + "/" + image.depth_file_name, "", "depth image differs in size from the RGB image");
+  Image<float> depth(raw.width, raw.height, 1, std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t i = 0; i < raw.data.size(); ++i)
+    if (raw.data[i]) depth.data[i] = static_cast<float>(raw.data[i] * image.depth_scale / 1000.0);
+  return depth;
+}
+
+}  // namespace pilepick

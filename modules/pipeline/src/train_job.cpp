@@ -1,0 +1,80 @@
+#include "pilepick/pipeline/train_job.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "pilepick/core/error.h"
+#include "pilepick/core/resize.h"
+#include "pilepick/dataset/coco_amodal_reader.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/train_config.h"
+#include "pilepick/segment/trainer.h"
+
+namespace pilepick {
+
+double trainFromConfig(const std::string& config_path, bool resume, int threads) {
+  const TrainConfig c = loadTrainConfig(config_path);
+  const std::vector<GtImage> images = readCocoAmodal(c.dataset);
+  if (images.empty()) throw InputError(c.dataset, "images", "no images to train on");
+  const std::string root = std::filesystem::path(c.dataset).parent_path().string();
+  TrainSettings s;
+  s.shape.input = c.input == "rgb" ? NetInput::Rgb : c.input == "depth" ? NetInput::Depth : NetInput::Rgbd;
+  s.shape.input_width = c.input_width;
+  s.shape.input_height = c.input_height;
+  s.shape.width = c.width;
+  // Output channels: the built-in catalog's ids, so that every model speaks the same classes.
+  const Catalog catalog = Catalog::load(std::string(PILEPICK_DATA_DIR) + "/configs/catalog.yaml");
+  for (const auto& cls : catalog.classes()) s.shape.class_ids.push_back(cls.id);
+  s.epochs = c.epochs;
+  s.batch = c.batch;
+  s.learning_rate = c.learning_rate;
+  s.weight_decay = c.weight_decay;
+  s.seed = c.seed;
+  s.threads = threads;
+  s.checkpoint = c.checkpoint;
+  s.resume = resume;
+
+  std::vector<TrainSample> samples;
+  const std::size_t n = c.max_images > 0 ? std::min<std::size_t>(c.max_images, images.size()) : images.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const GtImage& im = images[i];
+    TrainSample t;
+    t.rgb = resizeRgb(loadRgb(im, root), c.input_width, c.input_height);
+    const Image<float> depth = loadDepth(im, root);
+    t.depth = depth.empty() ? Image<float>(c.input_width, c.input_height, 1, 0.f) : resizeDepth(depth, c.input_width, c.input_height);
+    for (const GtObject& o : im.objects) {
+      if (o.ignore && c.annotation == "visible") continue;  // nothing worth learning is visible
+      const Rle& r = c.annotation == "full" ? o.full : o.visible;
+      if (r.counts.empty()) continue;
+      t.objects.push_back({o.class_id, resizeMask(decodeRle(r), c.input_width, c.input_height)});
+    }
+    samples.push_back(std::move(t));
+    if ((i + 1) % 100 == 0 || i + 1 == n) std::fprintf(stderr, "\rloading %zu/%zu images", i + 1, n);
+  }
+  std::fprintf(stderr, "\n");
+  std::filesystem::create_directories(std::filesystem::path(c.model).parent_path().empty() ? "." : std::filesystem::path(c.model).parent_path());
+  if (!std::filesystem::path(c.checkpoint).parent_path().empty())
+    std::filesystem::create_directories(std::filesystem::path(c.checkpoint).parent_path());
+  std::ofstream log(c.model + ".log", resume ? std::ios::app : std::ios::trunc);
+  log << "# pilepick train " << config_path << ": " << n << " images, annotation " << c.annotation << ", input "
+      << c.input << " " << c.input_width << "x" << c.input_height << ", width " << c.width << ", " << c.epochs
+      << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed << "\n";
+  const double loss = trainNet(samples, s, c.model, [&](const TrainStep& st) {
+    char line[256];
+    std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f  %.1f img/s", st.epoch,
+                  c.epochs, st.step, st.steps_per_epoch, st.heatmap_loss, st.box_loss, st.mask_loss, st.images_per_second);
+    std::fprintf(stderr, "\r%s   ", line);
+    if (st.step == st.steps_per_epoch) {
+      std::fprintf(stderr, "\n");
+      log << line << "\n";
+      log.flush();
+    }
+  });
+  log << "done: last epoch mean loss " << loss << "\n";
+  return loss;
+}
+
+}  // namespace pilepick

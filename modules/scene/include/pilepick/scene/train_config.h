@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// \brief A training run of the full-shape segmenter (configs/train/*.yaml).
+#include <cstdint>
+#include <string>
+
+namespace pilepick {
+
+/// \brief What to train on and how. Paths are relative to the working directory.
+struct TrainConfig {
+  std::string name;
+  std::string dataset;              ///< COCO-amodal file; images relative to its folder
+  std::string annotation = "full";  ///< "full" (amodal) or "visible" masks to learn
+  std::string input = "rgbd";       ///< "rgb", "depth" or "rgbd"
+  int input_width = 320, input_height = 240;
+  int width = 32;                   ///< channels of the network's first stage
+  int epochs = 20;
+  int batch = 8;
+  double learning_rate = 2e-3;
+  double weight_decay = 1e-4;
+  std::uint64_t seed = 0;
+  std::string model;                ///< where the trained weights go
+  std::string checkpoint;           ///< written every epoch, for --resume
+  int max_images = 0;               ///< 0: all
+};
+
+/// \brief Reads and validates a training config. Throws InputError.
+TrainConfig loadTrainConfig(const std::string& path);
+
+}  // namespace pilepick

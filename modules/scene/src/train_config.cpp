@@ -1,0 +1,44 @@
+#include "pilepick/scene/train_config.h"
+
+#include "yaml_field.h"
+
+namespace pilepick {
+
+TrainConfig loadTrainConfig(const std::string& path) {
+  const yaml::Field root = yaml::Field::load(path);
+  root.requireMapWith({"name", "dataset", "annotation", "input", "input_size", "width", "epochs", "batch",
+                       "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images"});
+  TrainConfig c;
+  c.name = root.require("name").asString();
+  c.dataset = root.require("dataset").asString();
+  c.annotation = root.getString("annotation", c.annotation);
+  if (c.annotation != "full" && c.annotation != "visible") root["annotation"].fail("must be full or visible");
+  c.input = root.getString("input", c.input);
+  if (c.input != "rgb" && c.input != "depth" && c.input != "rgbd") root["input"].fail("must be rgb, depth or rgbd");
+  if (root.has("input_size")) {
+    const auto s = root["input_size"].asDoubles<2>();
+    if (s[0] < 32 || s[1] < 32 || s[0] > 2048 || s[1] > 2048 || static_cast<int>(s[0]) % 32 || static_cast<int>(s[1]) % 16)
+      root["input_size"].fail("must be [width, height] in 32..2048, width a multiple of 32, height of 16");
+    c.input_width = static_cast<int>(s[0]);
+    c.input_height = static_cast<int>(s[1]);
+  }
+  auto bounded = [&](const char* key, long fallback, long lo, long hi) {
+    const long v = root.getInt(key, fallback);
+    if (v < lo || v > hi) root[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(v);
+  };
+  c.width = bounded("width", c.width, 8, 256);
+  c.epochs = bounded("epochs", c.epochs, 1, 10000);
+  c.batch = bounded("batch", c.batch, 1, 512);
+  c.max_images = bounded("max_images", c.max_images, 0, 100000000);
+  c.learning_rate = root.getDouble("learning_rate", c.learning_rate);
+  if (c.learning_rate <= 0 || c.learning_rate > 1) root["learning_rate"].fail("must be in (0, 1]");
+  c.weight_decay = root.getDouble("weight_decay", c.weight_decay);
+  if (c.weight_decay < 0) root["weight_decay"].fail("must not be negative");
+  c.seed = static_cast<std::uint64_t>(bounded("seed", 0, 0, 2147483647));
+  c.model = root.require("model").asString();
+  c.checkpoint = root.getString("checkpoint", c.model + ".ckpt");
+  return c;
+}
+
+}  // namespace pilepick

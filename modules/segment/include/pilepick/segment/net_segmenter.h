@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// \brief The learned full-shape segmenter: a CenterNet-style anchor-free detector on a
+/// residual backbone with a feature pyramid, and a Mask R-CNN-style mask head on
+/// RoI-aligned features (bilinear grid sampling), trained in C++ with libtorch.
+/// Zhou et al., "Objects as Points", 2019; He et al., "Mask R-CNN", 2017.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilepick/segment/segmenter.h"
+
+namespace pilepick {
+
+/// \brief Which image channels the network sees.
+enum class NetInput { Rgb, Depth, Rgbd };
+
+/// \brief The architecture's size parameters, stored with the weights.
+struct NetShape {
+  NetInput input = NetInput::Rgbd;
+  int input_width = 320;   ///< images are resized to this before the network
+  int input_height = 240;
+  int width = 32;          ///< channels of the first stage; later stages grow from it
+  std::vector<int> class_ids;  ///< output channel k detects class class_ids[k]
+};
+
+/// \brief Inference settings.
+struct NetDecode {
+  float score_threshold = 0.3f;
+  int max_instances = 50;
+  float mask_threshold = 0.5f;
+};
+
+/// \brief Runs a trained model file.
+class NetSegmenter : public Segmenter {
+public:
+  /// \brief Loads a model written by trainNet(). Throws InputError when the file is not one.
+  explicit NetSegmenter(const std::string& model_path, const NetDecode& decode = {}, int threads = 0);
+  ~NetSegmenter() override;
+  Instances segment(const SegmentInput& input) override;
+  std::string name() const override { return "net"; }
+  const NetShape& shape() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pilepick

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// \brief Segmenters: an image (RGB and/or depth) in, object instances with full
+/// (amodal) masks out. Backends: ground truth, the learned network, a predictions file.
+#include <memory>
+#include <string>
+
+#include "pilepick/core/frame.h"
+#include "pilepick/core/image.h"
+#include "pilepick/core/instances.h"
+
+namespace pilepick {
+
+/// \brief What a segmenter looks at; either image may be empty if the backend does not
+/// need it. `image_id` names the image for backends that look results up.
+struct SegmentInput {
+  const Image<std::uint8_t>* rgb = nullptr;
+  const Image<float>* depth = nullptr;  ///< metres, NaN = no return
+  long image_id = -1;
+};
+
+/// \brief The interface every backend implements.
+class Segmenter {
+public:
+  virtual ~Segmenter() = default;
+  /// \brief The instances found in one image.
+  virtual Instances segment(const SegmentInput& input) = 0;
+  /// \brief The backend's name, for reports.
+  virtual std::string name() const = 0;
+};
+
+/// \brief Ground truth of a rendered frame: every object with a visible pixel, its full
+/// and visible mask, score 1. For testing what comes after segmentation.
+Instances oracleInstances(const Frame& frame);
+
+}  // namespace pilepick

@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// \brief Training the full-shape segmenter on annotated images.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pilepick/core/image.h"
+#include "pilepick/core/mask.h"
+#include "pilepick/segment/net_segmenter.h"
+
+namespace pilepick {
+
+/// \brief One training image, already at the network's input size.
+struct TrainSample {
+  Image<std::uint8_t> rgb;  ///< input_width x input_height x 3
+  Image<float> depth;       ///< input size, metres, NaN = no return
+  struct Object {
+    int class_id;
+    Mask mask;  ///< the mask to learn (full or visible), input size
+  };
+  std::vector<Object> objects;
+};
+
+/// \brief Optimisation settings.
+struct TrainSettings {
+  NetShape shape;
+  int epochs = 20;
+  int batch = 8;
+  double learning_rate = 2e-3;
+  double weight_decay = 1e-4;
+  std::uint64_t seed = 0;
+  int threads = 0;                 ///< 0: all cores
+  std::string checkpoint;          ///< written after every epoch; read back by resume
+  bool resume = false;
+};
+
+/// \brief Progress of one logged step.
+struct TrainStep {
+  int epoch = 0, step = 0, steps_per_epoch = 0;
+  double heatmap_loss = 0, box_loss = 0, mask_loss = 0;
+  double images_per_second = 0;
+};
+
+/// \brief Trains and writes the model to `model_path`; `log` is called every few steps.
+/// Returns the mean loss of the last epoch.
+double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& settings, const std::string& model_path,
+                const std::function<void(const TrainStep&)>& log = {});
+
+}  // namespace pilepick

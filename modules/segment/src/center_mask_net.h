@@ -1,0 +1,67 @@
+#pragma once
+// The network behind NetSegmenter (private: keeps libtorch out of public headers).
+#include <torch/torch.h>
+
+#include "pilepick/core/image.h"
+#include "pilepick/segment/net_segmenter.h"
+
+namespace pilepick::net {
+
+constexpr int kStride = 4;      // output stride of the heatmap and the mask features
+constexpr int kRoi = 28;        // mask resolution per instance
+constexpr int kRoiFeatures = 14;  // RoI-aligned feature resolution, upsampled x2 to kRoi
+constexpr float kBoxUnit = 16;  // box distances are exp(output) x kBoxUnit input pixels
+
+int inputChannels(NetInput input);
+
+/// 3x3 convolution, batch norm, ReLU.
+struct ConvBnReluImpl : torch::nn::Module {
+  ConvBnReluImpl(int in, int out, int stride);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d c{nullptr};
+  torch::nn::BatchNorm2d b{nullptr};
+};
+TORCH_MODULE(ConvBnRelu);
+
+/// Residual basic block (two 3x3 convolutions).
+struct BlockImpl : torch::nn::Module {
+  BlockImpl(int in, int out, int stride);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d c1{nullptr}, c2{nullptr}, skip{nullptr};
+  torch::nn::BatchNorm2d b1{nullptr}, b2{nullptr}, bs{nullptr};
+};
+TORCH_MODULE(Block);
+
+/// Backbone + feature pyramid + centre heatmap, box and mask heads.
+struct CenterMaskNetImpl : torch::nn::Module {
+  explicit CenterMaskNetImpl(const NetShape& shape);
+
+  struct Output {
+    torch::Tensor heatmap;  // [B, K, H/4, W/4] logits
+    torch::Tensor boxes;    // [B, 4, H/4, W/4] log distances l, t, r, b
+    torch::Tensor features; // [B, F, H/4, W/4] for the mask head
+  };
+  Output forward(const torch::Tensor& x);
+  /// Mask logits [N, K, kRoi, kRoi] for boxes [N, 4] (x0, y0, x1, y1 in input pixels) of
+  /// batch images `batch_index` [N].
+  torch::Tensor masks(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
+
+  NetShape shape;
+  torch::nn::Sequential stem{nullptr}, s1{nullptr}, s2{nullptr}, s3{nullptr}, s4{nullptr};
+  torch::nn::Conv2d l1{nullptr}, l2{nullptr}, l3{nullptr}, l4{nullptr}, smooth{nullptr};
+  torch::nn::Sequential head{nullptr}, mask_in{nullptr}, mask_out{nullptr};
+  torch::nn::Conv2d heat{nullptr}, box{nullptr};
+};
+TORCH_MODULE(CenterMaskNet);
+
+/// The network's input tensor [1, C, h, w] for an image pair already at input size.
+torch::Tensor inputTensor(const NetShape& shape, const Image<std::uint8_t>* rgb, const Image<float>* depth);
+
+/// Writes / reads model weights with the shape, so that a model file is self-describing.
+void saveModel(CenterMaskNet& model, const std::string& path);
+CenterMaskNet loadModel(const std::string& path);
+
+/// Box-aligned sampling grid [N, size, size, 2] in grid_sample's [-1, 1] coordinates.
+torch::Tensor roiGrid(const torch::Tensor& boxes, int width, int height, int size = kRoi);
+
+}  // namespace pilepick::net

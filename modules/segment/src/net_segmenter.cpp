@@ -1,0 +1,128 @@
+#include "pilepick/segment/net_segmenter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "center_mask_net.h"
+#include "pilepick/core/error.h"
+#include "pilepick/core/resize.h"
+
+namespace pilepick {
+
+namespace F = torch::nn::functional;
+
+struct NetSegmenter::Impl {
+  net::CenterMaskNet model{nullptr};
+  NetDecode decode;
+};
+
+NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decode, int threads)
+    : impl_(std::make_unique<Impl>()) {
+  torch::set_num_threads(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  impl_->model = net::loadModel(model_path);
+  impl_->decode = decode;
+}
+
+NetSegmenter::~NetSegmenter() = default;
+
+const NetShape& NetSegmenter::shape() const { return impl_->model->shape; }
+
+namespace {
+
+float boxIou(const std::array<float, 4>& a, const std::array<float, 4>& b) {
+  const float ix = std::max(0.f, std::min(a[2], b[2]) - std::max(a[0], b[0]));
+  const float iy = std::max(0.f, std::min(a[3], b[3]) - std::max(a[1], b[1]));
+  const float inter = ix * iy;
+  const float uni = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter;
+  return uni > 0 ? inter / uni : 0.f;
+}
+
+}  // namespace
+
+Instances NetSegmenter::segment(const SegmentInput& in) {
+  const NetShape& s = impl_->model->shape;
+  const NetDecode& d = impl_->decode;
+  const Image<std::uint8_t>* rgb = in.rgb && !in.rgb->empty() ? in.rgb : nullptr;
+  const Image<float>* depth = in.depth && !in.depth->empty() ? in.depth : nullptr;
+  if (s.input != NetInput::Depth && !rgb) throw std::invalid_argument("net segmenter: the model needs an RGB image");
+  if (s.input != NetInput::Rgb && !depth) throw std::invalid_argument("net segmenter: the model needs a depth image");
+  const int out_w = rgb ? rgb->width : depth->width, out_h = rgb ? rgb->height : depth->height;
+  const Image<std::uint8_t> small_rgb = rgb ? resizeRgb(*rgb, s.input_width, s.input_height) : Image<std::uint8_t>();
+  const Image<float> small_depth = depth ? resizeDepth(*depth, s.input_width, s.input_height) : Image<float>();
+
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = net::inputTensor(s, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
+  const auto out = impl_->model->forward(x);
+  const torch::Tensor heat = torch::sigmoid(out.heatmap[0]);  // [K, h, w]
+  const torch::Tensor peaks = heat * (heat == F::max_pool2d(heat.unsqueeze(0), F::MaxPool2dFuncOptions(3).stride(1).padding(1))[0]);
+  const auto k = std::min<int64_t>(d.max_instances * 2, peaks.numel());
+  const auto [scores, flat] = peaks.flatten().topk(k);
+  const int64_t hw = heat.size(1) * heat.size(2), w = heat.size(2);
+  const auto boxes = out.boxes[0];  // [4, h, w]
+
+  struct Candidate {
+    int k;
+    float score;
+    std::array<float, 4> box;  // input pixels
+  };
+  std::vector<Candidate> kept;
+  for (int64_t i = 0; i < k && static_cast<int>(kept.size()) < d.max_instances; ++i) {
+    const float score = scores[i].item<float>();
+    if (score < d.score_threshold) break;
+    const int64_t idx = flat[i].item<int64_t>();
+    const int cls = static_cast<int>(idx / hw);
+    const int64_t y = (idx % hw) / w, xx = idx % w;
+    const torch::Tensor ltrb = torch::exp(boxes.index({torch::indexing::Slice(), y, xx})) * net::kBoxUnit;
+    const float cx = (xx + 0.5f) * net::kStride, cy = (y + 0.5f) * net::kStride;
+    std::array<float, 4> b = {cx - ltrb[0].item<float>(), cy - ltrb[1].item<float>(), cx + ltrb[2].item<float>(),
+                              cy + ltrb[3].item<float>()};
+    b[0] = std::clamp(b[0], 0.f, float(s.input_width));
+    b[2] = std::clamp(b[2], 0.f, float(s.input_width));
+    b[1] = std::clamp(b[1], 0.f, float(s.input_height));
+    b[3] = std::clamp(b[3], 0.f, float(s.input_height));
+    if (b[2] - b[0] < 2 || b[3] - b[1] < 2) continue;
+    // Peaks of the same class on one object: keep the strongest.
+    bool duplicate = false;
+    for (const Candidate& c : kept) duplicate |= c.k == cls && boxIou(c.box, b) > 0.7f;
+    if (!duplicate) kept.push_back({cls, score, b});
+  }
+  Instances result;
+  if (kept.empty()) return result;
+  std::vector<float> flat_boxes;
+  for (const Candidate& c : kept) flat_boxes.insert(flat_boxes.end(), c.box.begin(), c.box.end());
+  const torch::Tensor box_t = torch::tensor(flat_boxes).view({static_cast<int64_t>(kept.size()), 4});
+  const torch::Tensor logits = impl_->model->masks(out.features, box_t, torch::zeros({box_t.size(0)}, torch::kInt64));
+  const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
+  for (std::size_t n = 0; n < kept.size(); ++n) {
+    const Candidate& c = kept[n];
+    const torch::Tensor prob = torch::sigmoid(logits[static_cast<int64_t>(n)][c.k]).contiguous();
+    const float* p = prob.data_ptr<float>();
+    Instance inst;
+    inst.class_id = s.class_ids[c.k];
+    inst.score = c.score;
+    inst.full = Mask(out_w, out_h);
+    // Paste: each image pixel inside the box samples the kRoi x kRoi map bilinearly.
+    const float bw = c.box[2] - c.box[0], bh = c.box[3] - c.box[1];
+    const int u0 = std::max(0, static_cast<int>(std::floor(c.box[0] * sx))), u1 = std::min(out_w, static_cast<int>(std::ceil(c.box[2] * sx)));
+    const int v0 = std::max(0, static_cast<int>(std::floor(c.box[1] * sy))), v1 = std::min(out_h, static_cast<int>(std::ceil(c.box[3] * sy)));
+    for (int v = v0; v < v1; ++v) {
+      const float gy = std::clamp(((v + 0.5f) / sy - c.box[1]) / bh * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
+      const int y0 = static_cast<int>(gy), y1 = std::min(y0 + 1, net::kRoi - 1);
+      const float fy = gy - y0;
+      for (int u = u0; u < u1; ++u) {
+        const float gx = std::clamp(((u + 0.5f) / sx - c.box[0]) / bw * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
+        const int x0 = static_cast<int>(gx), x1 = std::min(x0 + 1, net::kRoi - 1);
+        const float fx = gx - x0;
+        const float value = (1 - fy) * ((1 - fx) * p[y0 * net::kRoi + x0] + fx * p[y0 * net::kRoi + x1]) +
+                            fy * ((1 - fx) * p[y1 * net::kRoi + x0] + fx * p[y1 * net::kRoi + x1]);
+        inst.full.at(u, v) = value > d.mask_threshold;
+      }
+    }
+    inst.box = boundingBox(inst.full);
+    if (inst.box.width > 0) result.push_back(std::move(inst));
+  }
+  return result;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,211 @@
+#include "pilepick/segment/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "center_mask_net.h"
+#include "pilepick/core/error.h"
+#include "pilepick/core/random.h"
+
+namespace pilepick {
+
+namespace F = torch::nn::functional;
+
+namespace {
+
+// One object of a sample, as the losses need it.
+struct Target {
+  int k;                       // output channel
+  std::array<float, 4> box;    // x0, y0, x1, y1 in input pixels of the mask's bounding box
+  torch::Tensor mask;          // [H, W] float
+};
+
+struct Prepared {
+  torch::Tensor input;         // [C, H, W]
+  std::vector<Target> targets;
+};
+
+Prepared prepare(const TrainSample& s, const NetShape& shape) {
+  Prepared p;
+  p.input = net::inputTensor(shape, &s.rgb, &s.depth)[0].clone();
+  for (const auto& o : s.objects) {
+    const auto it = std::find(shape.class_ids.begin(), shape.class_ids.end(), o.class_id);
+    if (it == shape.class_ids.end()) continue;
+    const PixelBox b = boundingBox(o.mask);
+    if (b.width < 2 || b.height < 2) continue;
+    Target t;
+    t.k = static_cast<int>(it - shape.class_ids.begin());
+    t.box = {float(b.x), float(b.y), float(b.x + b.width), float(b.y + b.height)};
+    t.mask = torch::from_blob(const_cast<std::uint8_t*>(o.mask.data.data()), {o.mask.height, o.mask.width}, torch::kUInt8)
+                 .to(torch::kFloat32);
+    p.targets.push_back(std::move(t));
+  }
+  return p;
+}
+
+// CenterNet's penalty-reduced focal loss over the class heatmaps.
+torch::Tensor focalLoss(const torch::Tensor& logits, const torch::Tensor& target, double positives) {
+  const torch::Tensor p = torch::sigmoid(logits).clamp(1e-4, 1 - 1e-4);
+  const torch::Tensor pos = target.eq(1).to(torch::kFloat32);
+  const torch::Tensor pos_loss = torch::log(p) * torch::pow(1 - p, 2) * pos;
+  const torch::Tensor neg_loss = torch::log(1 - p) * torch::pow(p, 2) * torch::pow(1 - target, 4) * (1 - pos);
+  return -(pos_loss.sum() + neg_loss.sum()) / std::max(1.0, positives);
+}
+
+}  // namespace
+
+double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cfg, const std::string& model_path,
+                const std::function<void(const TrainStep&)>& log) {
+  if (samples.empty()) throw std::invalid_argument("trainNet: no samples");
+  torch::set_num_threads(cfg.threads > 0 ? cfg.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  torch::manual_seed(cfg.seed);
+  const NetShape& shape = cfg.shape;
+  net::CenterMaskNet model(shape);
+  torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
+  int start_epoch = 0;
+  const std::string optim_path = cfg.checkpoint + ".optim", epoch_path = cfg.checkpoint + ".epoch";
+  if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
+    net::CenterMaskNet saved = net::loadModel(cfg.checkpoint);
+    torch::NoGradGuard no_grad;
+    auto from = saved->named_parameters(), to = model->named_parameters();
+    for (auto& item : to) item.value().copy_(from[item.key()]);
+    auto bfrom = saved->named_buffers(), bto = model->named_buffers();
+    for (auto& item : bto) item.value().copy_(bfrom[item.key()]);
+    torch::load(optimizer, optim_path);
+    std::ifstream(epoch_path) >> start_epoch;
+  }
+
+  std::vector<Prepared> data;
+  data.reserve(samples.size());
+  for (const auto& s : samples) data.push_back(prepare(s, shape));
+  const int K = static_cast<int>(shape.class_ids.size());
+  const int H = shape.input_height, W = shape.input_width, h = H / net::kStride, w = W / net::kStride;
+  const int steps_per_epoch = static_cast<int>((data.size() + cfg.batch - 1) / cfg.batch);
+  const int total_steps = steps_per_epoch * cfg.epochs;
+  double last_epoch_loss = 0;
+
+  for (int epoch = start_epoch; epoch < cfg.epochs; ++epoch) {
+    model->train();
+    Rng rng(seedFor(cfg.seed, static_cast<std::uint64_t>(epoch)));
+    std::vector<std::size_t> order(data.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    double epoch_loss = 0;
+    auto t0 = std::chrono::steady_clock::now();
+    for (int step = 0; step < steps_per_epoch; ++step) {
+      const int global = epoch * steps_per_epoch + step;
+      // Linear warm-up over 100 steps, then cosine decay to 2 % of the rate.
+      const double lr = cfg.learning_rate * std::min(1.0, (global + 1) / 100.0) *
+                        (0.02 + 0.98 * 0.5 * (1 + std::cos(M_PI * global / total_steps)));
+      for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+
+      std::vector<torch::Tensor> inputs;
+      torch::Tensor heat_target = torch::zeros({0});
+      std::vector<torch::Tensor> heat_targets;
+      std::vector<int64_t> pos_index;       // flattened [b, k, y, x] of the centre cells
+      std::vector<int64_t> box_index;       // flattened [b, y, x]
+      std::vector<float> box_target;        // log(l, t, r, b)
+      std::vector<float> roi;               // x0 y0 x1 y1 of jittered boxes
+      std::vector<int64_t> roi_batch, roi_class;
+      std::vector<torch::Tensor> roi_masks;
+      const int begin = step * cfg.batch, end = std::min<int>(begin + cfg.batch, static_cast<int>(data.size()));
+      for (int b = 0; b < end - begin; ++b) {
+        const Prepared& p = data[order[begin + b]];
+        const bool flip_x = rng.uniform() < 0.5, flip_y = rng.uniform() < 0.5;
+        torch::Tensor x = p.input;
+        if (flip_x) x = x.flip({2});
+        if (flip_y) x = x.flip({1});
+        if (shape.input != NetInput::Depth) {  // brightness and contrast jitter on the colour planes
+          const double gain = rng.uniform(0.85, 1.15), bias = rng.uniform(-0.15, 0.15);
+          x = x.clone();
+          x.narrow(0, 0, 3).mul_(gain).add_(bias);
+        }
+        inputs.push_back(x);
+        torch::Tensor heat = torch::zeros({K, h, w});
+        auto acc = heat.accessor<float, 3>();
+        for (const Target& t : p.targets) {
+          std::array<float, 4> bx = t.box;
+          if (flip_x) bx = {W - t.box[2], bx[1], W - t.box[0], bx[3]};
+          if (flip_y) bx = {bx[0], H - t.box[3], bx[2], H - t.box[1]};
+          const float cx = (bx[0] + bx[2]) / 2, cy = (bx[1] + bx[3]) / 2;
+          const int gx = std::clamp(static_cast<int>(cx / net::kStride), 0, w - 1);
+          const int gy = std::clamp(static_cast<int>(cy / net::kStride), 0, h - 1);
+          const float sigma = std::max(0.8f, std::sqrt((bx[2] - bx[0]) * (bx[3] - bx[1])) / net::kStride / 8);
+          const int r = static_cast<int>(std::ceil(3 * sigma));
+          for (int y = std::max(0, gy - r); y <= std::min(h - 1, gy + r); ++y)
+            for (int xx = std::max(0, gx - r); xx <= std::min(w - 1, gx + r); ++xx) {
+              const float g = std::exp(-((xx - gx) * (xx - gx) + (y - gy) * (y - gy)) / (2 * sigma * sigma));
+              acc[t.k][y][xx] = std::max(acc[t.k][y][xx], g);
+            }
+          acc[t.k][gy][gx] = 1;
+          const float ccx = (gx + 0.5f) * net::kStride, ccy = (gy + 0.5f) * net::kStride;
+          pos_index.push_back(((static_cast<int64_t>(b) * K + t.k) * h + gy) * w + gx);
+          box_index.push_back((static_cast<int64_t>(b) * h + gy) * w + gx);
+          for (float dist : {ccx - bx[0], ccy - bx[1], bx[2] - ccx, bx[3] - ccy})
+            box_target.push_back(std::log(std::max(dist, 1.f) / net::kBoxUnit));
+          // Mask RoIs: the target's box, shaken a little as detections would be.
+          const float jw = (bx[2] - bx[0]) * 0.05f, jh = (bx[3] - bx[1]) * 0.05f;
+          roi.insert(roi.end(), {bx[0] + jw * float(rng.uniform(-1, 1)), bx[1] + jh * float(rng.uniform(-1, 1)),
+                                 bx[2] + jw * float(rng.uniform(-1, 1)), bx[3] + jh * float(rng.uniform(-1, 1))});
+          roi_batch.push_back(b);
+          roi_class.push_back(t.k);
+          torch::Tensor m = t.mask;
+          if (flip_x) m = m.flip({1});
+          if (flip_y) m = m.flip({0});
+          roi_masks.push_back(m);
+        }
+        heat_targets.push_back(heat);
+      }
+      const torch::Tensor x = torch::stack(inputs);
+      const torch::Tensor target = torch::stack(heat_targets);
+      const auto out = model->forward(x);
+      const double positives = static_cast<double>(pos_index.size());
+      torch::Tensor loss_heat = focalLoss(out.heatmap, target, positives);
+      torch::Tensor loss_box = torch::zeros({});
+      torch::Tensor loss_mask = torch::zeros({});
+      if (!box_index.empty()) {
+        const auto n = static_cast<int64_t>(box_index.size());
+        const torch::Tensor pred = out.boxes.permute({0, 2, 3, 1}).reshape({-1, 4}).index_select(0, torch::tensor(box_index));
+        loss_box = F::smooth_l1_loss(pred, torch::tensor(box_target).view({n, 4}));
+        const torch::Tensor rois = torch::tensor(roi).view({n, 4});
+        const torch::Tensor logits = model->masks(out.features, rois, torch::tensor(roi_batch));  // [n, K, R, R]
+        const torch::Tensor chosen = logits.gather(1, torch::tensor(roi_class).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi}));
+        torch::Tensor gt;
+        {
+          torch::NoGradGuard no_grad;
+          gt = F::grid_sample(torch::stack(roi_masks).unsqueeze(1), net::roiGrid(rois, W, H),
+                              F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false))
+                   .gt(0.5)
+                   .to(torch::kFloat32);
+        }
+        loss_mask = F::binary_cross_entropy_with_logits(chosen, gt);
+      }
+      const torch::Tensor loss = loss_heat + loss_box + loss_mask;
+      optimizer.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(model->parameters(), 10.0);
+      optimizer.step();
+      epoch_loss += loss.item<double>();
+      if (log && (step % 10 == 0 || step + 1 == steps_per_epoch)) {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        log({epoch + 1, step + 1, steps_per_epoch, loss_heat.item<double>(), loss_box.item<double>(),
+             loss_mask.item<double>(), (step + 1) * cfg.batch / std::max(seconds, 1e-9)});
+      }
+    }
+    last_epoch_loss = epoch_loss / steps_per_epoch;
+    if (!cfg.checkpoint.empty()) {
+      net::saveModel(model, cfg.checkpoint);
+      torch::save(optimizer, optim_path);
+      std::ofstream(epoch_path) << epoch + 1 << "\n";
+    }
+  }
+  model->eval();
+  net::saveModel(model, model_path);
+  return last_epoch_loss;
+}
+
+}  // namespace pilepick
