@@ -16,7 +16,7 @@ option(PILEPICK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra)
 
 # Modules in floor order: each depends only on floors below it.
-foreach(module core scene viz dataset segment sensor physics pipeline)
+foreach(module core scene viz dataset segment evaluate sensor physics pipeline)
   add_subdirectory(modules/${module})
 endforeach()
 add_subdirectory(apps/pilepick)

@@ -5,6 +5,7 @@ add_executable(pilepick
   dataset_command.cpp
   pile_command.cpp
   render_command.cpp
+  segment_command.cpp
   train_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)

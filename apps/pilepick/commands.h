@@ -14,5 +14,7 @@ void addRender(CLI::App& app);
 void addPile(CLI::App& app);
 void addDataset(CLI::App& app);
 void addTrain(CLI::App& app);
+void addSegment(CLI::App& app);
+void addEval(CLI::App& app);
 
 }  // namespace pilepick::cli

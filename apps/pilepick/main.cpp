@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   pilepick::cli::addPile(app);
   pilepick::cli::addDataset(app);
   pilepick::cli::addTrain(app);
+  pilepick::cli::addSegment(app);
+  pilepick::cli::addEval(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@ add_library(pilepick_dataset
   src/annotation.cpp
   src/bop_writer.cpp
   src/coco_amodal_reader.cpp
+  src/coco_results.cpp
   src/dataset_stats.cpp
 )
 add_library(pilepick::dataset ALIAS pilepick_dataset)

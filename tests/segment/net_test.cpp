@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include "center_mask_net.h"
+#include "pilepick/core/error.h"
+#include "pilepick/core/resize.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
+#include "pilepick/segment/trainer.h"
+#include "pilepick/sensor/depth_camera.h"
+#include "temp_dir.h"
+
+using namespace pilepick;
+using pilepick::testing::TempDir;
+
+namespace {
+
+NetShape tinyShape() {
+  NetShape s;
+  s.input_width = 128;
+  s.input_height = 96;
+  s.width = 8;
+  for (int id = 1; id <= 13; ++id) s.class_ids.push_back(id);
+  return s;
+}
+
+// The demo scene rendered and shrunk to the tiny network's input.
+TrainSample demoSample() {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  TrainSample t;
+  t.rgb = resizeRgb(f.rgb, 128, 96);
+  t.depth = resizeDepth(f.depth, 128, 96);
+  for (const auto& o : f.objects) t.objects.push_back({o.class_id, resizeMask(o.full, 128, 96)});
+  return t;
+}
+
+}  // namespace
+
+TEST(Net, FewTrainingStepsLowerTheLoss) {
+  TempDir dir;
+  TrainSettings s;
+  s.shape = tinyShape();
+  s.epochs = 12;
+  s.batch = 2;
+  s.learning_rate = 3e-3;
+  s.seed = 3;
+  const std::vector<TrainSample> samples(4, demoSample());
+  std::vector<double> losses;
+  trainNet(samples, s, (dir.path() / "m.pt").string(), [&](const TrainStep& st) {
+    losses.push_back(st.heatmap_loss + st.box_loss + st.mask_loss);
+  });
+  ASSERT_GE(losses.size(), 12u);
+  const double first = (losses[0] + losses[1]) / 2, last = (losses[losses.size() - 1] + losses[losses.size() - 2]) / 2;
+  EXPECT_LT(last, 0.6 * first) << first << " -> " << last;
+}
+
+TEST(Net, SaveThenLoadGivesIdenticalOutputs) {
+  TempDir dir;
+  torch::manual_seed(0);
+  net::CenterMaskNet model(tinyShape());
+  model->eval();
+  const TrainSample s = demoSample();
+  const torch::Tensor x = net::inputTensor(model->shape, &s.rgb, &s.depth);
+  const auto a = model->forward(x);
+  const std::string path = (dir.path() / "m.pt").string();
+  net::saveModel(model, path);
+  net::CenterMaskNet back = net::loadModel(path);
+  const auto b = back->forward(x);
+  EXPECT_TRUE(torch::equal(a.heatmap, b.heatmap));
+  EXPECT_TRUE(torch::equal(a.boxes, b.boxes));
+  EXPECT_EQ(back->shape.class_ids, model->shape.class_ids);
+  // And through the public segmenter: the same file twice gives the same instances.
+  NetDecode d;
+  d.score_threshold = 0.0f;
+  d.max_instances = 5;
+  NetSegmenter one(path, d, 1), two(path, d, 1);
+  const Instances i1 = one.segment({&s.rgb, &s.depth, 0}), i2 = two.segment({&s.rgb, &s.depth, 0});
+  ASSERT_EQ(i1.size(), i2.size());
+  for (std::size_t k = 0; k < i1.size(); ++k) {
+    EXPECT_EQ(i1[k].full.data, i2[k].full.data);
+    EXPECT_EQ(i1[k].score, i2[k].score);
+  }
+}
+
+TEST(Net, AModelFileOfTheWrongKindIsBadInput) {
+  TempDir dir;
+  EXPECT_THROW(NetSegmenter(dir.write("x.pt", "not a model")), InputError);
+  EXPECT_THROW(NetSegmenter((dir.path() / "missing.pt").string()), InputError);
+  // A valid libtorch archive that is not a pilepick model.
+  torch::serialize::OutputArchive a;
+  a.write("something", torch::ones({2}));
+  a.save_to((dir.path() / "other.pt").string());
+  try {
+    NetSegmenter((dir.path() / "other.pt").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pilepick_meta: not a pilepick segmenter model"), std::string::npos);
+  }
+}
