@@ -8,3 +8,9 @@ target_compile_definitions(render_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_S
 add_executable(dataset_bench dataset_bench.cpp)
 target_link_libraries(dataset_bench PRIVATE pilepick::dataset pilepick::physics pilepick::sensor benchmark::benchmark)
 target_compile_definitions(dataset_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_package(Torch REQUIRED)
+add_executable(segment_bench segment_bench.cpp)
+target_include_directories(segment_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/modules/segment/src)
+target_link_libraries(segment_bench PRIVATE pilepick::segment pilepick::sensor benchmark::benchmark ${TORCH_LIBRARIES})
+target_compile_definitions(segment_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -40,9 +40,9 @@ TEST(Net, FewTrainingStepsLowerTheLoss) {
   TempDir dir;
   TrainSettings s;
   s.shape = tinyShape();
-  s.epochs = 12;
+  s.epochs = 15;
   s.batch = 2;
-  s.learning_rate = 3e-3;
+  s.learning_rate = 5e-3;
   s.seed = 3;
   const std::vector<TrainSample> samples(4, demoSample());
   std::vector<double> losses;

@@ -98,8 +98,9 @@ double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cf
     auto t0 = std::chrono::steady_clock::now();
     for (int step = 0; step < steps_per_epoch; ++step) {
       const int global = epoch * steps_per_epoch + step;
-      // Linear warm-up over 100 steps, then cosine decay to 2 % of the rate.
-      const double lr = cfg.learning_rate * std::min(1.0, (global + 1) / 100.0) *
+      // Linear warm-up over 100 steps (a tenth of a short run), then cosine decay to 2 %.
+      const double warmup = std::min(100.0, std::max(1.0, total_steps / 10.0));
+      const double lr = cfg.learning_rate * std::min(1.0, (global + 1) / warmup) *
                         (0.02 + 0.98 * 0.5 * (1 + std::cos(M_PI * global / total_steps)));
       for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
 

@@ -1,0 +1,93 @@
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/rle.h"
+#include "run_cli.h"
+
+using namespace pilepick::testing;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The smoke dataset, made once for the suite.
+const fs::path& smoke() {
+  static TempDir dir;
+  static const fs::path out = [] {
+    const fs::path p = dir.path() / "smoke";
+    const CliResult r = runPilepick("dataset generate --quiet --config " + sourcePath("configs/datagen/smoke.yaml") +
+                                        " --out " + p.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return p;
+  }();
+  return out;
+}
+
+// Predictions that copy the ground truth: every annotation as a detection of score 0.9.
+json perfectPredictions() {
+  std::ifstream in(smoke() / "coco_train.json");
+  const json gt = json::parse(in);
+  json pred = json::array();
+  for (const auto& a : gt["annotations"])
+    pred.push_back({{"image_id", a["image_id"]}, {"category_id", a["category_id"]}, {"score", 0.9}, {"segmentation", a["segmentation"]}});
+  return pred;
+}
+
+}  // namespace
+
+TEST(EvalCli, GroundTruthAsPredictionsScoresPerfectly) {
+  TempDir dir;
+  const std::string pred = dir.write("pred.json", perfectPredictions().dump());
+  const CliResult r = runPilepick("eval --pred " + pred + " --gt " + (smoke() / "coco_train.json").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir.path() / "eval.json");
+  const json report = json::parse(in);
+  EXPECT_EQ(report["segmentation_accuracy"], 1.0);
+  EXPECT_EQ(report["classification_accuracy"], 1.0);
+  EXPECT_EQ(report["recall"], 1.0);
+  EXPECT_DOUBLE_EQ(report["mask_ap"].get<double>(), 1.0);
+  EXPECT_NE(r.out.find("| segmentation accuracy"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir.path() / "eval.md"));
+}
+
+TEST(EvalCli, MismatchedOrTruncatedPredictionsAreBadInput) {
+  TempDir dir;
+  const std::string gt = (smoke() / "coco_train.json").string();
+  json wrong_id = perfectPredictions();
+  wrong_id[1]["image_id"] = 999;
+  CliResult r = runPilepick("eval --pred " + dir.write("a.json", wrong_id.dump()) + " --gt " + gt, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a.json: [1].image_id: 999 is not an image of"), std::string::npos) << r.err;
+  json wrong_size = perfectPredictions();
+  wrong_size[0]["segmentation"] = {{"size", {10, 10}}, {"counts", pilepick::rleCountsToString({100})}};
+  r = runPilepick("eval --pred " + dir.write("b.json", wrong_size.dump()) + " --gt " + gt, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("b.json: [0].segmentation.size: mask is 10x10, the image 480x640"), std::string::npos) << r.err;
+  const std::string text = perfectPredictions().dump();
+  r = runPilepick("eval --pred " + dir.write("c.json", text.substr(0, text.size() / 2)) + " --gt " + gt, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("c.json: byte"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "eval.json"));
+}
+
+TEST(SegmentCli, WrongModelFileIsBadInput) {
+  TempDir dir;
+  const CliResult r = runPilepick("segment " + sourcePath("datasets/scenes/demo.yaml") + " --model " +
+                                      dir.write("m.pt", "no model") + " --out " + (dir.path() / "o").string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("m.pt: not a pilepick model file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "o"));
+}
+
+TEST(SegmentCli, CommittedModelSegmentsTheDemoScene) {
+  TempDir dir;
+  const CliResult r = runPilepick("segment " + sourcePath("datasets/scenes/demo.yaml") + " --out " + (dir.path() / "o").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir.path() / "o" / "predictions.json");
+  const json pred = json::parse(in);
+  EXPECT_GE(pred.size(), 8u);  // most of the demo's 11 visible objects
+  EXPECT_TRUE(fs::exists(dir.path() / "o" / "overlays" / "0.png"));
+}

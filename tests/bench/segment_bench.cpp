@@ -1,0 +1,56 @@
+// The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores:
+// the whole segment() call (resize, network, decoding, mask pasting) beside the network's
+// forward pass alone, measured in the same run.
+//   build/release/tests/bench/segment_bench
+#include <benchmark/benchmark.h>
+
+#include "center_mask_net.h"
+#include "pilepick/core/resize.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
+#include "pilepick/segment/net_segmenter.h"
+#include "pilepick/sensor/depth_camera.h"
+#include "ratio_reporter.h"
+
+using namespace pilepick;
+
+namespace {
+
+const char* kModel = PILEPICK_SOURCE_DIR "/datasets/models/full.pt";
+
+const Frame& frame() {
+  static const Frame f = [] {
+    const Catalog catalog = Catalog::load(PILEPICK_SOURCE_DIR "/configs/catalog.yaml");
+    return renderScene(loadScene(PILEPICK_SOURCE_DIR "/datasets/scenes/demo.yaml", catalog), catalog);
+  }();
+  return f;
+}
+
+void forwardOnly(benchmark::State& state) {
+  net::CenterMaskNet model = net::loadModel(kModel);
+  torch::set_num_threads(2);
+  const Image<std::uint8_t> rgb = resizeRgb(frame().rgb, model->shape.input_width, model->shape.input_height);
+  const Image<float> depth = resizeDepth(frame().depth, model->shape.input_width, model->shape.input_height);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor x = net::inputTensor(model->shape, &rgb, &depth);
+  for (auto _ : state) benchmark::DoNotOptimize(model->forward(x).heatmap.data_ptr());
+}
+
+void segmentFrame(benchmark::State& state) {
+  NetSegmenter net(kModel, {}, 2);
+  std::size_t found = 0;
+  for (auto _ : state) found = net.segment({&frame().rgb, &frame().depth, 0}).size();
+  state.counters["instances"] = static_cast<double>(found);
+}
+
+}  // namespace
+
+BENCHMARK(forwardOnly)->Name("segment/network_forward")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(segmentFrame)->Name("segment/segment_640x480")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  pilepick::bench::RatioReporter reporter({"network_forward"});
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+}
