@@ -15,6 +15,14 @@ option(PILEPICK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
 
+# pilepick_module(NAME SOURCES...): the library pilepick::NAME with its public headers
+# in modules/NAME/include.
+function(pilepick_module name)
+  add_library(pilepick_${name} ${ARGN})
+  add_library(pilepick::${name} ALIAS pilepick_${name})
+  target_include_directories(pilepick_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endfunction()
+
 # Modules in floor order: each depends only on floors below it.
 foreach(module core scene viz dataset segment evaluate sensor physics pipeline)
   add_subdirectory(modules/${module})

@@ -1,7 +1,7 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
 
-add_library(pilepick_core
+pilepick_module(core
   src/atomic_file.cpp
   src/camera.cpp
   src/mask.cpp
@@ -10,6 +10,4 @@ add_library(pilepick_core
   src/progress.cpp
   src/rle.cpp
 )
-add_library(pilepick::core ALIAS pilepick_core)
-target_include_directories(pilepick_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pilepick_core PUBLIC Eigen3::Eigen PRIVATE spdlog::spdlog)

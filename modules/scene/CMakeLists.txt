@@ -1,6 +1,6 @@
 find_package(yaml-cpp REQUIRED)
 
-add_library(pilepick_scene
+pilepick_module(scene
   src/appearance.cpp
   src/catalog.cpp
   src/dataset_config.cpp
@@ -10,6 +10,4 @@ add_library(pilepick_scene
   src/train_config.cpp
   src/yaml_field.cpp
 )
-add_library(pilepick::scene ALIAS pilepick_scene)
-target_include_directories(pilepick_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pilepick_scene PUBLIC pilepick::core PRIVATE yaml-cpp)

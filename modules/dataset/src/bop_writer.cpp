@@ -10,6 +10,7 @@
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/mesh_io.h"
 #include "pilepick/viz/png.h"
+#include "rle_json.h"
 
 namespace pilepick {
 namespace {
@@ -32,8 +33,6 @@ json rotation(const Eigen::Matrix3d& r) {
 }
 
 json translationMm(const Eigen::Vector3d& t) { return {t.x() * 1000, t.y() * 1000, t.z() * 1000}; }
-
-json rle(const Rle& r) { return {{"size", {r.height, r.width}}, {"counts", rleCountsToString(r.counts)}}; }
 
 Image<std::uint8_t> maskImage(const Rle& r) {
   Mask m = decodeRle(r);
@@ -92,8 +91,8 @@ std::string writeBopScene(const std::filesystem::path& dir, const std::string& r
       annotations.push_back({{"id", image_id * 1000 + static_cast<long>(k) + 1},
                              {"image_id", image_id},
                              {"category_id", a.class_id},
-                             {"segmentation", rle(a.full)},
-                             {"visible_mask", rle(a.visible)},
+                             {"segmentation", rleJson(a.full)},
+                             {"visible_mask", rleJson(a.visible)},
                              {"bbox", box(a.bbox_obj)},
                              {"visible_bbox", box(a.bbox_visib)},
                              {"area", a.px_count_all},

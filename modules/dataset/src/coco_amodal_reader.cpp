@@ -10,33 +10,12 @@
 
 #include "pilepick/core/error.h"
 #include "pilepick/viz/png.h"
+#include "rle_json.h"
 
 namespace pilepick {
 namespace {
 
 using nlohmann::json;
-
-Rle readRle(const json& j, const std::string& path, const std::string& field, int h, int w) {
-  if (!j.is_object() || !j.contains("counts") || !j.contains("size")) throw InputError(path, field, "expected an RLE {size, counts}");
-  Rle r;
-  r.height = j["size"].at(0).get<int>();
-  r.width = j["size"].at(1).get<int>();
-  if (r.height != h || r.width != w)
-    throw InputError(path, field + ".size", "is " + std::to_string(r.height) + "x" + std::to_string(r.width) +
-                                                 ", the image " + std::to_string(h) + "x" + std::to_string(w));
-  try {
-    if (j["counts"].is_string())
-      r.counts = rleCountsFromString(j["counts"].get<std::string>());
-    else
-      r.counts = j["counts"].get<std::vector<std::uint32_t>>();
-    std::uint64_t total = 0;
-    for (auto c : r.counts) total += c;
-    if (total != static_cast<std::uint64_t>(h) * w) throw std::invalid_argument("runs do not cover the image");
-  } catch (const std::exception& e) {
-    throw InputError(path, field + ".counts", e.what());
-  }
-  return r;
-}
 
 }  // namespace
 
@@ -77,8 +56,8 @@ std::vector<GtImage> readCocoAmodal(const std::string& path) {
       GtObject o;
       o.id = a.value("id", 0L);
       o.class_id = a.at("category_id").get<int>();
-      o.full = readRle(a.at("segmentation"), path, f + ".segmentation", g.height, g.width);
-      if (a.contains("visible_mask")) o.visible = readRle(a["visible_mask"], path, f + ".visible_mask", g.height, g.width);
+      o.full = readRleJson(a.at("segmentation"), path, f + ".segmentation", g.height, g.width);
+      if (a.contains("visible_mask")) o.visible = readRleJson(a["visible_mask"], path, f + ".visible_mask", g.height, g.width);
       o.ignore = a.value("ignore", 0) != 0 || a.value("iscrowd", 0) != 0;
       g.objects.push_back(std::move(o));
     }

@@ -6,33 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/error.h"
+#include "rle_json.h"
 
 namespace pilepick {
 namespace {
 
 using nlohmann::json;
-
-Rle readRle(const json& j, const std::string& path, const std::string& field) {
-  if (!j.is_object() || !j.contains("size") || !j.contains("counts") || !j["size"].is_array() || j["size"].size() != 2)
-    throw InputError(path, field, "expected an RLE {size: [h, w], counts}");
-  Rle r;
-  r.height = j["size"][0].get<int>();
-  r.width = j["size"][1].get<int>();
-  if (r.height <= 0 || r.width <= 0 || r.height > 8192 || r.width > 8192) throw InputError(path, field + ".size", "bad mask size");
-  try {
-    r.counts = j["counts"].is_string() ? rleCountsFromString(j["counts"].get<std::string>())
-                                       : j["counts"].get<std::vector<std::uint32_t>>();
-  } catch (const std::exception& e) {
-    throw InputError(path, field + ".counts", e.what());
-  }
-  std::uint64_t total = 0;
-  for (auto c : r.counts) total += c;
-  if (total != static_cast<std::uint64_t>(r.height) * r.width)
-    throw InputError(path, field + ".counts", "runs do not add up to the mask size");
-  return r;
-}
-
-json rleJson(const Rle& r) { return {{"size", {r.height, r.width}}, {"counts", rleCountsToString(r.counts)}}; }
 
 }  // namespace
 
@@ -55,8 +34,8 @@ std::vector<PredictionRecord> readCocoResults(const std::string& path) {
       r.image_id = p.at("image_id").get<long>();
       r.category_id = p.at("category_id").get<int>();
       r.score = p.value("score", 1.0f);
-      r.mask = readRle(p.at("segmentation"), path, f + ".segmentation");
-      if (p.contains("visible_mask")) r.visible = readRle(p["visible_mask"], path, f + ".visible_mask");
+      r.mask = readRleJson(p.at("segmentation"), path, f + ".segmentation");
+      if (p.contains("visible_mask")) r.visible = readRleJson(p["visible_mask"], path, f + ".visible_mask");
       out.push_back(std::move(r));
     } catch (const json::exception& e) {
       throw InputError(path, f, std::string("malformed prediction (") + e.what() + ")");

@@ -1,0 +1,39 @@
+#pragma once
+// COCO's JSON form of an RLE mask, {"size": [h, w], "counts": "..."}, read with checks
+// and written compact. Shared by the COCO-amodal and the results readers and writers.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/error.h"
+#include "pilepick/core/rle.h"
+
+namespace pilepick {
+
+/// Reads an RLE (compact string or list counts); `h`, `w` > 0 demand that size.
+inline Rle readRleJson(const nlohmann::json& j, const std::string& path, const std::string& field, int h = 0, int w = 0) {
+  if (!j.is_object() || !j.contains("size") || !j.contains("counts") || !j["size"].is_array() || j["size"].size() != 2)
+    throw InputError(path, field, "expected an RLE {size: [h, w], counts}");
+  Rle r;
+  r.height = j["size"][0].get<int>();
+  r.width = j["size"][1].get<int>();
+  if (r.height <= 0 || r.width <= 0 || r.height > 8192 || r.width > 8192) throw InputError(path, field + ".size", "bad mask size");
+  if (h > 0 && (r.height != h || r.width != w))
+    throw InputError(path, field + ".size", "is " + std::to_string(r.height) + "x" + std::to_string(r.width) +
+                                                 ", the image " + std::to_string(h) + "x" + std::to_string(w));
+  try {
+    r.counts = j["counts"].is_string() ? rleCountsFromString(j["counts"].get<std::string>())
+                                       : j["counts"].get<std::vector<std::uint32_t>>();
+  } catch (const std::exception& e) {
+    throw InputError(path, field + ".counts", e.what());
+  }
+  std::uint64_t total = 0;
+  for (auto c : r.counts) total += c;
+  if (total != static_cast<std::uint64_t>(r.height) * r.width)
+    throw InputError(path, field + ".counts", "runs do not add up to the mask size");
+  return r;
+}
+
+inline nlohmann::json rleJson(const Rle& r) { return {{"size", {r.height, r.width}}, {"counts", rleCountsToString(r.counts)}}; }
+
+}  // namespace pilepick
