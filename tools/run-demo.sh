@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the built-in default scene: installs what is missing, builds
 # Release, renders datasets/scenes/demo.yaml into out/demo/, drops and renders a
-# simulated pile (out/pile/), and generates the smoke dataset with its statistics
-# (out/smoke/).
+# simulated pile (out/pile/), generates the smoke dataset with its statistics
+# (out/smoke/), and segments the default scene with the trained model (out/segment/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -15,4 +15,5 @@ $pilepick render out/pile/scene.yaml --out out/pile
 rm -rf out/smoke
 $pilepick dataset generate --config configs/datagen/smoke.yaml --out out/smoke
 $pilepick dataset stats out/smoke
-echo "open out/demo/overlay.png, out/pile/overlay.png and out/smoke/stats.html"
+$pilepick segment datasets/scenes/demo.yaml --out out/segment
+echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html and out/segment/overlays/0.png"
