@@ -10,7 +10,7 @@
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/mesh_io.h"
 #include "pilepick/viz/png.h"
-#include "rle_json.h"
+#include "json_io.h"
 
 namespace pilepick {
 namespace {

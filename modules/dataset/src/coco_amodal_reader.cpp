@@ -10,24 +10,13 @@
 
 #include "pilepick/core/error.h"
 #include "pilepick/viz/png.h"
-#include "rle_json.h"
+#include "json_io.h"
 
 namespace pilepick {
-namespace {
-
 using nlohmann::json;
 
-}  // namespace
-
 std::vector<GtImage> readCocoAmodal(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  const json j = readJsonFile(path);
   if (!j.is_object() || !j.contains("images") || !j.contains("annotations"))
     throw InputError(path, "", "not a COCO file (needs images and annotations)");
   std::vector<GtImage> images;

@@ -6,24 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/error.h"
-#include "rle_json.h"
+#include "json_io.h"
 
 namespace pilepick {
-namespace {
-
 using nlohmann::json;
 
-}  // namespace
-
 std::vector<PredictionRecord> readCocoResults(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
+  const json j = readJsonFile(path);
   if (!j.is_array()) throw InputError(path, "", "expected a list of predictions (COCO results format)");
   std::vector<PredictionRecord> out;
   for (std::size_t i = 0; i < j.size(); ++i) {

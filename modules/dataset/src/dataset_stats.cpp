@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_io.h"
 #include "pilepick/core/error.h"
 #include "pilepick/scene/catalog.h"
 
@@ -20,16 +21,6 @@ namespace fs = std::filesystem;
 
 constexpr double kNonOccluded = 0.95;   // visible / full above this: "almost non-occluded"
 constexpr double kBadVisible = 0.0075;  // visible / image below this: a useless mask (thesis)
-
-json readJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
-  }
-}
 
 std::uint64_t count(const json& j, const std::string& path, const std::string& field) {
   if (!j.is_number_integer() || j.get<long long>() < 0) throw InputError(path, field, "expected a non-negative integer");
@@ -97,7 +88,7 @@ std::string svgHistogram(const Histogram& h, const std::string& title, const std
 }  // namespace
 
 std::vector<StatsObject> readCocoAmodalObjects(const std::string& path, std::uint64_t* images) {
-  const json j = readJson(path);
+  const json j = readJsonFile(path);
   std::map<long long, std::uint64_t> image_px;
   const json& imgs = at(j, "images", path, "");
   if (!imgs.is_array()) throw InputError(path, "images", "expected a list");
@@ -147,7 +138,7 @@ std::vector<StatsObject> readBopObjects(const std::string& root, const Catalog& 
     const std::string cam_path = (scene / "scene_camera.json").string();
     for (const auto& p : {info_path, gt_path, cam_path})
       if (!fs::exists(p)) throw InputError(p, "", "missing: the scene folder is incomplete");
-    const json info = readJson(info_path), gt = readJson(gt_path), cam = readJson(cam_path);
+    const json info = readJsonFile(info_path), gt = readJsonFile(gt_path), cam = readJsonFile(cam_path);
     for (const auto& [im, objects] : info.items()) {
       ++n_images;
       const json& c = at(cam, im, cam_path, "");

@@ -1,6 +1,10 @@
 #pragma once
-// COCO's JSON form of an RLE mask, {"size": [h, w], "counts": "..."}, read with checks
-// and written compact. Shared by the COCO-amodal and the results readers and writers.
+// Reading JSON files with one-line errors, and COCO's JSON form of an RLE mask,
+// {"size": [h, w], "counts": "..."}, read with checks and written compact. Shared by
+// the dataset module's readers and writers.
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +13,17 @@
 #include "pilepick/core/rle.h"
 
 namespace pilepick {
+
+/// The parsed file; InputError names the file, and the byte where parsing failed.
+inline nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  }
+}
 
 /// Reads an RLE (compact string or list counts); `h`, `w` > 0 demand that size.
 inline Rle readRleJson(const nlohmann::json& j, const std::string& path, const std::string& field, int h = 0, int w = 0) {
