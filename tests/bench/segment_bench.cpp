@@ -33,12 +33,13 @@ void forwardOnly(benchmark::State& state) {
   const Image<float> depth = resizeDepth(frame().depth, model->shape.input_width, model->shape.input_height);
   torch::NoGradGuard no_grad;
   const torch::Tensor x = net::inputTensor(model->shape, &rgb, &depth);
+  model->forward(x);  // warm-up: oneDNN prepares its kernels on the first call
   for (auto _ : state) benchmark::DoNotOptimize(model->forward(x).heatmap.data_ptr());
 }
 
 void segmentFrame(benchmark::State& state) {
   NetSegmenter net(kModel, {}, 2);
-  std::size_t found = 0;
+  std::size_t found = net.segment({&frame().rgb, &frame().depth, 0}).size();  // warm-up
   for (auto _ : state) found = net.segment({&frame().rgb, &frame().depth, 0}).size();
   state.counters["instances"] = static_cast<double>(found);
 }
