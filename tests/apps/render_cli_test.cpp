@@ -61,9 +61,12 @@ TEST(RenderCli, EverySubcommandHasHelp) {
   const CliResult top = runPilepick("--help", dir);
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("render"), std::string::npos);
-  const CliResult render = runPilepick("render --help", dir);
-  EXPECT_EQ(render.exit_code, 0);
-  EXPECT_NE(render.out.find("--out"), std::string::npos);
+  for (const char* sub : {"render", "pile", "dataset", "dataset generate", "dataset stats", "train", "segment", "eval"}) {
+    const CliResult r = runPilepick(std::string(sub) + " --help", dir);
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage:"), std::string::npos) << sub;
+    EXPECT_NE(top.out.find(std::string(sub).substr(0, std::string(sub).find(' '))), std::string::npos) << sub;
+  }
 }
 
 TEST(RenderCli, MissingArgumentIsBadInput) {
