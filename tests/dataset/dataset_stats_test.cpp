@@ -103,6 +103,18 @@ void writeBop(const TempDir& dir, int mask_w, bool with_info) {
     dir.write(scene + folder + "/000000_000000.png", encodePng(Image<std::uint8_t>(mask_w, 3, 1, 0)));
 }
 
+// The message with which reading such a folder fails, or "no error".
+std::string bopError(const Catalog& catalog, int mask_w, bool with_info) {
+  TempDir dir;
+  writeBop(dir, mask_w, with_info);
+  try {
+    readBopObjects((dir.path() / "bop").string(), catalog);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 }  // namespace
 
 TEST(DatasetStats, BopFolderIsReadAndCheckedAgainstItsMasks) {
@@ -118,24 +130,7 @@ TEST(DatasetStats, BopFolderIsReadAndCheckedAgainstItsMasks) {
     EXPECT_EQ(objects[0].full_px, 6u);
     EXPECT_EQ(objects[0].image_px, 12u);
   }
-  {
-    TempDir dir;
-    writeBop(dir, 4, false);
-    try {
-      readBopObjects((dir.path() / "bop").string(), catalog);
-      FAIL() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("scene_gt_info.json: missing: the scene folder is incomplete"), std::string::npos);
-    }
-  }
-  {
-    TempDir dir;
-    writeBop(dir, 5, true);
-    try {
-      readBopObjects((dir.path() / "bop").string(), catalog);
-      FAIL() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("000000_000000.png: mask is 5x3, the image 4x3"), std::string::npos);
-    }
-  }
+  EXPECT_NE(bopError(catalog, 4, false).find("scene_gt_info.json: missing: the scene folder is incomplete"),
+            std::string::npos);
+  EXPECT_NE(bopError(catalog, 5, true).find("000000_000000.png: mask is 5x3, the image 4x3"), std::string::npos);
 }

@@ -31,6 +31,12 @@ bool isSubset(const Mask& inner, const Mask& outer) {
   return true;
 }
 
+Image<std::uint8_t> maskTo255(const Mask& m) {
+  Image<std::uint8_t> out = m;
+  for (auto& v : out.data) v = v ? 255 : 0;
+  return out;
+}
+
 Mask maskOfLabel(const Image<std::uint16_t>& labels, std::uint16_t label) {
   Mask m(labels.width, labels.height);
   for (std::size_t i = 0; i < labels.data.size(); ++i) m.data[i] = labels.data[i] == label;

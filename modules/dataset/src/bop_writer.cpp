@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
+#include "pilepick/core/file_names.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/mesh_io.h"
 #include "pilepick/viz/png.h"
@@ -16,12 +16,6 @@ namespace pilepick {
 namespace {
 
 using nlohmann::json;
-
-std::string id6(long i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%06ld", i);
-  return buf;
-}
 
 json box(const PixelBox& b) { return {b.x, b.y, b.width, b.height}; }
 
@@ -34,11 +28,7 @@ json rotation(const Eigen::Matrix3d& r) {
 
 json translationMm(const Eigen::Vector3d& t) { return {t.x() * 1000, t.y() * 1000, t.z() * 1000}; }
 
-Image<std::uint8_t> maskImage(const Rle& r) {
-  Mask m = decodeRle(r);
-  for (auto& v : m.data) v = v ? 255 : 0;
-  return m;
-}
+Image<std::uint8_t> maskImage(const Rle& r) { return maskTo255(decodeRle(r)); }
 
 }  // namespace
 
@@ -48,7 +38,7 @@ std::string writeBopScene(const std::filesystem::path& dir, const std::string& r
   json images = json::array(), annotations = json::array();
   for (std::size_t v = 0; v < views.size(); ++v) {
     const Frame& f = views[v].frame;
-    const std::string im = id6(static_cast<long>(v));
+    const std::string im = padded6(static_cast<long>(v));
     writeFileAtomically(dir / "rgb" / (im + ".png"), encodePng(f.rgb));
     Image<std::uint16_t> depth(f.depth.width, f.depth.height, 1, 0);
     for (std::size_t i = 0; i < depth.data.size(); ++i)
@@ -75,7 +65,7 @@ std::string writeBopScene(const std::filesystem::path& dir, const std::string& r
                       {"depth_scale", kBopDepthScale}});
     for (std::size_t k = 0; k < views[v].objects.size(); ++k) {
       const ObjectAnnotation& a = views[v].objects[k];
-      const std::string gtid = im + "_" + id6(static_cast<long>(k));
+      const std::string gtid = im + "_" + padded6(static_cast<long>(k));
       writeFileAtomically(dir / "mask" / (gtid + ".png"), encodePng(maskImage(a.full)));
       writeFileAtomically(dir / "mask_visib" / (gtid + ".png"), encodePng(maskImage(a.visible)));
       gt.push_back({{"cam_R_m2c", rotation(a.camera_T_object.linear())},
@@ -131,7 +121,7 @@ void writeBopModels(const std::filesystem::path& root, const CameraModel& c, con
                                     {"min_x", b.min().x() * 1000}, {"min_y", b.min().y() * 1000},
                                     {"min_z", b.min().z() * 1000}, {"size_x", b.sizes().x() * 1000},
                                     {"size_y", b.sizes().y() * 1000}, {"size_z", b.sizes().z() * 1000}};
-    writeFileAtomically(root / "models" / ("obj_" + id6(cls.id) + ".ply"), encodePly(cls.mesh, 1000));
+    writeFileAtomically(root / "models" / ("obj_" + padded6(cls.id) + ".ply"), encodePly(cls.mesh, 1000));
   }
   writeFileAtomically(root / "models" / "models_info.json", info.dump(1) + "\n");
 }

@@ -11,6 +11,7 @@
 
 #include "json_io.h"
 #include "pilepick/core/error.h"
+#include "pilepick/core/file_names.h"
 #include "pilepick/scene/catalog.h"
 
 namespace pilepick {
@@ -156,8 +157,7 @@ std::vector<StatsObject> readBopObjects(const std::string& root, const Catalog& 
         o.full_px = count(at(objects[k], "px_count_all", info_path, f), info_path, f + ".px_count_all");
         o.visible_px = count(at(objects[k], "px_count_visib", info_path, f), info_path, f + ".px_count_visib");
         o.image_px = static_cast<std::uint64_t>(w) * h;
-        char name[40];
-        std::snprintf(name, sizeof name, "%06d_%06zu.png", std::stoi(im), k);
+        const std::string name = padded6(std::stol(im)) + "_" + padded6(static_cast<long>(k)) + ".png";
         for (const char* folder : {"mask", "mask_visib"}) {
           const fs::path mask = scene / folder / name;
           const auto [mw, mh] = pngSize(mask);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
+#include "pilepick/core/file_names.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
@@ -30,12 +30,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kMarker = "scene_coco_amodal.json";  // written last: the scene is complete
-
-std::string id6(int i) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%06d", i);
-  return buf;
-}
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -119,7 +113,7 @@ void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& r
   stage.render += Stage::ns(t);
 
   t = Clock::now();
-  const std::string rel = c.split + "/" + id6(index);
+  const std::string rel = c.split + "/" + padded6(index);
   const std::string fragment =
       writeBopScene(root / rel, rel, index, views, static_cast<long>(index) * c.views_per_pile);
   writeFileAtomically(root / rel / kMarker, fragment);
@@ -161,7 +155,7 @@ GenerateReport generateDataset(const GenerateOptions& o) {
   report.scenes = c.piles;
   std::vector<int> todo;
   for (int i = o.shard_index; i < c.piles; i += o.shard_count) {
-    if (fs::exists(root / c.split / id6(i) / kMarker))
+    if (fs::exists(root / c.split / padded6(i) / kMarker))
       ++report.kept;
     else
       todo.push_back(i);
@@ -195,7 +189,7 @@ GenerateReport generateDataset(const GenerateOptions& o) {
   // Merge once every scene of every shard is there.
   std::vector<std::string> fragments;
   for (int i = 0; i < c.piles; ++i) {
-    const fs::path marker = root / c.split / id6(i) / kMarker;
+    const fs::path marker = root / c.split / padded6(i) / kMarker;
     if (!fs::exists(marker)) {
       ++report.missing;
       continue;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
+#include "pilepick/core/file_names.h"
 #include "pilepick/core/pcd_writer.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
@@ -16,19 +16,9 @@
 namespace pilepick {
 namespace {
 
-std::string indexName(std::size_t i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%06zu.png", i);
-  return buf;
-}
+std::string indexName(std::size_t i) { return padded6(static_cast<long>(i)) + ".png"; }
 
 nlohmann::json boxJson(const PixelBox& b) { return {b.x, b.y, b.width, b.height}; }
-
-Mask scaled255(const Mask& m) {
-  Mask out = m;
-  for (auto& v : out.data) v = v ? 255 : 0;
-  return out;
-}
 
 }  // namespace
 
@@ -76,8 +66,8 @@ void writeFrame(const Frame& frame, const std::filesystem::path& out, const std:
   std::vector<OverlayInstance> overlay;
   for (std::size_t i = 0; i < frame.objects.size(); ++i) {
     Mask visible = frame.visibleMask(i);
-    writeFileAtomically(out / "mask" / indexName(i), encodePng(scaled255(frame.objects[i].full)));
-    writeFileAtomically(out / "mask_visib" / indexName(i), encodePng(scaled255(visible)));
+    writeFileAtomically(out / "mask" / indexName(i), encodePng(maskTo255(frame.objects[i].full)));
+    writeFileAtomically(out / "mask_visib" / indexName(i), encodePng(maskTo255(visible)));
     overlay.push_back({frame.objects[i].full, std::move(visible), frame.objects[i].class_name});
   }
   if (what.overlay) writeFileAtomically(out / "overlay.png", encodePng(drawOverlay(frame.rgb, overlay)));

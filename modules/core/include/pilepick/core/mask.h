@@ -28,6 +28,9 @@ PixelBox boundingBox(const Mask& m);
 /// \brief True when every set pixel of `inner` is set in `outer` (sizes must match).
 bool isSubset(const Mask& inner, const Mask& outer);
 
+/// \brief The mask as an image file stores it: 0 outside, 255 inside.
+Image<std::uint8_t> maskTo255(const Mask& m);
+
 /// \brief The mask of pixels whose label equals `label`.
 Mask maskOfLabel(const Image<std::uint16_t>& labels, std::uint16_t label);
 
