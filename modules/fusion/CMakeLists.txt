@@ -1,3 +1,18 @@
-# Filled in as the module lands.
-add_library(pilepick_fusion INTERFACE)
-add_library(pilepick::fusion ALIAS pilepick_fusion)
+# PCL's CMake config pulls in VTK, whose targets need MPI's C component.
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree sample_consensus segmentation surface filters)
+
+pilepick_module(fusion
+  src/cluster_segmenter.cpp
+  src/fusion.cpp
+  src/occlusion_builder.cpp
+  src/pcd_reader.cpp
+  src/principal_box.cpp
+  src/segment_builder.cpp
+  src/surface_ownership.cpp
+)
+target_link_libraries(pilepick_fusion PUBLIC pilepick::core)
+# PCL stays private: no public header of this module includes it.
+target_include_directories(pilepick_fusion SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(pilepick_fusion PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(pilepick_fusion PRIVATE ${PCL_LIBRARIES})

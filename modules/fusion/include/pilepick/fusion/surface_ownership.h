@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// \brief Who owns the surface seen at each pixel when full (amodal) masks overlap.
+///
+/// Where one full mask covers a pixel, its object owns the surface seen there. Where
+/// several overlap, the surface belongs to the object it continues: ownership grows from
+/// each object's uncontested pixels through depth-continuous neighbours (a Dijkstra flood
+/// whose cost is the depth change walked). A flood that meets a step towards the camera
+/// learns that something lies in front of its object there; overlap regions no flood can
+/// reach go to the one candidate not known to lie behind them. Where the evidence does
+/// not settle it, the pixel keeps no owner.
+#include <cstdint>
+
+#include "pilepick/core/image.h"
+#include "pilepick/core/instances.h"
+
+namespace pilepick {
+
+/// \brief Thresholds of the ownership flood.
+struct OwnershipConfig {
+  double max_step = 0.010;  ///< metres between 4-neighbours on one continuous surface
+};
+
+/// \brief Owner map: instance index + 1 of the object whose surface is seen at each pixel,
+/// 0 where no instance covers it, there is no return, or the evidence is missing.
+/// Visible masks, when instances carry them, are taken as given. Masks must be
+/// depth-sized (std::invalid_argument otherwise).
+Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& instances,
+                                    const OwnershipConfig& config = {});
+
+}  // namespace pilepick

@@ -1,0 +1,27 @@
+#include "pilepick/fusion/fusion.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace pilepick {
+
+Image<float> depthOfCloud(const Image<float>& cloud) {
+  Image<float> depth(cloud.width, cloud.height, 1, 0.f);
+  for (std::size_t p = 0; p < depth.pixels(); ++p) depth.data[p] = cloud.data[3 * p + 2];
+  return depth;
+}
+
+Fusion fuse(const Image<float>& cloud, const CameraModel& camera, const Instances& instances,
+            const std::map<int, std::string>& class_names, const FusionConfig& config) {
+  if (cloud.channels != 3 || cloud.height < 2 || cloud.width < 2)
+    throw std::invalid_argument("the cloud is not organized (" + std::to_string(cloud.width) + "x" +
+                                std::to_string(cloud.height) + "): masks need one point per pixel");
+  const Image<float> depth = depthOfCloud(cloud);
+  Fusion out;
+  out.owners = assignSurfaces(depth, instances, config.ownership);
+  out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
+  out.graph = buildOcclusionGraph(depth, instances, out.owners, config.occlusion);
+  return out;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,83 @@
+#include "pilepick/fusion/pcd_reader.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+
+#include "pilepick/core/error.h"
+
+namespace pilepick {
+namespace {
+
+const pcl::PCLPointField* field(const pcl::PCLPointCloud2& blob, const char* name) {
+  for (const auto& f : blob.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+}  // namespace
+
+RecordedCloud readPcd(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(file, "file", "does not exist or is not a file");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError(file, "file", "is empty");
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // our one-line errors replace PCL's
+
+  pcl::PCDReader reader;
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(file, header, origin, orientation, version, type, data_index) < 0)
+    throw InputError(file, "header", "is not a valid PCD header");
+  if (header.fields.empty()) throw InputError(file, "header", "has no FIELDS: not a PCD file");
+  if (header.width == 0 || header.height == 0) throw InputError(file, "POINTS", "the cloud has no points");
+  if (header.width > 8192 || header.height > 8192) throw InputError(file, "WIDTH/HEIGHT", "larger than 8192 x 8192");
+  const pcl::PCLPointField *fx = field(header, "x"), *fy = field(header, "y"), *fz = field(header, "z");
+  if (!fx || !fy || !fz) throw InputError(file, "FIELDS", "has no x y z");
+  for (const auto* f : {fx, fy, fz})
+    if (f->datatype != pcl::PCLPointField::FLOAT32) throw InputError(file, "TYPE", "x y z must be 32-bit floats");
+
+  pcl::PCLPointCloud2 blob;
+  if (reader.read(file, blob, origin, orientation, version) < 0)
+    throw InputError(file, "DATA", "is truncated or corrupt");
+  if (blob.data.size() < static_cast<std::size_t>(blob.width) * blob.height * blob.point_step)
+    throw InputError(file, "DATA", "holds fewer points than WIDTH x HEIGHT");
+  fx = field(blob, "x");
+  fy = field(blob, "y");
+  fz = field(blob, "z");
+  const pcl::PCLPointField* fc = field(blob, "rgb");
+  if (!fc) fc = field(blob, "rgba");
+
+  RecordedCloud out;
+  const int W = static_cast<int>(blob.width), H = static_cast<int>(blob.height);
+  out.cloud = Image<float>(W, H, 3, NAN);
+  if (fc) out.rgb = Image<std::uint8_t>(W, H, 3, 0);
+  for (std::size_t p = 0; p < out.cloud.pixels(); ++p) {
+    const std::uint8_t* point = blob.data.data() + p * blob.point_step;
+    float xyz[3];
+    std::memcpy(&xyz[0], point + fx->offset, 4);
+    std::memcpy(&xyz[1], point + fy->offset, 4);
+    std::memcpy(&xyz[2], point + fz->offset, 4);
+    const bool finite = std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+    if (finite) {
+      for (int c = 0; c < 3; ++c) out.cloud.data[3 * p + c] = xyz[c];
+      ++out.finite_points;
+    }
+    if (fc) {
+      std::uint32_t packed;  // PCL packs colour as 0x00RRGGBB (alpha in the top byte for rgba)
+      std::memcpy(&packed, point + fc->offset, 4);
+      out.rgb.data[3 * p] = static_cast<std::uint8_t>((packed >> 16) & 0xff);
+      out.rgb.data[3 * p + 1] = static_cast<std::uint8_t>((packed >> 8) & 0xff);
+      out.rgb.data[3 * p + 2] = static_cast<std::uint8_t>(packed & 0xff);
+    }
+  }
+  return out;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,158 @@
+#include "pilepick/fusion/surface_ownership.h"
+
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace pilepick {
+namespace {
+
+/// Candidate sets per pixel as bit words, so any number of instances fits.
+class CandidateSets {
+public:
+  CandidateSets(std::size_t pixels, std::size_t instances)
+      : words_((instances + 63) / 64), bits_(pixels * words_, 0) {}
+  void add(std::size_t p, std::size_t i) { bits_[p * words_ + i / 64] |= std::uint64_t{1} << (i % 64); }
+  bool has(std::size_t p, std::size_t i) const { return (bits_[p * words_ + i / 64] >> (i % 64)) & 1u; }
+  template <typename F>
+  void forEach(std::size_t p, F&& f) const {
+    for (std::size_t w = 0; w < words_; ++w)
+      for (std::uint64_t b = bits_[p * words_ + w]; b; b &= b - 1) f(w * 64 + static_cast<std::size_t>(__builtin_ctzll(b)));
+  }
+  std::size_t words() const { return words_; }
+
+private:
+  std::size_t words_;
+  std::vector<std::uint64_t> bits_;
+};
+
+void checkSize(const Mask& m, const Image<float>& depth, std::size_t i, const char* what) {
+  if (m.width != depth.width || m.height != depth.height)
+    throw std::invalid_argument("instance " + std::to_string(i) + ": " + what + " mask is " + std::to_string(m.width) + "x" +
+                                std::to_string(m.height) + ", the depth image " + std::to_string(depth.width) + "x" +
+                                std::to_string(depth.height));
+}
+
+}  // namespace
+
+Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& instances, const OwnershipConfig& config) {
+  const int W = depth.width, H = depth.height;
+  const std::size_t N = static_cast<std::size_t>(W) * H;
+  if (instances.size() >= 65535) throw std::invalid_argument("assignSurfaces: more than 65534 instances");
+  Image<std::uint16_t> owner(W, H, 1, 0);
+  CandidateSets cand(N, instances.size());
+  std::vector<std::uint8_t> count(N, 0), visible_count(N, 0);
+  std::vector<std::uint16_t> visible_owner(N, 0);
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    checkSize(instances[i].full, depth, i, "full");
+    if (!instances[i].visible.empty()) checkSize(instances[i].visible, depth, i, "visible");
+    for (std::size_t p = 0; p < N; ++p) {
+      if (instances[i].full.data[p]) {
+        cand.add(p, i);
+        if (count[p] < 255) ++count[p];
+      }
+      if (!instances[i].visible.empty() && instances[i].visible.data[p]) {
+        visible_owner[p] = static_cast<std::uint16_t>(i + 1);
+        if (visible_count[p] < 255) ++visible_count[p];
+      }
+    }
+  }
+  auto valid = [&](std::size_t p) { return std::isfinite(depth.data[p]); };
+
+  // Seeds: a visible mask claiming the pixel alone, else a full mask covering it alone.
+  using Item = std::tuple<double, std::size_t, std::uint16_t>;  // cost, pixel, label
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<double> cost(N, INFINITY);
+  for (std::size_t p = 0; p < N; ++p) {
+    if (!valid(p) || count[p] == 0) continue;
+    std::uint16_t label = 0;
+    if (visible_count[p] == 1) label = visible_owner[p];
+    else if (count[p] == 1) cand.forEach(p, [&](std::size_t i) { label = static_cast<std::uint16_t>(i + 1); });
+    if (label) {
+      owner.data[p] = label;
+      cost[p] = 0;
+      queue.emplace(0.0, p, label);
+    }
+  }
+
+  // "behind[p] has i": the flood of i met a step towards the camera at p, so i is hidden there.
+  CandidateSets behind(N, instances.size());
+  const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+  auto flood = [&]() {
+    while (!queue.empty()) {
+      const auto [c, p, label] = queue.top();
+      queue.pop();
+      if (c > cost[p] || owner.data[p] != label) continue;
+      const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
+      for (int k = 0; k < 4; ++k) {
+        const int nu = u + du[k], nv = v + dv[k];
+        if (nu < 0 || nv < 0 || nu >= W || nv >= H) continue;
+        const std::size_t q = static_cast<std::size_t>(nv) * W + nu;
+        if (!valid(q) || !cand.has(q, label - 1u)) continue;
+        if (visible_count[q] == 1 && visible_owner[q] != label) continue;
+        const double step = depth.data[q] - depth.data[p];
+        if (std::abs(step) > config.max_step) {
+          if (step < 0) behind.add(q, label - 1u);
+          continue;
+        }
+        const double nc = c + std::abs(step);
+        if (nc < cost[q]) {
+          cost[q] = nc;
+          owner.data[q] = label;
+          queue.emplace(nc, q, label);
+        }
+      }
+    }
+  };
+  flood();
+
+  // Overlap regions no flood reached: the one candidate not known to lie behind them owns
+  // them; its new seeds flood on. Repeat until nothing changes.
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<std::uint8_t> seen(N, 0);
+    for (std::size_t start = 0; start < N; ++start) {
+      if (seen[start] || owner.data[start] || !valid(start) || count[start] < 2) continue;
+      std::vector<std::size_t> region{start};
+      seen[start] = 1;
+      std::vector<std::uint8_t> excluded(instances.size(), 0), present(instances.size(), 0);
+      for (std::size_t r = 0; r < region.size(); ++r) {
+        const std::size_t p = region[r];
+        cand.forEach(p, [&](std::size_t i) { present[i] = 1; });
+        behind.forEach(p, [&](std::size_t i) { excluded[i] = 1; });
+        const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
+        for (int k = 0; k < 4; ++k) {
+          const int nu = u + du[k], nv = v + dv[k];
+          if (nu < 0 || nv < 0 || nu >= W || nv >= H) continue;
+          const std::size_t q = static_cast<std::size_t>(nv) * W + nu;
+          if (seen[q] || owner.data[q] || !valid(q) || count[q] < 2) continue;
+          if (std::abs(depth.data[q] - depth.data[p]) > config.max_step) continue;
+          seen[q] = 1;
+          region.push_back(q);
+        }
+      }
+      int remaining = -1, n_remaining = 0;
+      for (std::size_t i = 0; i < instances.size(); ++i)
+        if (present[i] && !excluded[i]) {
+          remaining = static_cast<int>(i);
+          ++n_remaining;
+        }
+      if (n_remaining != 1) continue;
+      const auto label = static_cast<std::uint16_t>(remaining + 1);
+      for (const std::size_t p : region)
+        if (cand.has(p, static_cast<std::size_t>(remaining))) {
+          owner.data[p] = label;
+          cost[p] = 0;
+          queue.emplace(0.0, p, label);
+          changed = true;
+        }
+    }
+    if (changed) flood();
+  }
+  return owner;
+}
+
+}  // namespace pilepick

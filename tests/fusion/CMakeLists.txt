@@ -1,0 +1,2 @@
+pilepick_test(fusion_test fusion_test.cpp pcd_reader_test.cpp cluster_segmenter_test.cpp)
+target_link_libraries(fusion_test PRIVATE pilepick::fusion pilepick::sensor pilepick::scene)

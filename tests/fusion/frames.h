@@ -1,0 +1,55 @@
+#pragma once
+// Frames rendered in code for the fusion tests: boxes at known poses, the default scene.
+#include <string>
+
+#include "pilepick/core/frame.h"
+#include "pilepick/core/instances.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
+#include "pilepick/scene/shapes.h"
+#include "pilepick/sensor/depth_camera.h"
+#include "temp_dir.h"
+
+namespace pilepick::testing {
+
+inline Body boxBody(double sx, double sy, double sz, const Eigen::Vector3d& centre, std::uint16_t instance) {
+  Body b;
+  const TriangleMesh local = shapes::box(sx, sy, sz);
+  b.pose = Eigen::Isometry3d(Eigen::Translation3d(centre));
+  b.mesh = transformed(local, b.pose);
+  b.local_box = bounds(local);
+  b.instance = instance;
+  b.class_name = "box" + std::to_string(instance);
+  return b;
+}
+
+inline CameraModel overheadCamera() {
+  CameraModel c;
+  c.near = 0.1;
+  c.far = 2.0;
+  c.pose = lookAt({0.03, -0.02, 0.6}, {0, 0, 0});
+  return c;
+}
+
+/// Full masks of every object with at least one pixel, with no visible masks: fusion
+/// must find who owns the overlaps itself. `index_of[k]` is the frame object of instance k.
+inline Instances fullMasksOnly(const Frame& frame, std::vector<int>* index_of = nullptr) {
+  Instances out;
+  for (std::size_t i = 0; i < frame.objects.size(); ++i) {
+    if (countPixels(frame.objects[i].full) == 0) continue;
+    Instance inst;
+    inst.class_id = frame.objects[i].class_id;
+    inst.full = frame.objects[i].full;
+    inst.box = boundingBox(inst.full);
+    out.push_back(inst);
+    if (index_of) index_of->push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+inline Frame demoFrame() {
+  const Catalog catalog = Catalog::load(sourcePath("configs/catalog.yaml"));
+  return renderScene(loadScene(sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+}
+
+}  // namespace pilepick::testing

@@ -1,0 +1,138 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "frames.h"
+#include "pilepick/fusion/fusion.h"
+
+using namespace pilepick;
+using namespace pilepick::testing;
+
+namespace {
+
+// A small box (0.10 x 0.08 x 0.04) lying on a large one (0.20 x 0.15 x 0.05) on the floor.
+Frame boxOnBox() {
+  const DepthCamera cam(overheadCamera(), {boxBody(0.20, 0.15, 0.05, {0, 0, 0.025}, 1),
+                                           boxBody(0.10, 0.08, 0.04, {0.02, 0.01, 0.07}, 2)});
+  return cam.render();
+}
+
+// Mean of the world points whose renderer-visible owner is object `i`.
+Eigen::Vector3d trueVisibleCentroid(const Frame& f, int i) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (std::size_t p = 0; p < f.visible.pixels(); ++p)
+    if (f.visible.data[p] == i + 1 && std::isfinite(f.cloud.data[3 * p + 2])) {
+      sum += f.camera.pose * Eigen::Vector3d(f.cloud.data[3 * p], f.cloud.data[3 * p + 1], f.cloud.data[3 * p + 2]);
+      ++n;
+    }
+  return sum / n;
+}
+
+}  // namespace
+
+TEST(Fusion, BoxOnBoxGivesExactlyTopOverBottom) {
+  const Frame f = boxOnBox();
+  const Instances inst = fullMasksOnly(f);
+  ASSERT_EQ(inst.size(), 2u);
+  const Fusion out = fuse(f.cloud, f.camera, inst, {});
+  ASSERT_EQ(out.graph.edges.size(), 1u);
+  const OcclusionEdge& e = out.graph.edges[0];
+  EXPECT_EQ(e.occluder, 1);
+  EXPECT_EQ(e.occludee, 0);
+  EXPECT_FALSE(e.ambiguous);
+  EXPECT_EQ(e.occludee_front_px, 0);
+  EXPECT_NEAR(e.depth_gap, 0.04, 0.005);  // the top box's thickness
+  EXPECT_TRUE(out.graph.uncovered(1));
+  EXPECT_FALSE(out.graph.uncovered(0));
+
+  // Tops: the upper faces at z = 0.09 and 0.05; centroids as the renderer's visible points.
+  EXPECT_NEAR(out.segments[1].top.z(), 0.09, 0.002);
+  EXPECT_NEAR(out.segments[0].top.z(), 0.05, 0.002);
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LT((out.segments[i].centroid - trueVisibleCentroid(f, i)).norm(), 0.002) << i;
+  // The top box's footprint: its full box spans 0.10 x 0.08 around (0.02, 0.01).
+  const OrientedBox& fb = out.segments[1].full_box;
+  EXPECT_NEAR(fb.center.x(), 0.02, 0.004);
+  EXPECT_NEAR(fb.center.y(), 0.01, 0.004);
+  EXPECT_NEAR(std::max(fb.size.x(), fb.size.y()), 0.10, 0.006);
+  EXPECT_NEAR(std::min(fb.size.x(), fb.size.y()), 0.08, 0.006);
+  // Normals of the top face point up.
+  EXPECT_GT(out.segments[1].normal.z(), 0.95);
+  // The bottom box's full mask is hidden in part; the top one's not at all.
+  EXPECT_GT(out.segments[0].hidden_fraction, 0.15);
+  EXPECT_LT(out.segments[1].hidden_fraction, 0.01);
+}
+
+TEST(Fusion, OwnershipOfOverlapsAgreesWithTheRenderer) {
+  const Frame f = demoFrame();
+  std::vector<int> index_of;
+  const Instances inst = fullMasksOnly(f, &index_of);
+  const Image<std::uint16_t> owners = assignSurfaces(depthOfCloud(f.cloud), inst);
+  std::size_t overlap = 0, agree = 0;
+  for (std::size_t p = 0; p < owners.pixels(); ++p) {
+    int covering = 0;
+    for (const auto& i : inst) covering += i.full.data[p];
+    if (covering < 2 || !std::isfinite(f.depth.data[p])) continue;
+    ++overlap;
+    if (owners.data[p] && index_of[owners.data[p] - 1u] + 1 == f.visible.data[p]) ++agree;
+  }
+  ASSERT_GT(overlap, 2000u);
+  EXPECT_GE(static_cast<double>(agree) / overlap, 0.99) << agree << " of " << overlap;
+}
+
+TEST(Fusion, VisibleMasksAreTakenAsGiven) {
+  const Frame f = boxOnBox();
+  Instances inst = fullMasksOnly(f);
+  for (std::size_t i = 0; i < inst.size(); ++i) inst[i].visible = f.visibleMask(i);
+  const Image<std::uint16_t> owners = assignSurfaces(depthOfCloud(f.cloud), inst);
+  for (std::size_t p = 0; p < owners.pixels(); ++p)
+    if (std::isfinite(f.depth.data[p]) && f.visible.data[p]) ASSERT_EQ(owners.data[p], f.visible.data[p]) << p;
+}
+
+TEST(Fusion, AnEmptyMaskGivesAHiddenSegmentAndNoEdge) {
+  const Frame f = boxOnBox();
+  Instances inst = fullMasksOnly(f);
+  Instance empty;
+  empty.full = Mask(f.depth.width, f.depth.height, 1, 0);
+  inst.push_back(empty);
+  const Fusion out = fuse(f.cloud, f.camera, inst, {{0, "object"}});
+  ASSERT_EQ(out.segments.size(), 3u);
+  EXPECT_TRUE(out.segments[2].hidden());
+  EXPECT_EQ(out.segments[2].class_name, "object");
+  for (const auto& e : out.graph.edges) EXPECT_NE(e.occludee, 2);
+}
+
+TEST(Fusion, ACloudOfOnlyNaNsGivesHiddenSegmentsWithoutCrashing) {
+  const Frame f = boxOnBox();
+  Image<float> nan_cloud(f.cloud.width, f.cloud.height, 3, NAN);
+  const Fusion out = fuse(nan_cloud, f.camera, fullMasksOnly(f), {});
+  for (const auto& s : out.segments) EXPECT_TRUE(s.hidden());
+  EXPECT_TRUE(out.graph.edges.empty());
+}
+
+TEST(Fusion, MasksOfAnotherSizeAndUnorganizedCloudsAreRejected) {
+  const Frame f = boxOnBox();
+  Instances inst = fullMasksOnly(f);
+  inst[0].full = Mask(320, 240, 1, 1);
+  EXPECT_THROW(fuse(f.cloud, f.camera, inst, {}), std::invalid_argument);
+  Image<float> row(f.cloud.width * f.cloud.height, 1, 3, 0.5f);
+  EXPECT_THROW(fuse(row, f.camera, fullMasksOnly(f), {}), std::invalid_argument);
+}
+
+TEST(Fusion, FlyingPixelsAreRemovedAsOutliers) {
+  Frame f = boxOnBox();
+  const Instances inst = fullMasksOnly(f);
+  // Push a few pixels of the top box 5 cm towards the camera, as a sensor's mixed pixels do.
+  int moved = 0;
+  for (std::size_t p = 0; p < f.visible.pixels() && moved < 5; p += 997)
+    if (f.visible.data[p] == 2) {
+      for (int c = 0; c < 3; ++c) f.cloud.data[3 * p + c] *= 0.92f;
+      ++moved;
+    }
+  ASSERT_GT(moved, 0);
+  // Those pixels leave the surface, so ownership makes them their own islands or drops
+  // them; either way the top stays on the real face.
+  const Fusion out = fuse(f.cloud, f.camera, inst, {});
+  EXPECT_NEAR(out.segments[1].top.z(), 0.09, 0.002);
+}
