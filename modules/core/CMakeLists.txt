@@ -4,6 +4,7 @@ find_package(spdlog REQUIRED)
 pilepick_module(core
   src/atomic_file.cpp
   src/camera.cpp
+  src/camera_fit.cpp
   src/mask.cpp
   src/mesh.cpp
   src/pcd_writer.cpp

@@ -1,6 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 pilepick_module(evaluate
+  src/occlusion_eval.cpp
   src/segmentation_eval.cpp
 )
 target_link_libraries(pilepick_evaluate PUBLIC pilepick::core PRIVATE nlohmann_json::nlohmann_json)

@@ -146,6 +146,10 @@ CameraModel defaultCamera(const Bin& bin) {
   return c;
 }
 
+CameraModel loadCamera(const std::string& path) {
+  return readCamera(yaml::Field::load(path), Bin{});
+}
+
 Scene loadScene(const std::string& path, const Catalog& catalog) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"seed", "bin", "camera", "objects"});

@@ -35,4 +35,13 @@ struct CameraModel {
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
 
+template <typename T>
+struct Image;
+
+/// \brief Intrinsics of the camera that took an organized cloud (3-channel, camera frame,
+/// NaN holes): least squares of u = fx x/z + cx and v = fy y/z + cy over its points. The
+/// pose stays the identity. Throws std::invalid_argument when fewer than 100 points are finite
+/// or the fit is degenerate.
+CameraModel fitIntrinsics(const Image<float>& cloud);
+
 }  // namespace pilepick

@@ -50,6 +50,11 @@ CameraModel defaultCamera(const Bin& bin);
 /// normalised, objects outside the bin, bad intrinsics and missing files.
 Scene loadScene(const std::string& path, const Catalog& catalog);
 
+/// \brief Reads a camera file: a scene's `camera` section on its own (width, height, fx,
+/// fy, cx, cy, near, far, pose, noise). Without a pose the camera is the reference one,
+/// 0.60 m above the world origin looking straight down. Throws InputError.
+CameraModel loadCamera(const std::string& path);
+
 /// \brief The scene as YAML that loadScene reads back to the same values.
 std::string encodeScene(const Scene& scene);
 

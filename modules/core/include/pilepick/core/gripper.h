@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// \brief The parallel-jaw gripper as boxes: what grasp estimation checks against the
+/// occupancy and what planning sweeps along a path (configs/gripper.yaml).
+#include <algorithm>
+
+#include <Eigen/Geometry>
+
+#include "pilepick/core/oriented_box.h"
+
+namespace pilepick {
+
+/// \brief A parallel-jaw gripper (reference: about a Franka Hand), in metres.
+///
+/// Its tool frame (TCP) has the origin midway between the two fingertips, z along the
+/// approach (from the palm towards the fingertips: world -z for a top-down grasp), x along
+/// the closing axis (the fingers move along +-x) and y along the jaws. The fingers hang
+/// from the palm's underside; the palm's underside is `finger_length` behind the TCP.
+struct GripperModel {
+  double max_opening = 0.080;        ///< widest gap between the finger pads
+  double finger_width = 0.020;       ///< finger size along the jaws (TCP y)
+  double finger_thickness = 0.010;   ///< finger size along the closing axis (TCP x)
+  double finger_length = 0.050;      ///< finger size along the approach (TCP z)
+  double palm_width = 0.080;         ///< palm size along the closing axis (TCP x)
+  double palm_depth = 0.030;         ///< palm size along the jaws (TCP y)
+  double palm_height = 0.030;        ///< palm size along the approach (TCP z)
+  double approach_clearance = 0.050; ///< free space needed behind the palm for the straight approach
+
+  /// \brief The finger on the +x side (`side` > 0) or the -x side of the closing axis, with
+  /// the pads `opening` apart.
+  OrientedBox fingerBox(const Eigen::Isometry3d& tcp, double opening, int side) const {
+    const double x = (side > 0 ? 1 : -1) * (0.5 * opening + 0.5 * finger_thickness);
+    return box(tcp, {x, 0, -0.5 * finger_length}, {finger_thickness, finger_width, finger_length});
+  }
+
+  /// \brief The palm, right behind the fingers.
+  OrientedBox palmBox(const Eigen::Isometry3d& tcp) const {
+    return box(tcp, {0, 0, -finger_length - 0.5 * palm_height}, {palm_width, palm_depth, palm_height});
+  }
+
+  /// \brief The column the gripper comes down through: its whole footprint (palm and open
+  /// fingers), from the fingers' root to `approach_clearance` behind the palm. The fingers
+  /// pass through it on the way in, so it must be free as well as the final finger boxes.
+  OrientedBox approachBox(const Eigen::Isometry3d& tcp, double opening) const {
+    const double length = palm_height + approach_clearance;
+    return box(tcp, {0, 0, -finger_length - 0.5 * length},
+               {footprintWidth(opening), std::max(palm_depth, finger_width), length});
+  }
+
+  /// \brief Extent along the closing axis of palm and fingers together.
+  double footprintWidth(double opening) const { return std::max(palm_width, opening + 2 * finger_thickness); }
+
+private:
+  static OrientedBox box(const Eigen::Isometry3d& tcp, const Eigen::Vector3d& local_center,
+                         const Eigen::Vector3d& size) {
+    OrientedBox b;
+    b.center = tcp * local_center;
+    b.size = size;
+    b.rotation = Eigen::Quaterniond(tcp.linear()).normalized();
+    return b;
+  }
+};
+
+}  // namespace pilepick
