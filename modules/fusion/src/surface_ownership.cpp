@@ -63,9 +63,20 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
   auto valid = [&](std::size_t p) { return std::isfinite(depth.data[p]); };
 
   // Seeds: a visible mask claiming the pixel alone, else a full mask covering it alone.
-  using Item = std::tuple<double, std::size_t, std::uint16_t>;  // cost, pixel, label
+  // The flood is a bottleneck (minimax) Dijkstra: a pixel goes to the label whose path has
+  // the smallest worst step, the sum breaking ties. A step costs how far the depth departs
+  // from the surface extrapolated from the two pixels behind it, so a flood runs freely
+  // along smooth and curved surfaces but pays at a crease, where one object meets another.
+  struct Item {
+    double worst, sum;
+    std::size_t pixel;
+    std::uint16_t label;
+    bool operator>(const Item& o) const {
+      return std::tie(worst, sum, pixel, label) > std::tie(o.worst, o.sum, o.pixel, o.label);
+    }
+  };
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  std::vector<double> cost(N, INFINITY);
+  std::vector<double> worst(N, INFINITY), sum(N, INFINITY);
   for (std::size_t p = 0; p < N; ++p) {
     if (!valid(p) || count[p] == 0) continue;
     std::uint16_t label = 0;
@@ -73,8 +84,8 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
     else if (count[p] == 1) cand.forEach(p, [&](std::size_t i) { label = static_cast<std::uint16_t>(i + 1); });
     if (label) {
       owner.data[p] = label;
-      cost[p] = 0;
-      queue.emplace(0.0, p, label);
+      worst[p] = sum[p] = 0;
+      queue.push({0.0, 0.0, p, label});
     }
   }
 
@@ -83,9 +94,11 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
   const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
   auto flood = [&]() {
     while (!queue.empty()) {
-      const auto [c, p, label] = queue.top();
+      const Item item = queue.top();
       queue.pop();
-      if (c > cost[p] || owner.data[p] != label) continue;
+      const std::size_t p = item.pixel;
+      const std::uint16_t label = item.label;
+      if (owner.data[p] != label || item.worst > worst[p] || (item.worst == worst[p] && item.sum > sum[p])) continue;
       const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
       for (int k = 0; k < 4; ++k) {
         const int nu = u + du[k], nv = v + dv[k];
@@ -98,11 +111,18 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
           if (step < 0) behind.add(q, label - 1u);
           continue;
         }
-        const double nc = c + std::abs(step);
-        if (nc < cost[q]) {
-          cost[q] = nc;
+        double bend = std::abs(step);
+        const int bu = u - du[k], bv = v - dv[k];
+        if (bu >= 0 && bv >= 0 && bu < W && bv < H) {
+          const std::size_t b = static_cast<std::size_t>(bv) * W + bu;
+          if (owner.data[b] == label && valid(b)) bend = std::abs(step - (depth.data[p] - depth.data[b]));
+        }
+        const double nw = std::max(item.worst, bend), ns = item.sum + bend;
+        if (nw < worst[q] || (nw == worst[q] && ns < sum[q])) {
+          worst[q] = nw;
+          sum[q] = ns;
           owner.data[q] = label;
-          queue.emplace(nc, q, label);
+          queue.push({nw, ns, q, label});
         }
       }
     }
@@ -145,8 +165,8 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
       for (const std::size_t p : region)
         if (cand.has(p, static_cast<std::size_t>(remaining))) {
           owner.data[p] = label;
-          cost[p] = 0;
-          queue.emplace(0.0, p, label);
+          worst[p] = sum[p] = 0;
+          queue.push({0.0, 0.0, p, label});
           changed = true;
         }
     }

@@ -10,14 +10,13 @@ Image<std::uint8_t> drawOcclusionGraph(const Image<std::uint8_t>& rgb, const std
                                        const OcclusionGraph& graph) {
   Image<std::uint8_t> out = drawOverlay(rgb, instances);
   cv::Mat img(out.height, out.width, CV_8UC3, out.data.data());
-  // Anchors where drawOverlay wrote the labels: the visible part's centre, else the full mask's.
+  // Arrows start and end where drawOverlay wrote the labels.
   std::vector<cv::Point2d> anchor(instances.size(), cv::Point2d(-1, -1));
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const OverlayInstance& inst = instances[k];
     const Mask& where = !inst.visible.empty() && countPixels(inst.visible) ? inst.visible : inst.full;
-    const cv::Mat m(where.height, where.width, CV_8UC1, const_cast<std::uint8_t*>(where.data.data()));
-    const cv::Moments mo = cv::moments(m, true);
-    if (mo.m00 > 0) anchor[k] = {mo.m10 / mo.m00, mo.m01 / mo.m00};
+    const auto at = labelAnchor(where);
+    if (at[0] >= 0) anchor[k] = cv::Point2d(at[0], at[1]);
   }
   for (const OcclusionEdge& e : graph.edges) {
     if (e.occluder < 0 || e.occludee < 0 || e.occluder >= static_cast<int>(anchor.size()) ||

@@ -14,6 +14,18 @@ cv::Mat asMat(const Mask& m) {
 
 }  // namespace
 
+std::array<int, 2> labelAnchor(const Mask& mask) {
+  if (countPixels(mask) == 0) return {-1, -1};
+  cv::Mat padded;
+  // A border of background so that the image edge counts as the mask's border too.
+  cv::copyMakeBorder(asMat(mask), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::Mat dist;
+  cv::distanceTransform(padded, dist, cv::DIST_L2, 3);
+  cv::Point best;
+  cv::minMaxLoc(dist, nullptr, nullptr, nullptr, &best);
+  return {best.x - 1, best.y - 1};
+}
+
 std::array<std::uint8_t, 3> instanceColour(std::size_t index) {
   // Hues spaced by the golden angle stay distinct for any number of instances.
   const double hue = std::fmod(index * 137.508, 360.0) / 60.0;
@@ -53,12 +65,12 @@ Image<std::uint8_t> drawOverlay(const Image<std::uint8_t>& rgb, const std::vecto
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const OverlayInstance& inst = instances[k];
     const Mask& where = !inst.visible.empty() && countPixels(inst.visible) ? inst.visible : inst.full;
-    const cv::Moments mo = cv::moments(asMat(where), true);
-    if (mo.m00 <= 0) continue;
+    const auto anchor = labelAnchor(where);
+    if (anchor[0] < 0) continue;
     const std::string text = countPixels(inst.visible) || inst.visible.empty() ? inst.label : inst.label + " (hidden)";
     int base = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &base);
-    const cv::Point at(static_cast<int>(mo.m10 / mo.m00) - size.width / 2, static_cast<int>(mo.m01 / mo.m00) + size.height / 2);
+    const cv::Point at(anchor[0] - size.width / 2, anchor[1] + size.height / 2);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }

@@ -4,8 +4,10 @@
 ///
 /// Where one full mask covers a pixel, its object owns the surface seen there. Where
 /// several overlap, the surface belongs to the object it continues: ownership grows from
-/// each object's uncontested pixels through depth-continuous neighbours (a Dijkstra flood
-/// whose cost is the depth change walked). A flood that meets a step towards the camera
+/// each object's uncontested pixels through depth-continuous neighbours, a bottleneck
+/// Dijkstra flood whose step cost is how far the depth leaves the surface extrapolated
+/// behind the step, so floods run along smooth surfaces and stop at the crease where two
+/// objects meet. A flood that meets a step towards the camera
 /// learns that something lies in front of its object there; overlap regions no flood can
 /// reach go to the one candidate not known to lie behind them. Where the evidence does
 /// not settle it, the pixel keeps no owner.

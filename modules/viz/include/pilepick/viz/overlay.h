@@ -22,8 +22,12 @@ struct OverlayInstance {
 /// \brief A distinct, stable colour for instance `index` (RGB).
 std::array<std::uint8_t, 3> instanceColour(std::size_t index);
 
+/// \brief Where a label for `mask` goes: its pixel farthest from the mask's border (for a
+/// ring such as a bowl seen from above, on the ring, not in its hole); {-1, -1} when empty.
+std::array<int, 2> labelAnchor(const Mask& mask);
+
 /// \brief `rgb` with each visible part blended in its colour, each full mask's outline
-/// drawn, and each label written at the visible part's centre ("(hidden)" when none).
+/// drawn, and each label written at the visible part's labelAnchor ("(hidden)" when none).
 Image<std::uint8_t> drawOverlay(const Image<std::uint8_t>& rgb, const std::vector<OverlayInstance>& instances);
 
 }  // namespace pilepick
