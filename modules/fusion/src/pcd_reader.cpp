@@ -72,6 +72,9 @@ RecordedCloud readPcd(const std::filesystem::path& path) {
     if (fc) {
       std::uint32_t packed;  // PCL packs colour as 0x00RRGGBB (alpha in the top byte for rgba)
       std::memcpy(&packed, point + fc->offset, 4);
+      // The float NaN that stereo clouds write where matching failed is no colour. (Only
+      // that pattern: a real colour with alpha 255 and red >= 128 has NaN bits too.)
+      if ((packed & 0x7fffffffu) == 0x7fc00000u) packed = 0;
       out.rgb.data[3 * p] = static_cast<std::uint8_t>((packed >> 16) & 0xff);
       out.rgb.data[3 * p + 1] = static_cast<std::uint8_t>((packed >> 8) & 0xff);
       out.rgb.data[3 * p + 2] = static_cast<std::uint8_t>(packed & 0xff);
