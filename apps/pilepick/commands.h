@@ -16,5 +16,7 @@ void addDataset(CLI::App& app);
 void addTrain(CLI::App& app);
 void addSegment(CLI::App& app);
 void addEval(CLI::App& app);
+void addPerceive(CLI::App& app);
+void addEvalOcclusion(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   pilepick::cli::addTrain(app);
   pilepick::cli::addSegment(app);
   pilepick::cli::addEval(app);
+  pilepick::cli::addPerceive(app);
+  pilepick::cli::addEvalOcclusion(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,3 +14,8 @@ add_executable(segment_bench segment_bench.cpp)
 target_include_directories(segment_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/modules/segment/src)
 target_link_libraries(segment_bench PRIVATE pilepick::segment pilepick::sensor benchmark::benchmark ${TORCH_LIBRARIES})
 target_compile_definitions(segment_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(occupancy_bench occupancy_bench.cpp)
+target_link_libraries(occupancy_bench PRIVATE pilepick::occupancy pilepick::sensor pilepick::scene benchmark::benchmark)
+target_include_directories(occupancy_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(occupancy_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -37,7 +37,8 @@ RecordedCloud readPcd(const std::filesystem::path& path) {
     throw InputError(file, "header", "is not a valid PCD header");
   if (header.fields.empty()) throw InputError(file, "header", "has no FIELDS: not a PCD file");
   if (header.width == 0 || header.height == 0) throw InputError(file, "POINTS", "the cloud has no points");
-  if (header.width > 8192 || header.height > 8192) throw InputError(file, "WIDTH/HEIGHT", "larger than 8192 x 8192");
+  if (static_cast<std::uint64_t>(header.width) * header.height > 8192ull * 8192ull)
+    throw InputError(file, "WIDTH/HEIGHT", "more than 8192 x 8192 points");
   const pcl::PCLPointField *fx = field(header, "x"), *fy = field(header, "y"), *fz = field(header, "z");
   if (!fx || !fy || !fz) throw InputError(file, "FIELDS", "has no x y z");
   for (const auto* f : {fx, fy, fz})

@@ -138,12 +138,40 @@ void emitPose(YAML::Emitter& out, const Eigen::Isometry3d& pose) {
   out << YAML::EndMap;
 }
 
+void emitCamera(YAML::Emitter& out, const CameraModel& c) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "width" << YAML::Value << c.width << YAML::Key << "height" << YAML::Value << c.height;
+  out << YAML::Key << "fx" << YAML::Value << c.fx << YAML::Key << "fy" << YAML::Value << c.fy;
+  out << YAML::Key << "cx" << YAML::Value << c.cx << YAML::Key << "cy" << YAML::Value << c.cy;
+  out << YAML::Key << "near" << YAML::Value << c.near << YAML::Key << "far" << YAML::Value << c.far;
+  emitPose(out, c.pose);
+  if (c.noise.enabled) {
+    const DepthNoise& n = c.noise;
+    out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "enabled" << YAML::Value << true;
+    out << YAML::Key << "axial_a" << YAML::Value << n.axial_a << YAML::Key << "axial_b" << YAML::Value << n.axial_b;
+    out << YAML::Key << "axial_z0" << YAML::Value << n.axial_z0 << YAML::Key << "lateral_px" << YAML::Value
+        << n.lateral_px;
+    out << YAML::Key << "edge_threshold" << YAML::Value << n.edge_threshold << YAML::Key << "edge_dropout"
+        << YAML::Value << n.edge_dropout << YAML::Key << "seed" << YAML::Value << n.seed;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 CameraModel defaultCamera(const Bin& bin) {
   CameraModel c;
   c.pose = bin.pose * lookAt({0, 0, 0.6}, {0, 0, 0});
   return c;
+}
+
+std::string encodeCamera(const CameraModel& camera) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(9);
+  emitCamera(out, camera);
+  return std::string(out.c_str()) + "\n";
 }
 
 CameraModel loadCamera(const std::string& path) {
@@ -199,25 +227,8 @@ std::string encodeScene(const Scene& scene) {
       << b.table_size.y() << YAML::EndSeq;
   emitPose(out, b.pose);
   out << YAML::EndMap;
-  const CameraModel& c = scene.camera;
-  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "width" << YAML::Value << c.width << YAML::Key << "height" << YAML::Value << c.height;
-  out << YAML::Key << "fx" << YAML::Value << c.fx << YAML::Key << "fy" << YAML::Value << c.fy;
-  out << YAML::Key << "cx" << YAML::Value << c.cx << YAML::Key << "cy" << YAML::Value << c.cy;
-  out << YAML::Key << "near" << YAML::Value << c.near << YAML::Key << "far" << YAML::Value << c.far;
-  emitPose(out, c.pose);
-  if (c.noise.enabled) {
-    const DepthNoise& n = c.noise;
-    out << YAML::Key << "noise" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "enabled" << YAML::Value << true;
-    out << YAML::Key << "axial_a" << YAML::Value << n.axial_a << YAML::Key << "axial_b" << YAML::Value << n.axial_b;
-    out << YAML::Key << "axial_z0" << YAML::Value << n.axial_z0 << YAML::Key << "lateral_px" << YAML::Value
-        << n.lateral_px;
-    out << YAML::Key << "edge_threshold" << YAML::Value << n.edge_threshold << YAML::Key << "edge_dropout"
-        << YAML::Value << n.edge_dropout << YAML::Key << "seed" << YAML::Value << n.seed;
-    out << YAML::EndMap;
-  }
-  out << YAML::EndMap;
+  out << YAML::Key << "camera" << YAML::Value;
+  emitCamera(out, scene.camera);
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
   for (const auto& o : scene.objects) {
     out << YAML::BeginMap << YAML::Key << "class" << YAML::Value << o.class_name;

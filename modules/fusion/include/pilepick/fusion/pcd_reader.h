@@ -16,7 +16,7 @@ struct RecordedCloud {
 };
 
 /// \brief Reads `path`. Throws InputError(file, field, problem) for a missing, truncated or
-/// malformed file, one without x y z, or one larger than 8192 x 8192 points.
+/// malformed file, one without x y z, or one of more than 8192 x 8192 points.
 RecordedCloud readPcd(const std::filesystem::path& path);
 
 }  // namespace pilepick

@@ -55,6 +55,9 @@ Scene loadScene(const std::string& path, const Catalog& catalog);
 /// 0.60 m above the world origin looking straight down. Throws InputError.
 CameraModel loadCamera(const std::string& path);
 
+/// \brief A camera file that loadCamera reads back to the same values.
+std::string encodeCamera(const CameraModel& camera);
+
 /// \brief The scene as YAML that loadScene reads back to the same values.
 std::string encodeScene(const Scene& scene);
 

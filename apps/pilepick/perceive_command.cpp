@@ -1,0 +1,34 @@
+// pilepick perceive SCENE.yaml | --cloud X.pcd [--camera cam.yaml] [--masks M] --segmenter S --out DIR
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "pilepick/pipeline/perceive_job.h"
+
+namespace pilepick::cli {
+
+void addPerceive(CLI::App& app) {
+  auto job = std::make_shared<PerceiveJob>();
+  job->catalog = defaultCatalog();
+  job->model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/full.pt";
+  CLI::App* cmd = app.add_subcommand("perceive", "3D segments, occlusion graph and occupancy of a scene or a recorded cloud");
+  cmd->add_option("scene", job->scene, "Scene YAML (rendered by the synthetic camera)");
+  cmd->add_option("--cloud", job->cloud, "Recorded organized cloud (PCD)");
+  cmd->add_option("--camera", job->camera, "Camera YAML of the cloud (default: intrinsics fitted from its points)");
+  cmd->add_option("--masks", job->masks, "COCO results JSON or a folder of mask PNGs (NAME_CLASS.png)");
+  cmd->add_option("--segmenter", job->segmenter,
+                  "oracle | net | file | cluster (default: oracle for scenes, file with --masks, else cluster)")
+      ->check(CLI::IsMember({"oracle", "net", "file", "cluster"}));
+  cmd->add_option("--model", job->model, "Model file of the net segmenter")->capture_default_str();
+  cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
+  cmd->add_option("--resolution", job->resolution, "Occupancy voxel edge (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
+  cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
+  cmd->add_option("--threads", job->threads, "Threads (0: all cores)");
+  cmd->add_option("--out", job->out, "Output folder")->required();
+  cmd->callback([job] {
+    const int n = runPerceiveJob(*job);
+    std::cout << "perceived " << n << " segments -> " << job->out << "/segments.json\n";
+  });
+}
+
+}  // namespace pilepick::cli

@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// \brief `pilepick perceive`: a scene, or a recorded cloud with masks, to 3D segments, the
+/// occlusion graph and the occupancy of the pile.
+#include <optional>
+#include <string>
+
+#include "pilepick/core/frame.h"
+#include "pilepick/fusion/fusion.h"
+#include "pilepick/occupancy/occupancy_map.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
+
+namespace pilepick {
+
+/// \brief What to perceive and how. Either `scene`, or `cloud` (+ `camera`, + `masks`
+/// unless the segmenter is `cluster`).
+struct PerceiveJob {
+  std::string scene;      ///< scene YAML: rendered by the synthetic camera
+  std::string cloud;      ///< recorded organized PCD
+  std::string camera;     ///< camera YAML for the cloud; without it intrinsics are fitted from the points
+  std::string masks;      ///< COCO results JSON or a folder of mask PNGs (one instance each)
+  std::string segmenter;  ///< oracle | net | file | cluster; empty: oracle for scenes, file with masks, else cluster
+  std::string model;      ///< net backend's model file
+  std::string catalog;
+  std::string out;
+  float score_threshold = 0.3f;
+  double resolution = 0.005;  ///< occupancy voxel edge, metres
+  int threads = 0;
+};
+
+/// \brief One perceived view: the inputs as used and all that fusion made of them.
+struct Perception {
+  std::string source;      ///< the scene or cloud file
+  std::string segmenter;
+  CameraModel camera;
+  Image<float> cloud;      ///< organized, camera frame
+  Image<std::uint8_t> rgb; ///< may be empty
+  std::optional<Bin> bin;  ///< known for scenes
+  std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
+  Instances instances;
+  Fusion fusion;
+  Bounds3 bounds;          ///< the occupancy's region
+};
+
+/// \brief Loads, segments and fuses (no files written). Throws InputError on bad input.
+Perception perceive(const PerceiveJob& job, const Catalog& catalog);
+
+/// \brief The occupancy of a perceived view over its bounds.
+OccupancyMap occupancyOf(const Perception& perception, double resolution);
+
+/// \brief Writes segments.json, occlusion.json, occlusion.dot, segments.pcd,
+/// occupancy.bt, occupancy.ot and overlay.png into `out`, and the inputs as fused:
+/// cloud.pcd, camera.yaml and instances.json (COCO results), from which `perceive --cloud
+/// --camera --masks` repeats the run.
+void writePerception(const Perception& perception, const OccupancyMap& occupancy, const std::string& out);
+
+/// \brief perceive + occupancyOf + writePerception; returns the number of segments.
+int runPerceiveJob(const PerceiveJob& job);
+
+}  // namespace pilepick

@@ -1,0 +1,118 @@
+#include "pilepick/pipeline/occlusion_eval_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "pilepick/core/error.h"
+#include "pilepick/core/progress.h"
+#include "pilepick/dataset/coco_amodal_reader.h"
+#include "pilepick/fusion/occlusion_builder.h"
+#include "pilepick/fusion/surface_ownership.h"
+#include "pilepick/segment/net_segmenter.h"
+
+namespace pilepick {
+namespace {
+
+double maskIou(const Mask& a, const Mask& b) {
+  std::size_t inter = 0, uni = 0;
+  for (std::size_t p = 0; p < a.pixels(); ++p) {
+    inter += a.data[p] && b.data[p];
+    uni += a.data[p] || b.data[p];
+  }
+  return uni ? static_cast<double>(inter) / uni : 0.0;
+}
+
+// Greedy one-to-one matching, best score first, as COCO matches detections.
+std::vector<int> matchByIou(const Instances& predicted, const Instances& truth) {
+  std::vector<int> order(predicted.size()), match(predicted.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return predicted[a].score > predicted[b].score; });
+  std::vector<char> taken(truth.size(), 0);
+  for (const int k : order) {
+    double best = 0.5;
+    int best_t = -1;
+    for (std::size_t t = 0; t < truth.size(); ++t) {
+      if (taken[t]) continue;
+      const double iou = maskIou(predicted[k].full, truth[t].full);
+      if (iou >= best) {
+        best = iou;
+        best_t = static_cast<int>(t);
+      }
+    }
+    if (best_t >= 0) {
+      match[k] = best_t;
+      taken[best_t] = 1;
+    }
+  }
+  return match;
+}
+
+}  // namespace
+
+OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
+  const std::vector<GtImage> images = readCocoAmodal(job.ground_truth);
+  const std::string root = std::filesystem::path(job.ground_truth).parent_path().string();
+  std::unique_ptr<NetSegmenter> net;
+  if (job.segmenter == "net") {
+    NetDecode decode;
+    decode.score_threshold = job.score_threshold;
+    net = std::make_unique<NetSegmenter>(job.model, decode, job.threads);
+  } else if (job.segmenter != "oracle") {
+    throw InputError("--segmenter", "", "unknown segmenter '" + job.segmenter + "' (oracle, net)");
+  }
+  const int count = job.limit > 0 ? std::min<int>(job.limit, static_cast<int>(images.size())) : static_cast<int>(images.size());
+  OcclusionTally total;
+  Progress progress("images", count, count < 10);
+  for (int n = 0; n < count; ++n) {
+    const GtImage& image = images[n];
+    const Image<float> depth = loadDepth(image, root);
+    if (depth.empty()) throw InputError(job.ground_truth, "images[" + std::to_string(n) + "].depth_file_name", "missing: depth is needed");
+    Instances truth;
+    Image<std::uint16_t> true_owner(depth.width, depth.height, 1, 0);
+    for (const GtObject& o : image.objects) {
+      const Mask visible = decodeRle(o.visible);
+      if (countPixels(visible) == 0) continue;  // nothing to see: no segmenter can know it
+      Instance inst;
+      inst.class_id = o.class_id;
+      inst.full = decodeRle(o.full);
+      inst.box = boundingBox(inst.full);
+      for (std::size_t p = 0; p < visible.pixels(); ++p)
+        if (visible.data[p]) true_owner.data[p] = static_cast<std::uint16_t>(truth.size() + 1);
+      truth.push_back(std::move(inst));
+    }
+    const OcclusionGraph true_graph = buildOcclusionGraph(depth, truth, true_owner);
+
+    Instances predicted;
+    std::vector<int> match;
+    if (net) {
+      const Image<std::uint8_t> rgb = loadRgb(image, root);
+      SegmentInput in;
+      in.rgb = &rgb;
+      in.depth = &depth;
+      in.image_id = image.id;
+      predicted = net->segment(in);
+      match = matchByIou(predicted, truth);
+    } else {
+      predicted = truth;
+      for (std::size_t k = 0; k < truth.size(); ++k) match.push_back(static_cast<int>(k));
+    }
+    const Image<std::uint16_t> owners = assignSurfaces(depth, predicted);
+    OcclusionTally t = scoreOcclusion(buildOcclusionGraph(depth, predicted, owners), true_graph, match);
+    if (!net)
+      for (std::size_t p = 0; p < depth.pixels(); ++p) {
+        int covering = 0;
+        for (const auto& inst : truth) covering += inst.full.data[p];
+        if (covering < 2 || !std::isfinite(depth.data[p])) continue;
+        ++t.overlap_pixels;
+        t.owned_correctly += owners.data[p] == true_owner.data[p];
+      }
+    total += t;
+    progress.tick();
+  }
+  progress.finish();
+  return total;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,235 @@
+#include "pilepick/pipeline/perceive_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "pilepick/core/error.h"
+#include "pilepick/core/rle.h"
+#include "pilepick/dataset/coco_results.h"
+#include "pilepick/fusion/cluster_segmenter.h"
+#include "pilepick/fusion/pcd_reader.h"
+#include "pilepick/segment/net_segmenter.h"
+#include "pilepick/sensor/depth_camera.h"
+#include "pilepick/viz/png.h"
+
+namespace pilepick {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Masks from a COCO results file: the records of its one image (or of all, when they
+// name one image), checked against the cloud's size and the catalog.
+Instances instancesFromResults(const std::string& path, int width, int height, const Catalog& catalog, float min_score) {
+  const std::vector<PredictionRecord> records = readCocoResults(path);
+  Instances out;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const PredictionRecord& r = records[k];
+    const std::string field = "[" + std::to_string(k) + "]";
+    if (r.image_id != records[0].image_id)
+      throw InputError(path, field + ".image_id", "predictions for more than one image; give one image's");
+    if (r.mask.width != width || r.mask.height != height)
+      throw InputError(path, field + ".segmentation.size",
+                       "mask is " + std::to_string(r.mask.width) + "x" + std::to_string(r.mask.height) + ", the cloud " +
+                           std::to_string(width) + "x" + std::to_string(height));
+    if (r.category_id != 0 && !catalog.findId(r.category_id))
+      throw InputError(path, field + ".category_id", "class " + std::to_string(r.category_id) + " is not in the catalog");
+    if (r.score < min_score) continue;
+    Instance inst;
+    inst.class_id = r.category_id;
+    inst.score = r.score;
+    inst.full = decodeRle(r.mask);
+    if (!r.visible.counts.empty()) inst.visible = decodeRle(r.visible);
+    inst.box = boundingBox(inst.full);
+    out.push_back(std::move(inst));
+  }
+  return out;
+}
+
+// Masks from a folder of PNGs, one instance each, in name order; "NAME_CLASS.png" names
+// the class when CLASS is a catalog class.
+Instances instancesFromFolder(const fs::path& dir, int width, int height, const Catalog& catalog) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".png") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(dir.string(), "", "no mask PNGs in the folder");
+  Instances out;
+  for (const auto& f : files) {
+    const Image<std::uint8_t> png = readPng(f.string());
+    if (png.width != width || png.height != height)
+      throw InputError(f.string(), "size",
+                       "mask is " + std::to_string(png.width) + "x" + std::to_string(png.height) + ", the cloud " +
+                           std::to_string(width) + "x" + std::to_string(height));
+    Instance inst;
+    inst.full = Mask(width, height, 1, 0);
+    for (std::size_t p = 0; p < inst.full.pixels(); ++p) inst.full.data[p] = png.data[p * png.channels] > 127;
+    const std::string stem = f.stem().string();
+    const auto underscore = stem.find('_');
+    if (underscore != std::string::npos)
+      for (std::size_t at = underscore; at != std::string::npos; at = stem.find('_', at + 1))
+        if (const ObjectClass* c = catalog.find(stem.substr(at + 1))) {
+          inst.class_id = c->id;
+          break;
+        }
+    inst.box = boundingBox(inst.full);
+    out.push_back(std::move(inst));
+  }
+  return out;
+}
+
+// The bin's interior and the space above it, as a world-frame axis-aligned region.
+Bounds3 binBounds(const Bin& bin) {
+  Bounds3 b{Eigen::Vector3d::Constant(INFINITY), Eigen::Vector3d::Constant(-INFINITY)};
+  const double hx = bin.inner_size.x() / 2, hy = bin.inner_size.y() / 2, top = bin.wall_height + 0.10;
+  for (const double x : {-hx, hx})
+    for (const double y : {-hy, hy})
+      for (const double z : {-0.01, top}) {  // a little below the floor: floor points sit on a voxel boundary
+        const Eigen::Vector3d p = bin.pose * Eigen::Vector3d(x, y, z);
+        b.min = b.min.cwiseMin(p);
+        b.max = b.max.cwiseMax(p);
+      }
+  return b;
+}
+
+// For recorded clouds: around the segments' points, or the bulk of the cloud when none.
+Bounds3 recordedBounds(const Perception& p) {
+  std::vector<Eigen::Vector3f> pts;
+  for (const auto& s : p.fusion.segments) pts.insert(pts.end(), s.points.begin(), s.points.end());
+  double margin = 0.05;
+  if (pts.empty()) {
+    margin = 0;
+    for (std::size_t i = 0; i < p.cloud.pixels(); i += 7) {
+      const Eigen::Vector3f c(p.cloud.data[3 * i], p.cloud.data[3 * i + 1], p.cloud.data[3 * i + 2]);
+      if (c.allFinite()) pts.push_back((p.camera.pose * c.cast<double>()).cast<float>());
+    }
+  }
+  if (pts.empty()) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Bounds3 b;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<float> v;
+    v.reserve(pts.size());
+    for (const auto& q : pts) v.push_back(q[axis]);
+    std::sort(v.begin(), v.end());
+    // The 1st and 99th percentiles: a few stray points must not blow the region up.
+    b.min[axis] = v[v.size() / 100] - margin;
+    b.max[axis] = v[v.size() - 1 - v.size() / 100] + margin;
+  }
+  b.max.z() += 0.10;  // the space above the objects, where a gripper comes from
+  return b;
+}
+
+}  // namespace
+
+Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
+  Perception p;
+  std::string segmenter = job.segmenter;
+  if (segmenter.empty()) segmenter = !job.scene.empty() ? "oracle" : !job.masks.empty() ? "file" : "cluster";
+  if (segmenter != "oracle" && segmenter != "net" && segmenter != "file" && segmenter != "cluster")
+    throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (oracle, net, file, cluster)");
+  p.segmenter = segmenter;
+  if (job.scene.empty() == job.cloud.empty()) throw InputError("perceive", "", "give a scene or --cloud, not both or neither");
+
+  if (!job.scene.empty()) {
+    p.source = job.scene;
+    const Scene scene = loadScene(job.scene, catalog);
+    p.frame = renderScene(scene, catalog);
+    p.camera = p.frame->camera;
+    p.cloud = p.frame->cloud;
+    p.rgb = p.frame->rgb;
+    p.bin = scene.bin;
+  } else {
+    p.source = job.cloud;
+    RecordedCloud rec = readPcd(job.cloud);
+    if (rec.cloud.height < 2)
+      throw InputError(job.cloud, "HEIGHT", "the cloud is unorganized (height 1): masks need one point per pixel");
+    if (rec.finite_points == 0) throw InputError(job.cloud, "DATA", "the cloud has no finite point");
+    if (!job.camera.empty()) {
+      p.camera = loadCamera(job.camera);
+      if (p.camera.width != rec.cloud.width || p.camera.height != rec.cloud.height)
+        throw InputError(job.camera, "width/height",
+                         "camera is " + std::to_string(p.camera.width) + "x" + std::to_string(p.camera.height) +
+                             ", the cloud " + std::to_string(rec.cloud.width) + "x" + std::to_string(rec.cloud.height));
+    } else {
+      try {
+        p.camera = fitIntrinsics(rec.cloud);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(job.cloud, "DATA", e.what());
+      }
+      p.camera.pose = defaultCamera(Bin{}).pose;  // no pose known: looking straight down
+    }
+    p.cloud = std::move(rec.cloud);
+    p.rgb = std::move(rec.rgb);
+  }
+
+  const int W = p.cloud.width, H = p.cloud.height;
+  if (segmenter == "oracle") {
+    if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
+    // Full masks only: who owns each overlap is fusion's to find out, as with any segmenter.
+    for (std::size_t i = 0; i < p.frame->objects.size(); ++i) {
+      if (countPixels(p.frame->visibleMask(i)) == 0) continue;
+      Instance inst;
+      inst.class_id = p.frame->objects[i].class_id;
+      inst.full = p.frame->objects[i].full;
+      inst.box = boundingBox(inst.full);
+      p.instances.push_back(std::move(inst));
+    }
+  } else if (segmenter == "file") {
+    if (job.masks.empty()) throw InputError("--masks", "", "the file segmenter needs --masks");
+    if (!fs::exists(job.masks)) throw InputError(job.masks, "", "does not exist");
+    p.instances = fs::is_directory(job.masks) ? instancesFromFolder(job.masks, W, H, catalog)
+                                              : instancesFromResults(job.masks, W, H, catalog, job.score_threshold);
+  } else if (segmenter == "net") {
+    NetDecode decode;
+    decode.score_threshold = job.score_threshold;
+    NetSegmenter net(job.model, decode, job.threads);
+    const Image<float> depth = depthOfCloud(p.cloud);
+    SegmentInput in;
+    in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
+    in.depth = &depth;
+    p.instances = net.segment(in);
+  } else {
+    ClusterConfig cfg;
+    if (p.bin) {
+      OrientedBox inside;
+      inside.center = p.bin->pose * Eigen::Vector3d(0, 0, p.bin->wall_height / 2 + 0.05);
+      inside.rotation = Eigen::Quaterniond(p.bin->pose.linear());
+      // Stay clear of the walls so they do not join the objects.
+      inside.size = {p.bin->inner_size.x() - 0.01, p.bin->inner_size.y() - 0.01, p.bin->wall_height + 0.1};
+      cfg.region = inside;
+    }
+    p.instances = clusterInstances(p.cloud, p.camera, cfg);
+  }
+
+  std::map<int, std::string> names;
+  for (const auto& c : catalog.classes()) names[c.id] = c.name;
+  FusionConfig fcfg;
+  if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
+  try {
+    p.fusion = fuse(p.cloud, p.camera, p.instances, names, fcfg);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(job.masks.empty() ? p.source : job.masks, "", e.what());
+  }
+  p.bounds = p.bin ? binBounds(*p.bin) : recordedBounds(p);
+  return p;
+}
+
+OccupancyMap occupancyOf(const Perception& p, double resolution) {
+  OccupancyConfig cfg;
+  cfg.resolution = resolution;
+  // Keep the region within a few million voxels: a recorded room is not a bin.
+  const Eigen::Vector3d extent = p.bounds.max - p.bounds.min;
+  while (extent.x() * extent.y() * extent.z() / std::pow(cfg.resolution, 3) > 8e6) cfg.resolution *= 2;
+  return OccupancyMap::fromDepth(depthOfCloud(p.cloud), p.camera, p.fusion.owners, p.bounds, cfg);
+}
+
+int runPerceiveJob(const PerceiveJob& job) {
+  const Catalog catalog = Catalog::load(job.catalog);
+  const Perception p = perceive(job, catalog);
+  const OccupancyMap occupancy = occupancyOf(p, job.resolution);
+  writePerception(p, occupancy, job.out);
+  return static_cast<int>(p.fusion.segments.size());
+}
+
+}  // namespace pilepick

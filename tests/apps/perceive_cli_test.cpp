@@ -1,0 +1,121 @@
+// pilepick perceive: on the default scene, on a recorded frame and its bad variants.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/pcd_writer.h"
+#include "pilepick/core/rle.h"
+#include "run_cli.h"
+
+using namespace pilepick;
+using namespace pilepick::testing;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFrame = sourcePath("datasets/regression/box_on_box");
+
+json masks() {
+  std::ifstream in(kFrame / "masks.json");
+  return json::parse(in);
+}
+
+std::string recordedArgs(const std::string& cloud, const std::string& masks_file) {
+  return "perceive --cloud " + cloud + " --camera " + (kFrame / "camera.yaml").string() + " --masks " + masks_file;
+}
+
+void expectRejected(const TempDir& dir, const std::string& args, const std::string& file, const std::string& message) {
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick(args + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_EQ(r.err.rfind(file, 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "output left behind";
+}
+
+}  // namespace
+
+TEST(PerceiveCli, TheDefaultSceneGivesEveryFile) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --out " + out.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"segments.json", "occlusion.json", "occlusion.dot", "segments.pcd", "occupancy.bt", "occupancy.ot",
+                        "overlay.png", "cloud.pcd", "camera.yaml", "instances.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream in(out / "segments.json");
+  const json s = json::parse(in);
+  // The tuna can is hidden under the cereal box: the oracle (visible objects only) omits it.
+  ASSERT_EQ(s["segments"].size(), 11u);
+  int covered = 0;
+  for (const auto& seg : s["segments"]) covered += !seg["uncovered"].get<bool>();
+  EXPECT_GE(covered, 5);
+}
+
+TEST(PerceiveCli, BadRecordedInputIsRejectedWithOneLine) {
+  const TempDir dir;
+  const std::string cloud = (kFrame / "cloud.pcd").string();
+
+  json wrong_size = masks();
+  wrong_size[0]["segmentation"]["size"] = {48, 64};
+  expectRejected(dir, recordedArgs(cloud, dir.write("size.json", wrong_size.dump())), dir.path().string() + "/size.json",
+                 "[0].segmentation");
+
+  json unknown_class = masks();
+  unknown_class[1]["category_id"] = 99;
+  expectRejected(dir, recordedArgs(cloud, dir.write("class.json", unknown_class.dump())),
+                 dir.path().string() + "/class.json", "[1].category_id: class 99 is not in the catalog");
+
+  const std::string masks_file = (kFrame / "masks.json").string();
+  Image<float> nan_cloud(160, 120, 3, NAN);
+  expectRejected(dir, recordedArgs(dir.write("nan.pcd", encodePcd(nan_cloud, nullptr)), masks_file),
+                 dir.path().string() + "/nan.pcd", "no finite point");
+
+  Image<float> row(160 * 120, 1, 3, 0.5f);
+  expectRejected(dir, recordedArgs(dir.write("row.pcd", encodePcd(row, nullptr)), masks_file),
+                 dir.path().string() + "/row.pcd", "unorganized");
+
+  std::ifstream in(cloud, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  expectRejected(dir, recordedArgs(dir.write("cut.pcd", bytes.substr(0, bytes.size() / 2)), masks_file),
+                 dir.path().string() + "/cut.pcd", "DATA");
+}
+
+TEST(PerceiveCli, AnEmptyMaskIsReportedAsAHiddenSegment) {
+  const TempDir dir;
+  json m = masks();
+  json empty = m[0];
+  empty["segmentation"]["counts"] = rleCountsToString({160 * 120});
+  m.push_back(empty);
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick(recordedArgs((kFrame / "cloud.pcd").string(), dir.write("m.json", m.dump())) +
+                                      " --out " + out.string(),
+                                  dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "segments.json");
+  const json s = json::parse(in);
+  ASSERT_EQ(s["segments"].size(), 3u);
+  EXPECT_EQ(s["segments"][2]["visible_points"], 0);
+  EXPECT_EQ(s["segments"][2]["full_pixels"], 0);
+}
+
+TEST(PerceiveCli, RecordedCloudsWorkWithTheClusterSegmenter) {
+  const fs::path folder = sourcePath("../shared/recorded");
+  if (!fs::is_directory(folder)) GTEST_SKIP() << "no recorded clouds at " << folder;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().extension() != ".pcd") continue;
+    const TempDir dir;
+    const fs::path out = dir.path() / "out";
+    const CliResult r = runPilepick("perceive --cloud " + e.path().string() + " --segmenter cluster --out " + out.string(), dir);
+    ASSERT_EQ(r.exit_code, 0) << e.path() << ": " << r.err;
+    std::ifstream in(out / "segments.json");
+    const json s = json::parse(in);
+    EXPECT_GE(s["segments"].size(), 1u) << e.path();
+    for (const auto& seg : s["segments"]) EXPECT_GT(seg["visible_points"].get<int>(), 100) << e.path();
+  }
+}

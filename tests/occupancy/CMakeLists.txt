@@ -1,0 +1,2 @@
+pilepick_test(occupancy_test occupancy_map_test.cpp)
+target_link_libraries(occupancy_test PRIVATE pilepick::occupancy)
