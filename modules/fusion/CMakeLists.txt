@@ -11,7 +11,8 @@ pilepick_module(fusion
   src/segment_builder.cpp
   src/surface_ownership.cpp
 )
-target_link_libraries(pilepick_fusion PUBLIC pilepick::core)
+find_package(Threads REQUIRED)
+target_link_libraries(pilepick_fusion PUBLIC pilepick::core PRIVATE Threads::Threads)
 # PCL stays private: no public header of this module includes it.
 target_include_directories(pilepick_fusion SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(pilepick_fusion PRIVATE ${PCL_DEFINITIONS})

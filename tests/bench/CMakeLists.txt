@@ -19,3 +19,12 @@ add_executable(occupancy_bench occupancy_bench.cpp)
 target_link_libraries(occupancy_bench PRIVATE pilepick::occupancy pilepick::sensor pilepick::scene benchmark::benchmark)
 target_include_directories(occupancy_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(occupancy_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# PCL only for the reference (its k-d tree outlier removal); MPI's C targets come first.
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common filters kdtree search)
+add_executable(fusion_bench fusion_bench.cpp)
+target_include_directories(fusion_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fusion_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(fusion_bench PRIVATE pilepick::fusion pilepick::sensor pilepick::scene benchmark::benchmark ${PCL_LIBRARIES})
+target_compile_definitions(fusion_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

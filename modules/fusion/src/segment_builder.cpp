@@ -1,8 +1,10 @@
 #include "pilepick/fusion/segment_builder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include "pilepick/fusion/principal_box.h"
 
@@ -106,7 +108,7 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
   const Eigen::Matrix3f rot = camera.pose.linear().cast<float>();
   const Eigen::Vector3f trans = camera.pose.translation().cast<float>();
   Segments segments(instances.size());
-  for (std::size_t i = 0; i < instances.size(); ++i) {
+  auto build = [&](std::size_t i) {
     const Instance& inst = instances[i];
     Segment& seg = segments[i];
     const auto label = static_cast<std::uint16_t>(i + 1);
@@ -116,7 +118,16 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
     seg.class_name = name != class_names.end() ? name->second : "object";
     seg.score = inst.score;
     seg.full = inst.full;
-    seg.visible = maskOfLabel(owners, label);
+    seg.visible = Mask(inst.full.width, inst.full.height, 1, 0);
+    for (const std::size_t p : pixels[i]) seg.visible.data[p] = 1;
+    const PixelBox box = boundingBox(inst.full);
+    auto forEachFullPixel = [&](auto&& f) {
+      for (int v = box.y; v < box.y + box.height; ++v)
+        for (int u = box.x; u < box.x + box.width; ++u) {
+          const std::size_t p = static_cast<std::size_t>(v) * W + u;
+          if (inst.full.data[p]) f(u, v, p);
+        }
+    };
 
     const std::vector<std::size_t> kept = inliers(cloud, owners, label, pixels[i], config);
     seg.points.reserve(kept.size());
@@ -131,8 +142,9 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
       normal_sum += n.cast<double>();
       if (seg.points.size() == 1 || world.z() > seg.top.z()) seg.top = world.cast<double>();
     }
-    const std::size_t full_px = countPixels(inst.full);
-    seg.hidden_fraction = full_px ? 1.0 - static_cast<double>(countPixels(seg.visible)) / full_px : 1.0;
+    std::size_t full_px = 0;
+    forEachFullPixel([&](int, int, std::size_t) { ++full_px; });
+    seg.hidden_fraction = full_px ? 1.0 - static_cast<double>(pixels[i].size()) / full_px : 1.0;
 
     double top_height = 0, bottom = 0;
     if (!seg.points.empty()) {
@@ -145,9 +157,10 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
     } else {
       // Seen through its mask only: it lies below the surfaces observed over that mask.
       std::vector<float> heights;
-      for (std::size_t p = 0; p < N; ++p)
-        if (inst.full.data[p] && std::isfinite(cloud.data[3 * p + 2])) heights.push_back((rot * cloudPoint(cloud, p) + trans).z());
-      if (heights.empty()) continue;
+      forEachFullPixel([&](int, int, std::size_t p) {
+        if (std::isfinite(cloud.data[3 * p + 2])) heights.push_back((rot * cloudPoint(cloud, p) + trans).z());
+      });
+      if (heights.empty()) return;
       std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
       top_height = bottom = heights[heights.size() / 2];
     }
@@ -155,13 +168,11 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
 
     // The hidden part's extent: the full mask's footprint where its rays cross the top height.
     std::vector<Eigen::Vector3f> footprint;
-    const int step = full_px > 20000 ? 2 : 1;
-    for (std::size_t p = 0; p < N; ++p) {
-      const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
-      if (!inst.full.data[p] || u % step || v % step) continue;
+    const int step = full_px > 5000 ? 2 : 1;
+    forEachFullPixel([&](int u, int v, std::size_t) {
       Eigen::Vector3f x;
-      if (rayAtHeight(camera, u, v, top_height, x)) footprint.push_back(x);
-    }
+      if (u % step == 0 && v % step == 0 && rayAtHeight(camera, u, v, top_height, x)) footprint.push_back(x);
+    });
     seg.full_box = principalFootprint(footprint, bottom, top_height);
     if (seg.points.empty()) {
       seg.centroid = seg.full_box.center;
@@ -169,7 +180,18 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
       seg.top.z() = top_height;
       seg.box = seg.full_box;
     }
-  }
+  };
+  // Segments are independent: both cores take turns, each writing only its own.
+  const unsigned workers = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()),
+                                              static_cast<unsigned>(instances.size()));
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < instances.size(); i = next++) build(i);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
   return segments;
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 namespace pilepick {
@@ -13,8 +14,11 @@ namespace {
 /// Candidate sets per pixel as bit words, so any number of instances fits.
 class CandidateSets {
 public:
-  CandidateSets(std::size_t pixels, std::size_t instances)
-      : words_((instances + 63) / 64), bits_(pixels * words_, 0) {}
+  /// Reuses `bits` as storage: the buffers of one frame serve the next.
+  CandidateSets(std::size_t pixels, std::size_t instances, std::vector<std::uint64_t>& bits)
+      : words_((instances + 63) / 64), bits_(bits) {
+    bits_.assign(pixels * words_, 0);
+  }
   void add(std::size_t p, std::size_t i) { bits_[p * words_ + i / 64] |= std::uint64_t{1} << (i % 64); }
   bool has(std::size_t p, std::size_t i) const { return (bits_[p * words_ + i / 64] >> (i % 64)) & 1u; }
   template <typename F>
@@ -26,7 +30,16 @@ public:
 
 private:
   std::size_t words_;
-  std::vector<std::uint64_t> bits_;
+  std::vector<std::uint64_t>& bits_;
+};
+
+/// Per-thread buffers the size of the image. Fresh pages cost a fault each, which on this
+/// kind of machine costs more than the whole flood; an online loop fuses frame after frame.
+struct Scratch {
+  std::vector<std::uint64_t> candidates;
+  std::vector<std::uint8_t> count, visible_count, seen;
+  std::vector<std::uint16_t> visible_owner;
+  std::vector<float> worst, sum;
 };
 
 void checkSize(const Mask& m, const Image<float>& depth, std::size_t i, const char* what) {
@@ -43,18 +56,23 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
   const std::size_t N = static_cast<std::size_t>(W) * H;
   if (instances.size() >= 65535) throw std::invalid_argument("assignSurfaces: more than 65534 instances");
   Image<std::uint16_t> owner(W, H, 1, 0);
-  CandidateSets cand(N, instances.size());
-  std::vector<std::uint8_t> count(N, 0), visible_count(N, 0);
-  std::vector<std::uint16_t> visible_owner(N, 0);
+  thread_local Scratch scratch;
+  CandidateSets cand(N, instances.size(), scratch.candidates);
+  std::vector<std::uint8_t>&count = scratch.count, &visible_count = scratch.visible_count;
+  std::vector<std::uint16_t>& visible_owner = scratch.visible_owner;
+  count.assign(N, 0);
+  visible_count.assign(N, 0);
+  visible_owner.assign(N, 0);
   for (std::size_t i = 0; i < instances.size(); ++i) {
     checkSize(instances[i].full, depth, i, "full");
-    if (!instances[i].visible.empty()) checkSize(instances[i].visible, depth, i, "visible");
+    const bool has_visible = !instances[i].visible.empty();
+    if (has_visible) checkSize(instances[i].visible, depth, i, "visible");
     for (std::size_t p = 0; p < N; ++p) {
       if (instances[i].full.data[p]) {
         cand.add(p, i);
         if (count[p] < 255) ++count[p];
       }
-      if (!instances[i].visible.empty() && instances[i].visible.data[p]) {
+      if (has_visible && instances[i].visible.data[p]) {
         visible_owner[p] = static_cast<std::uint16_t>(i + 1);
         if (visible_count[p] < 255) ++visible_count[p];
       }
@@ -68,15 +86,17 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
   // from the surface extrapolated from the two pixels behind it, so a flood runs freely
   // along smooth and curved surfaces but pays at a crease, where one object meets another.
   struct Item {
-    double worst, sum;
-    std::size_t pixel;
+    float worst, sum;
+    std::uint32_t pixel;
     std::uint16_t label;
     bool operator>(const Item& o) const {
       return std::tie(worst, sum, pixel, label) > std::tie(o.worst, o.sum, o.pixel, o.label);
     }
   };
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  std::vector<double> worst(N, INFINITY), sum(N, INFINITY);
+  std::vector<float>&worst = scratch.worst, &sum = scratch.sum;
+  worst.assign(N, INFINITY);
+  sum.assign(N, INFINITY);
   for (std::size_t p = 0; p < N; ++p) {
     if (!valid(p) || count[p] == 0) continue;
     std::uint16_t label = 0;
@@ -85,13 +105,27 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
     if (label) {
       owner.data[p] = label;
       worst[p] = sum[p] = 0;
-      queue.push({0.0, 0.0, p, label});
+    }
+  }
+  // Only seeds on the border of contested pixels start floods: the rest is settled.
+  const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+  for (std::size_t p = 0; p < N; ++p) {
+    if (!owner.data[p]) continue;
+    const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
+    for (int k = 0; k < 4; ++k) {
+      const int nu = u + du[k], nv = v + dv[k];
+      if (nu < 0 || nv < 0 || nu >= W || nv >= H) continue;
+      const std::size_t q = static_cast<std::size_t>(nv) * W + nu;
+      if (!owner.data[q] && count[q] > 1) {
+        queue.push({0.f, 0.f, static_cast<std::uint32_t>(p), owner.data[p]});
+        break;
+      }
     }
   }
 
-  // "behind[p] has i": the flood of i met a step towards the camera at p, so i is hidden there.
-  CandidateSets behind(N, instances.size());
-  const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+  // behind[p] holds i when the flood of i met a step towards the camera at p: i is hidden
+  // there. Such steps are rare, so the sets are kept sparse.
+  std::unordered_map<std::size_t, std::vector<std::uint16_t>> behind;
   auto flood = [&]() {
     while (!queue.empty()) {
       const Item item = queue.top();
@@ -108,7 +142,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
         if (visible_count[q] == 1 && visible_owner[q] != label) continue;
         const double step = depth.data[q] - depth.data[p];
         if (std::abs(step) > config.max_step) {
-          if (step < 0) behind.add(q, label - 1u);
+          if (step < 0) behind[q].push_back(static_cast<std::uint16_t>(label - 1u));
           continue;
         }
         double bend = std::abs(step);
@@ -117,12 +151,12 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
           const std::size_t b = static_cast<std::size_t>(bv) * W + bu;
           if (owner.data[b] == label && valid(b)) bend = std::abs(step - (depth.data[p] - depth.data[b]));
         }
-        const double nw = std::max(item.worst, bend), ns = item.sum + bend;
+        const float nw = std::max(item.worst, static_cast<float>(bend)), ns = item.sum + static_cast<float>(bend);
         if (nw < worst[q] || (nw == worst[q] && ns < sum[q])) {
           worst[q] = nw;
           sum[q] = ns;
           owner.data[q] = label;
-          queue.push({nw, ns, q, label});
+          queue.push({nw, ns, static_cast<std::uint32_t>(q), label});
         }
       }
     }
@@ -131,18 +165,24 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
 
   // Overlap regions no flood reached: the one candidate not known to lie behind them owns
   // them; its new seeds flood on. Repeat until nothing changes.
+  std::vector<std::uint8_t>& seen = scratch.seen;
+  seen.assign(N, 0);
+  std::vector<std::size_t> touched;
   for (bool changed = true; changed;) {
     changed = false;
-    std::vector<std::uint8_t> seen(N, 0);
+    for (const std::size_t p : touched) seen[p] = 0;
+    touched.clear();
     for (std::size_t start = 0; start < N; ++start) {
       if (seen[start] || owner.data[start] || !valid(start) || count[start] < 2) continue;
       std::vector<std::size_t> region{start};
       seen[start] = 1;
+      touched.push_back(start);
       std::vector<std::uint8_t> excluded(instances.size(), 0), present(instances.size(), 0);
       for (std::size_t r = 0; r < region.size(); ++r) {
         const std::size_t p = region[r];
         cand.forEach(p, [&](std::size_t i) { present[i] = 1; });
-        behind.forEach(p, [&](std::size_t i) { excluded[i] = 1; });
+        if (const auto it = behind.find(p); it != behind.end())
+          for (const std::uint16_t i : it->second) excluded[i] = 1;
         const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
         for (int k = 0; k < 4; ++k) {
           const int nu = u + du[k], nv = v + dv[k];
@@ -151,6 +191,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
           if (seen[q] || owner.data[q] || !valid(q) || count[q] < 2) continue;
           if (std::abs(depth.data[q] - depth.data[p]) > config.max_step) continue;
           seen[q] = 1;
+          touched.push_back(q);
           region.push_back(q);
         }
       }
@@ -165,8 +206,8 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
       for (const std::size_t p : region)
         if (cand.has(p, static_cast<std::size_t>(remaining))) {
           owner.data[p] = label;
-          worst[p] = sum[p] = 0;
-          queue.push({0.0, 0.0, p, label});
+          worst[p] = sum[p] = 0.f;
+          queue.push({0.f, 0.f, static_cast<std::uint32_t>(p), label});
           changed = true;
         }
     }

@@ -1,0 +1,106 @@
+// Fusion of the default scene (640 x 480, 11 visible instances, full masks only) into
+// segments and the occlusion graph, stage by stage. The reference is what a plain PCL
+// pipeline spends on one step of it: pcl::StatisticalOutlierRemoval (k-d tree, k = 8) over
+// the same segments' points, which fusion replaces by the same criterion on the organized
+// neighbourhood.
+//   build/release/tests/bench/fusion_bench
+#include <map>
+
+#include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/point_types.h>
+
+#include "pilepick/fusion/fusion.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
+#include "pilepick/sensor/depth_camera.h"
+#include "ratio_reporter.h"
+
+using namespace pilepick;
+
+namespace {
+
+struct Input {
+  Frame frame;
+  Instances instances;
+  Image<float> depth;
+  Image<std::uint16_t> owners;
+};
+
+const Input& input() {
+  static const Input in = [] {
+    const Catalog catalog = Catalog::load(PILEPICK_SOURCE_DIR "/configs/catalog.yaml");
+    Input r;
+    r.frame = renderScene(loadScene(PILEPICK_SOURCE_DIR "/datasets/scenes/demo.yaml", catalog), catalog);
+    for (std::size_t i = 0; i < r.frame.objects.size(); ++i) {
+      if (countPixels(r.frame.visibleMask(i)) == 0) continue;
+      Instance inst;
+      inst.class_id = r.frame.objects[i].class_id;
+      inst.full = r.frame.objects[i].full;
+      r.instances.push_back(inst);
+    }
+    r.depth = depthOfCloud(r.frame.cloud);
+    r.owners = assignSurfaces(r.depth, r.instances);
+    return r;
+  }();
+  return in;
+}
+
+void fusion(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) benchmark::DoNotOptimize(fuse(in.frame.cloud, in.frame.camera, in.instances, {}));
+  state.counters["instances"] = static_cast<double>(in.instances.size());
+}
+
+void ownership(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) benchmark::DoNotOptimize(assignSurfaces(in.depth, in.instances));
+}
+
+void segments(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) benchmark::DoNotOptimize(buildSegments(in.frame.cloud, in.frame.camera, in.instances, in.owners, {}));
+}
+
+void graph(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) benchmark::DoNotOptimize(buildOcclusionGraph(in.depth, in.instances, in.owners));
+}
+
+void pclOutlierRemoval(benchmark::State& state) {
+  const Input& in = input();
+  std::map<int, pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
+  std::size_t points = 0;
+  for (std::size_t p = 0; p < in.owners.pixels(); ++p) {
+    if (!in.owners.data[p] || !std::isfinite(in.depth.data[p])) continue;
+    auto& c = clouds[in.owners.data[p]];
+    if (!c) c.reset(new pcl::PointCloud<pcl::PointXYZ>);
+    c->push_back({in.frame.cloud.data[3 * p], in.frame.cloud.data[3 * p + 1], in.frame.cloud.data[3 * p + 2]});
+    ++points;
+  }
+  for (auto _ : state)
+    for (auto& [label, cloud] : clouds) {
+      pcl::PointCloud<pcl::PointXYZ> kept;
+      pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+      sor.setInputCloud(cloud);
+      sor.setMeanK(8);
+      sor.setStddevMulThresh(2.5);
+      sor.filter(kept);
+      benchmark::DoNotOptimize(kept.size());
+    }
+  state.counters["points"] = static_cast<double>(points);
+}
+
+}  // namespace
+
+BENCHMARK(fusion)->Name("fusion/all")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(ownership)->Name("fusion/ownership")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(segments)->Name("fusion/segments")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(graph)->Name("fusion/graph")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pclOutlierRemoval)->Name("fusion/pcl_outlier_removal")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  pilepick::bench::RatioReporter reporter({"pcl_outlier_removal"});
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  return 0;
+}
