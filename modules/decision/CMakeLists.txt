@@ -1,3 +1,11 @@
-# Filled in as the module lands.
-add_library(pilepick_decision INTERFACE)
-add_library(pilepick::decision ALIAS pilepick_decision)
+# The decision-maker: blocking relation, picking order, grasp and sweep estimation.
+# Core value types in, core value types out; no third-party library of its own.
+pilepick_module(decision
+  src/blocking.cpp
+  src/decision_maker.cpp
+  src/footprint.cpp
+  src/grasp_estimator.cpp
+  src/picking_order.cpp
+  src/sweep_estimator.cpp
+)
+target_link_libraries(pilepick_decision PUBLIC pilepick::core)

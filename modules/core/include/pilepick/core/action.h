@@ -92,7 +92,7 @@ struct BlockingEdge {
 struct HidingPlace {
   int segment = -1;                                  ///< the segment that may hide it
   double probability = 0;                            ///< normalised over all places
-  double volume = 0;                                 ///< hidden room under it that fits the target (m^3)
+  double volume = 0;                                 ///< hidden under it: footprint area x (top - min thickness) (m^3)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< footprint centre (world)
   std::string evidence;
 };

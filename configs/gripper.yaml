@@ -1,0 +1,13 @@
+# The parallel-jaw gripper (metres), about a Franka Hand: what grasp estimation checks
+# against the occupancy and what planning sweeps along a path.
+# Tool frame: z along the approach (palm -> fingertips), x the closing axis, y along the jaws.
+max_opening: 0.080          # widest gap between the finger pads
+finger:
+  width: 0.020              # along the jaws
+  thickness: 0.010          # along the closing axis
+  length: 0.050             # along the approach
+palm:
+  width: 0.080              # along the closing axis
+  depth: 0.030              # along the jaws
+  height: 0.030             # along the approach
+approach_clearance: 0.050   # free space needed behind the palm for the straight approach

@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// \brief Which segments must be removed before a target can be lifted straight up: those
+/// covering it (occlusion graph, transitively) and those intruding into its lift corridor.
+#include <string>
+#include <vector>
+
+#include "pilepick/core/action.h"
+#include "pilepick/core/occlusion_graph.h"
+#include "pilepick/core/segments.h"
+
+namespace pilepick {
+
+/// \brief Thresholds of the lift-corridor test.
+struct BlockingParams {
+  /// \brief A point or box must rise this far above the blocked segment's top to intrude
+  /// (depth noise on a flat top would otherwise make neighbours intrude).
+  double height_tolerance = 0.005;
+  /// \brief The corridor is the full-box footprint grown by this much on every side (m).
+  double corridor_margin = 0.0;
+  /// \brief Visible points inside the corridor that make an intrusion ...
+  int min_corridor_points = 10;
+  /// \brief ... and the fraction of the intruder's points they must be, so the edge of a
+  /// tall neighbour grazing an over-wide amodal footprint does not count.
+  double min_corridor_fraction = 0.05;
+  /// \brief Full-box footprint overlap, as a fraction of the smaller footprint, that makes an
+  /// intrusion when the intruder's full box rises above the blocked segment's top.
+  double min_box_overlap = 0.2;
+};
+
+/// \brief The blocking sub-graph of one target: every segment that must go before it, each
+/// edge with its reason. Cycles are broken when it is built: the weakest edge of each cycle
+/// (ambiguous occlusion < corridor < occlusion, then by strength, then by indices) is kept
+/// but marked `cycle_broken`, and segments that then no longer block the target drop out.
+class BlockingRelation {
+public:
+  /// \brief Builds the relation for `target`. Throws std::invalid_argument when the target
+  /// or a graph edge names no segment.
+  BlockingRelation(int target, const Segments& segments, const OcclusionGraph& graph,
+                   const BlockingParams& params = {});
+
+  /// \brief The segment whose blockers this relation holds.
+  int target() const { return target_; }
+  /// \brief Segments that must go before the target (ascending index).
+  const std::vector<int>& blockers() const { return blockers_; }
+  /// \brief All edges among the target and its blockers, including cycle-broken ones.
+  const std::vector<BlockingEdge>& edges() const { return edges_; }
+  /// \brief One line per broken cycle.
+  const std::vector<std::string>& cycleNotes() const { return cycle_notes_; }
+  /// \brief Segments with an active (not cycle-broken) edge into `i`, ascending.
+  std::vector<int> blockersOf(int i) const;
+  /// \brief True when no active edge leads into `i`.
+  bool unblocked(int i) const { return blockersOf(i).empty(); }
+  /// \brief Fewest active edges from `i` to the target: 1 = blocks it directly; 0 for the
+  /// target itself, -1 when `i` does not block it.
+  int stepsToTarget(int i) const;
+  /// \brief Target pixels hidden by `i` (the overlap of its occlusion edge into the target), 0
+  /// when it blocks only through others or through the corridor.
+  int occludedTargetPx(int i) const;
+
+private:
+  int target_;
+  std::vector<int> blockers_;
+  std::vector<BlockingEdge> edges_;
+  std::vector<std::string> cycle_notes_;
+};
+
+/// \brief The edges into segment `i`: occlusion edges of the graph (ambiguous ones included:
+/// when unsure, removing one object too many is safer than lifting through one) and
+/// corridor intrusions by any other segment. The corridor starts at `i`'s top, or, when
+/// nothing of `i` is seen, at the bottom of its full box. Throws std::invalid_argument on
+/// bad indices.
+std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, const OcclusionGraph& graph,
+                                            const BlockingParams& params = {});
+
+/// \brief Height of a segment's top: its highest visible point, or the top of its full box
+/// when nothing of it is visible.
+double topHeight(const Segment& s);
+
+}  // namespace pilepick

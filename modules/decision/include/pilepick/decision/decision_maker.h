@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// \brief The decision-maker: for a target class and what perception found, the next action
+/// (short-term: grasp the target, grasp what blocks it, or sweep) and the whole picking order
+/// (long-term). After the rule-based decision-maker of the thesis this project starts from.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "pilepick/core/action.h"
+#include "pilepick/core/gripper.h"
+#include "pilepick/core/occlusion_graph.h"
+#include "pilepick/core/occupancy_query.h"
+#include "pilepick/core/segments.h"
+#include "pilepick/decision/bin_geometry.h"
+#include "pilepick/decision/blocking.h"
+#include "pilepick/decision/grasp_estimator.h"
+#include "pilepick/decision/sweep_estimator.h"
+
+namespace pilepick {
+
+/// \brief The class to fetch. A segment is of the class when its class_id equals `class_id`
+/// (> 0), or, when class_id is 0, when its class_name equals `class_name`.
+struct TargetSpec {
+  int class_id = 0;
+  std::string class_name;
+  /// \brief Bounding-box size of the class (m, any order), from the catalog; needed only to
+  /// estimate where a target nobody sees may hide.
+  Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();
+};
+
+/// \brief All thresholds of the decision.
+struct DecisionParams {
+  double min_target_score = 0.0;  ///< segments of the class scored lower are not the target
+  double height_tie = 0.01;       ///< blockers whose tops differ by less count as equally high
+  BlockingParams blocking;
+  GraspParams grasp;
+  SweepParams sweep;
+};
+
+/// \brief Decides the next action and the picking order for one frame.
+///
+/// Target: of the segments of the class, the one with the highest score x (1 - hidden
+/// fraction), i.e. the most confident and most visible. Short-term: grasp the target when
+/// nothing blocks it; else grasp the preferred unblocked blocker (rankByPreference) that has
+/// a feasible grasp; when the class is not seen, sweep through its most probable hiding
+/// place. Long-term: pickingOrder of the target's blocking relation.
+class DecisionMaker {
+public:
+  /// \brief A decision-maker for this gripper and bin.
+  explicit DecisionMaker(const GripperModel& gripper = {}, const BinGeometry& bin = {},
+                         const DecisionParams& params = {});
+
+  /// \brief The decision for `target` over `segments` and their `graph`. `occupancy` may be
+  /// null (no collision checks). Throws std::invalid_argument when a graph edge names no
+  /// segment, or when the target is not seen and its dimensions are not all positive.
+  Decision decide(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
+                  const OccupancyQuery* occupancy) const;
+
+  /// \brief The parameters in use.
+  const DecisionParams& params() const { return params_; }
+
+private:
+  GraspEstimator grasps_;
+  SweepEstimator sweeps_;
+  DecisionParams params_;
+};
+
+}  // namespace pilepick

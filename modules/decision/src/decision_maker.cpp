@@ -1,0 +1,135 @@
+#include "pilepick/decision/decision_maker.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "pilepick/decision/picking_order.h"
+#include "text.h"
+
+namespace pilepick {
+namespace {
+
+bool ofClass(const TargetSpec& t, const Segment& s) {
+  return t.class_id > 0 ? s.class_id == t.class_id : !t.class_name.empty() && s.class_name == t.class_name;
+}
+
+std::string list(const std::vector<int>& v) {
+  std::string s;
+  for (int i : v) s += (s.empty() ? "" : ", ") + std::to_string(i);
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+DecisionMaker::DecisionMaker(const GripperModel& gripper, const BinGeometry& bin, const DecisionParams& params)
+    : grasps_(gripper, bin, params.grasp), sweeps_(gripper, bin, params.sweep), params_(params) {}
+
+Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
+                               const OccupancyQuery* occupancy) const {
+  const int n = static_cast<int>(segments.size());
+  for (const auto& e : graph.edges)
+    if (e.occluder < 0 || e.occluder >= n || e.occludee < 0 || e.occludee >= n)
+      throw std::invalid_argument("occlusion graph edge " + std::to_string(e.occluder) + " -> " +
+                                  std::to_string(e.occludee) + " names no segment (" + std::to_string(n) + " segments)");
+  Decision d;
+  d.target_class_id = target.class_id;
+  d.target_class_name = target.class_name;
+  const std::string wanted = target.class_name.empty() ? "class " + std::to_string(target.class_id)
+                                                       : "'" + target.class_name + "'";
+
+  // The target: the most confident and most visible segment of the class.
+  for (int i = 0; i < n; ++i)
+    if (ofClass(target, segments[i]) && segments[i].score >= params_.min_target_score) {
+      const Segment& s = segments[i];
+      d.instances.push_back({i, s.score, s.hidden_fraction, s.score * (1 - s.hidden_fraction)});
+    }
+  std::stable_sort(d.instances.begin(), d.instances.end(),
+                   [](const TargetInstance& a, const TargetInstance& b) { return a.rank > b.rank; });
+
+  if (d.instances.empty()) {
+    d.evidence.push_back("no segment of " + wanted + " among " + std::to_string(n) +
+                         " segments: look where it may hide");
+    const SweepEstimate sweep = sweeps_.estimate(target.dimensions, segments, occupancy);
+    d.hiding_places = sweep.places;
+    d.evidence.insert(d.evidence.end(), sweep.evidence.begin(), sweep.evidence.end());
+    if (sweep.found) {
+      d.action.kind = ActionKind::Sweep;
+      d.action.sweep = sweep.sweep;
+      const HidingPlace& h = sweep.places.front();
+      d.action.reason = "target not seen: sweep through its most probable hiding place, under " +
+                        text::segment(segments, h.segment) + " (p=" + text::num("%.2f", h.probability) + ")";
+    } else {
+      d.action.reason = "target not seen and " + (sweep.evidence.empty() ? std::string("no sweep") : sweep.evidence.back());
+    }
+    return d;
+  }
+
+  const TargetInstance& chosen = d.instances.front();
+  d.target = chosen.segment;
+  std::string why = "target: " + text::segment(segments, d.target) + ", score " + text::num("%.2f", chosen.score) + ", hidden " +
+                    text::num("%.0f", 100 * chosen.hidden_fraction) + " %";
+  if (d.instances.size() > 1)
+    why += "; best of " + std::to_string(d.instances.size()) + " by score x visible fraction (" +
+           text::num("%.2f", chosen.rank) + " vs next " + text::num("%.2f", d.instances[1].rank) + " for segment " +
+           std::to_string(d.instances[1].segment) + ")";
+  d.evidence.push_back(why);
+
+  const BlockingRelation relation(d.target, segments, graph, params_.blocking);
+  d.blockers = relation.blockers();
+  d.blocking = relation.edges();
+  for (const auto& e : d.blocking) d.evidence.push_back(e.evidence);
+  d.evidence.insert(d.evidence.end(), relation.cycleNotes().begin(), relation.cycleNotes().end());
+  d.order = pickingOrder(relation, segments, params_.height_tie);
+  d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
+
+  if (d.blockers.empty()) {
+    auto candidates = grasps_.estimate(segments[d.target], d.target, occupancy);
+    if (const GraspCandidate* best = bestGrasp(candidates)) {
+      d.action.kind = ActionKind::Grasp;
+      d.action.grasp = {d.target, best->pose, best->opening, {}};
+      d.action.reason = "nothing blocks the target: grasp it (score " + text::num("%.2f", best->score) + ", opening " +
+                        text::num("%.3f", best->opening) + " m)";
+      d.action.grasp.candidates = std::move(candidates);
+    } else {
+      d.action.reason = "nothing blocks the target but there is no grasp for it: " + rejectionSummary(candidates);
+    }
+    return d;
+  }
+
+  // Blocked: take the preferred blocker nothing blocks that the gripper can hold.
+  std::vector<int> free;
+  for (int b : d.blockers)
+    if (relation.unblocked(b)) free.push_back(b);
+  const std::vector<int> ranked = rankByPreference(free, relation, segments, params_.height_tie);
+  d.evidence.push_back("unblocked blockers, preferred first: " + list(ranked));
+  std::string failures;
+  for (std::size_t k = 0; k < ranked.size(); ++k) {
+    const int b = ranked[k];
+    auto candidates = grasps_.estimate(segments[b], b, occupancy);
+    const GraspCandidate* best = bestGrasp(candidates);
+    if (!best) {
+      const std::string line = text::segment(segments, b) + " has no grasp: " + rejectionSummary(candidates);
+      d.evidence.push_back(line);
+      failures += (failures.empty() ? "" : "; ") + line;
+      continue;
+    }
+    const int steps = relation.stepsToTarget(b);
+    d.action.kind = ActionKind::Grasp;
+    d.action.grasp = {b, best->pose, best->opening, {}};
+    d.action.reason = text::segment(segments, b) + " blocks the target " +
+                      (steps == 1 ? std::string("directly") : "through " + std::to_string(steps - 1) + " other(s)") +
+                      " and nothing blocks it; " +
+                      (k == 0 ? "preferred of " + std::to_string(ranked.size()) + " unblocked blocker(s): top " +
+                                    text::num("%.3f", topHeight(segments[b])) + " m, hides " +
+                                    std::to_string(relation.occludedTargetPx(b)) + " target px"
+                              : "the preferred ones have no grasp") +
+                      "; grasp score " + text::num("%.2f", best->score);
+    d.action.grasp.candidates = std::move(candidates);
+    return d;
+  }
+  d.action.reason = "the target is blocked and no unblocked blocker can be grasped: " +
+                    (failures.empty() ? std::string("none is unblocked") : failures);
+  return d;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,198 @@
+#include "pilepick/decision/sweep_estimator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include "footprint.h"
+#include "text.h"
+#include "pilepick/decision/blocking.h"
+
+namespace pilepick {
+namespace {
+
+std::string xy(const Eigen::Vector3d& p) { return "(" + text::num("%.3f", p.x()) + ", " + text::num("%.3f", p.y()) + ")"; }
+
+// A hiding place with what the line needs: the target's height there and the footprint.
+struct Place {
+  HidingPlace place;
+  double target_height = 0;
+  footprint::Polygon area;
+};
+
+std::vector<Place> findPlaces(const Eigen::Vector3d& dims, const Segments& segments, const BinGeometry& bin,
+                              const SweepParams& params) {
+  const std::vector<RestingPose> poses = restingPoses(dims);
+  std::vector<Place> fits, all;
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    const Segment& s = segments[i];
+    const OrientedBox& box = footprint::valid(s.full_box) ? s.full_box : s.box;
+    Place p;
+    p.area = footprint::ofBox(box);
+    const double area = footprint::area(p.area);
+    const Eigen::Vector2d sides = footprint::rectangleSides(p.area);
+    // Room under the segment: from the floor to its top, less its own thickness.
+    const double top = bin.toBin(Eigen::Vector3d(box.center.x(), box.center.y(), topHeight(s))).z();
+    const double room = top - params.min_thickness;
+    if (area <= 0 || room <= 0) continue;
+    p.place.segment = i;
+    p.place.volume = area * room;
+    p.place.center = box.center;
+    const std::string what = text::segment(segments, i) +
+                             ": footprint " + text::num("%.3f", sides.x()) + " x " + text::num("%.3f", sides.y()) + " m, top " +
+                             text::num("%.3f", top) + " m";
+    // The lowest pose that fits decides: the lower the target lies, the easier it hides.
+    const RestingPose* fit = nullptr;
+    for (const auto& pose : poses)
+      if (sides.x() >= params.cover_fraction * pose.long_side && sides.y() >= params.cover_fraction * pose.short_side &&
+          room >= pose.height) {
+        fit = &pose;
+        break;
+      }
+    if (fit) {
+      p.target_height = fit->height;
+      p.place.evidence = what + ": could hide the target lying " + text::num("%.3f", fit->long_side) + " x " +
+                         text::num("%.3f", fit->short_side) + " m, " + text::num("%.3f", fit->height) + " m high; hidden volume " +
+                         text::num("%.2e", p.place.volume) + " m^3";
+      fits.push_back(p);
+    } else {
+      p.target_height = poses.front().height;
+      p.place.evidence = what + ": too small or low to hide the target alone (with neighbours: hidden volume " +
+                         text::num("%.2e", p.place.volume) + " m^3)";
+      all.push_back(p);
+    }
+  }
+  // When no one segment can hide it, it may lie under several: weigh them all.
+  std::vector<Place> places = fits.empty() ? all : fits;
+  double total = 0;
+  for (const auto& p : places) total += p.place.volume;
+  for (auto& p : places) p.place.probability = total > 0 ? p.place.volume / total : 0.0;
+  std::stable_sort(places.begin(), places.end(),
+                   [](const Place& a, const Place& b) { return a.place.probability > b.place.probability; });
+  return places;
+}
+
+}  // namespace
+
+std::vector<RestingPose> restingPoses(const Eigen::Vector3d& dimensions) {
+  if (!dimensions.allFinite() || dimensions.minCoeff() <= 0)
+    throw std::invalid_argument("target dimensions must be three positive lengths");
+  std::array<double, 3> d{dimensions.x(), dimensions.y(), dimensions.z()};
+  std::sort(d.begin(), d.end());
+  return {{d[2], d[1], d[0]}, {d[2], d[0], d[1]}, {d[1], d[0], d[2]}};
+}
+
+SweepEstimator::SweepEstimator(const GripperModel& gripper, const BinGeometry& bin, const SweepParams& params)
+    : gripper_(gripper), bin_(bin), params_(params) {}
+
+double SweepEstimator::wallMargin() const {
+  return params_.wall_margin + 0.5 * std::max({gripper_.palm_width, gripper_.palm_depth, gripper_.finger_width});
+}
+
+std::vector<HidingPlace> SweepEstimator::hidingPlaces(const Eigen::Vector3d& target_dimensions,
+                                                      const Segments& segments) const {
+  std::vector<HidingPlace> out;
+  for (auto& p : findPlaces(target_dimensions, segments, bin_, params_)) out.push_back(p.place);
+  return out;
+}
+
+SweepEstimate SweepEstimator::estimate(const Eigen::Vector3d& target_dimensions, const Segments& segments,
+                                       const OccupancyQuery* occupancy) const {
+  SweepEstimate est;
+  est.margin = wallMargin();
+  const std::vector<Place> places = findPlaces(target_dimensions, segments, bin_, params_);
+  for (const auto& p : places) {
+    est.places.push_back(p.place);
+    est.evidence.push_back("hiding place p=" + text::num("%.2f", p.place.probability) + ": " + p.place.evidence);
+  }
+  if (places.empty()) {
+    est.evidence.push_back("nothing in the bin is high enough to hide the target: no sweep");
+    return est;
+  }
+  const Eigen::Vector2d half(0.5 * bin_.inner_size.x() - est.margin, 0.5 * bin_.inner_size.y() - est.margin);
+  if (half.minCoeff() < 0) {
+    est.evidence.push_back("the bin is too small to sweep " + text::num("%.3f", est.margin) + " m from its walls");
+    return est;
+  }
+
+  // Aim at the most probable place, kept inside the safe rectangle.
+  const Place& aim = places.front();
+  const Eigen::Vector3d aim_bin = bin_.toBin(aim.place.center);
+  const Eigen::Vector2d focus = aim_bin.head<2>().cwiseMax(-half).cwiseMin(half);
+  const double height = std::clamp(aim.target_height + params_.height_above_target, params_.min_height,
+                                   bin_.wall_height);
+  est.focus = bin_.toWorld(Eigen::Vector3d(focus.x(), focus.y(), height));
+
+  // Footprints in the bin frame, for the line's start and the crossed probability.
+  std::vector<footprint::Polygon> areas;
+  for (const auto& p : places) {
+    footprint::Polygon local;
+    for (const auto& v : p.area) local.push_back(bin_.toBin(Eigen::Vector3d(v.x(), v.y(), aim.place.center.z())).head<2>());
+    areas.push_back(local);
+  }
+
+  struct Line {
+    Eigen::Vector2d start, end, dir;
+    double length = 0, crossed = 0;
+    bool start_free = true;   // no occupied or unknown space where the tool comes down
+    bool start_beside = true; // the start keeps the approach gap before the covering segment
+  };
+  std::vector<Line> lines;
+  const char* names[] = {"+x", "-x", "+y", "-y"};
+  const Eigen::Vector2d dirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (int k = 0; k < 4; ++k) {
+    Line l;
+    l.dir = dirs[k];
+    // Start just before the covering segment so the tool comes down beside it, not on it.
+    const Eigen::Vector2d back = footprint::extent(areas.front(), focus, l.dir);
+    l.start = (focus + l.dir * (std::min(back.x(), 0.0) - params_.approach_gap)).cwiseMax(-half).cwiseMin(half);
+    const double far = half.dot(l.dir.cwiseAbs());  // the safe boundary ahead, along the direction
+    l.end = focus + l.dir * (far - focus.dot(l.dir));
+    l.length = (l.end - l.start).dot(l.dir);
+    if (l.length <= 1e-6) continue;
+    // Near a wall the start is pulled in, possibly onto the covering segment.
+    l.start_beside = footprint::extent(areas.front(), l.start, l.dir).x() >= params_.approach_gap - 1e-6;
+    for (std::size_t p = 0; p < places.size(); ++p) {
+      bool hit = false;
+      for (double t = 0; t <= l.length && !hit; t += 0.005) hit = footprint::contains(areas[p], l.start + l.dir * t);
+      if (hit) l.crossed += places[p].place.probability;
+    }
+    if (occupancy) {
+      // The closed gripper, broad side first, lowered to the sweep height at the start.
+      OrientedBox tool;
+      const double tall = gripper_.finger_length + gripper_.palm_height;
+      tool.center = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height + 0.5 * tall));
+      tool.size = Eigen::Vector3d(gripper_.palm_depth, gripper_.palm_width, tall);
+      tool.rotation = Eigen::Quaterniond(bin_.pose.linear()) *
+                      Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(l.dir.y(), l.dir.x()), Eigen::Vector3d::UnitZ()));
+      l.start_free = !occupancy->blocked(tool, -1);
+    }
+    est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
+                           text::num("%.2f", l.crossed) + (l.start_beside ? "" : ", starts on the covering segment") +
+                           (l.start_free ? "" : ", start occupied"));
+    lines.push_back(l);
+  }
+  if (lines.empty()) {
+    est.evidence.push_back("no room for a sweep line inside the wall margin");
+    return est;
+  }
+  const auto best = std::max_element(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
+    auto key = [&](const Line& l) {
+      return std::make_tuple(l.start_free, l.start_beside, l.length >= params_.min_length, l.crossed, l.length);
+    };
+    return key(a) < key(b);  // ties keep the first direction: +x, -x, +y, -y
+  });
+  est.found = true;
+  est.sweep.height = height;
+  est.sweep.start = bin_.toWorld(Eigen::Vector3d(best->start.x(), best->start.y(), height));
+  est.sweep.end = bin_.toWorld(Eigen::Vector3d(best->end.x(), best->end.y(), height));
+  est.sweep.direction = (est.sweep.end - est.sweep.start).normalized();
+  est.evidence.push_back("sweep from " + xy(est.sweep.start) + " to " + xy(est.sweep.end) + " at " + text::num("%.3f", height) +
+                         " m through segment " + std::to_string(aim.place.segment) + ", " + text::num("%.3f", est.margin) +
+                         " m from the walls" + (best->start_free ? "" : " (its start may be occupied)"));
+  return est;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,9 @@
+pilepick_test(decision_test
+  blocking_test.cpp
+  decision_maker_test.cpp
+  grasp_estimator_test.cpp
+  gripper_config_test.cpp
+  sweep_estimator_test.cpp
+)
+# The gripper file's loader lives in scene (yaml-cpp); everything else is pilepick::decision.
+target_link_libraries(decision_test PRIVATE pilepick::decision pilepick::scene)

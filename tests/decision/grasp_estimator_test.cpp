@@ -1,0 +1,166 @@
+// Grasp candidates: the narrow side, the width limit, fingers against neighbours and walls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "pile_builder.h"
+#include "pilepick/decision/grasp_estimator.h"
+
+using namespace pilepick;
+using namespace pilepick::testing;
+
+namespace {
+
+bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+
+}  // namespace
+
+TEST(GraspEstimator, ClosesAcrossTheNarrowSideNearTheTop) {
+  // 100 x 40 mm, turned 30 degrees.
+  const Segment s = boxSegment(1, "box", {0.02, -0.01}, 0.10, 0.04, 0, 0.03, 0.5236);
+  const auto candidates = GraspEstimator().estimate(s, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_NEAR(best->width, 0.04, 1e-6);
+  EXPECT_NEAR(best->opening, 0.05, 1e-6);
+  EXPECT_NEAR(best->angle, 0.0, 1e-12);
+  const Eigen::Vector3d across(-std::sin(0.5236), std::cos(0.5236), 0);
+  EXPECT_NEAR(std::abs(best->pose.linear().col(0).dot(across)), 1.0, 1e-6);
+  EXPECT_NEAR(best->pose.translation().head<2>().x(), 0.02, 1e-6);
+  EXPECT_NEAR(best->pose.translation().z(), 0.03 - 0.025, 1e-6);
+  EXPECT_NEAR(best->depth, 0.025, 1e-12);
+  EXPECT_NEAR(best->centrality, 1.0, 1e-6);
+  EXPECT_GT(best->score, 0.8);
+  // Along the 100 mm side it is too wide: those candidates say so.
+  EXPECT_TRUE(std::any_of(candidates.begin(), candidates.end(), [](const GraspCandidate& c) {
+    return startsWith(c.rejection, "too wide for the gripper: needs a 110.0 mm opening");
+  }));
+  // Feasible ones come first, best first.
+  for (std::size_t k = 1; k < candidates.size(); ++k) {
+    if (!candidates[k].feasible) continue;
+    EXPECT_TRUE(candidates[k - 1].feasible);
+    EXPECT_GE(candidates[k - 1].score, candidates[k].score);
+  }
+}
+
+TEST(GraspEstimator, TooWideForTheGripperIsRejectedEverywhere) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05);
+  const auto candidates = GraspEstimator().estimate(s, 0, nullptr);
+  ASSERT_FALSE(candidates.empty());
+  EXPECT_EQ(bestGrasp(candidates), nullptr);
+  for (const auto& c : candidates) EXPECT_TRUE(startsWith(c.rejection, "too wide for the gripper")) << c.rejection;
+  EXPECT_EQ(rejectionSummary(candidates).find(std::to_string(candidates.size()) + " candidates rejected: too wide"), 0u)
+      << rejectionSummary(candidates);
+}
+
+TEST(GraspEstimator, ABiggerGripperTakesWhatTheReferenceOneCannot) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05);
+  GripperModel wide;
+  wide.max_opening = 0.12;
+  wide.palm_width = 0.14;
+  const auto candidates = GraspEstimator(wide).estimate(s, 0, nullptr);
+  EXPECT_NE(bestGrasp(candidates), nullptr) << rejectionSummary(candidates);
+}
+
+TEST(GraspEstimator, FingerBlockedByANeighbourPicksAnotherCandidate) {
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03),
+                boxSegment(2, "post", {0, 0.04}, 0.02, 0.02, 0, 0.05)};  // up to below the palm
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const auto candidates = GraspEstimator().estimate(segs[0], 0, &occ);
+  // The first candidate made (centre, narrow side) has a finger in the post.
+  const auto centre = std::find_if(candidates.begin(), candidates.end(), [](const GraspCandidate& c) {
+    return c.angle == 0 && c.pose.translation().head<2>().norm() < 1e-6;
+  });
+  ASSERT_NE(centre, candidates.end());
+  EXPECT_FALSE(centre->feasible);
+  EXPECT_TRUE(startsWith(centre->rejection, "finger blocked: the finger on the ")) << centre->rejection;
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_GT(best->pose.translation().head<2>().norm(), 0.01);
+  // Its fingers really are clear of the post.
+  GripperModel g;
+  EXPECT_FALSE(occ.blocked(g.fingerBox(best->pose, best->opening, +1), 0));
+  EXPECT_FALSE(occ.blocked(g.fingerBox(best->pose, best->opening, -1), 0));
+  // Without the post the centre wins.
+  BoxOccupancy alone;
+  alone.add(segs[0].full_box, 0);
+  const auto free = GraspEstimator().estimate(segs[0], 0, &alone);
+  ASSERT_NE(bestGrasp(free), nullptr);
+  EXPECT_LT(bestGrasp(free)->pose.translation().head<2>().norm(), 1e-6);
+}
+
+TEST(GraspEstimator, OwnVoxelsAreIgnoredOthersAreNot) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  BoxOccupancy occ;
+  occ.add(aabb({-0.1, -0.1, 0}, {0.1, 0.1, 0.2}), 0);  // a blob the occupancy says is segment 0
+  const auto as_itself = GraspEstimator().estimate(s, 0, &occ);
+  EXPECT_NE(bestGrasp(as_itself), nullptr);
+  const auto as_other = GraspEstimator().estimate(s, 1, &occ);
+  EXPECT_EQ(bestGrasp(as_other), nullptr);
+  EXPECT_NE(rejectionSummary(as_other).find("finger blocked"), std::string::npos);
+}
+
+TEST(GraspEstimator, PalmAndApproachAreChecked) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  BoxOccupancy palm, approach;
+  palm.add(aabb({-0.3, -0.3, 0.070}, {0.3, 0.3, 0.080}));      // where the palm ends up
+  approach.add(aabb({-0.3, -0.3, 0.120}, {0.3, 0.3, 0.130}));  // above it
+  const auto p = GraspEstimator().estimate(s, 0, &palm);
+  const auto a = GraspEstimator().estimate(s, 0, &approach);
+  EXPECT_TRUE(startsWith(p.front().rejection, "palm blocked")) << p.front().rejection;
+  EXPECT_TRUE(startsWith(a.front().rejection, "approach blocked")) << a.front().rejection;
+}
+
+TEST(GraspEstimator, FingersMayNotHitTheBinWall) {
+  // 40 mm wide across x, 4 mm from the +x wall: the outer finger would be in the wall.
+  const Segment s = boxSegment(1, "box", {0.176, 0}, 0.10, 0.04, 0, 0.03, 1.5708);
+  const auto candidates = GraspEstimator().estimate(s, 0, nullptr);
+  EXPECT_EQ(bestGrasp(candidates), nullptr);
+  EXPECT_NE(rejectionSummary(candidates).find("bin collision"), std::string::npos) << rejectionSummary(candidates);
+}
+
+TEST(GraspEstimator, FewPointsOrFlatAreRejectedWithTheReason) {
+  Segment hidden = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  hidden.points.resize(3);
+  const auto h = GraspEstimator().estimate(hidden, 0, nullptr);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_TRUE(startsWith(h[0].rejection, "too few points")) << h[0].rejection;
+  const Segment flat = boxSegment(1, "card", {0, 0}, 0.10, 0.04, 0, 0.004);
+  const auto f = GraspEstimator().estimate(flat, 0, nullptr);
+  EXPECT_EQ(bestGrasp(f), nullptr);
+  EXPECT_TRUE(startsWith(f.front().rejection, "too flat")) << f.front().rejection;
+}
+
+TEST(GraspEstimator, PartlyHiddenObjectIsMeasuredByItsFullBox) {
+  // Only a 28 mm wide strip of a 65 mm wide object is seen: the opening must fit 65 mm.
+  Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.065, 0, 0.03);
+  s.points.erase(std::remove_if(s.points.begin(), s.points.end(), [](const Eigen::Vector3f& p) { return p.y() > -0.005; }),
+                 s.points.end());
+  s.hidden_fraction = 0.55;
+  s.centroid = Eigen::Vector3d(0, -0.02, 0.03);
+  const auto candidates = GraspEstimator().estimate(s, 0, nullptr);
+  ASSERT_NE(bestGrasp(candidates), nullptr) << rejectionSummary(candidates);
+  for (const auto& c : candidates) {
+    if (c.feasible) {
+      EXPECT_GE(c.width, 0.065 - 1e-6);
+    }
+  }
+  s.hidden_fraction = 0;  // believed whole: the seen strip is all there is
+  const auto seen = GraspEstimator().estimate(s, 0, nullptr);
+  const GraspCandidate* narrow = bestGrasp(seen);
+  ASSERT_NE(narrow, nullptr);
+  EXPECT_LT(narrow->width, 0.04);
+}
+
+TEST(GraspEstimator, FullBoxWithoutHeightFallsBackToTheFloor) {
+  // Fusion without a support height puts the full box's bottom at the lowest visible point:
+  // a flat top gives a box with no height, which says nothing of what the object rests on.
+  Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  s.full_box.center.z() = 0.03;
+  s.full_box.size.z() = 0;
+  const auto candidates = GraspEstimator().estimate(s, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_NEAR(best->depth, 0.025, 1e-12);
+}

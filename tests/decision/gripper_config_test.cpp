@@ -1,0 +1,71 @@
+// configs/gripper.yaml and its loader: the reference values, and bad values refused
+// with one line naming the field.
+#include <gtest/gtest.h>
+
+#include "pilepick/core/error.h"
+#include "pilepick/scene/gripper_config.h"
+#include "temp_dir.h"
+
+using namespace pilepick;
+using pilepick::testing::sourcePath;
+using pilepick::testing::TempDir;
+
+namespace {
+
+// The message of loading `text` as g.yaml, without the folder, or "no error".
+std::string errorOf(const std::string& text) {
+  TempDir dir;
+  const std::string path = dir.write("g.yaml", text);
+  try {
+    loadGripperConfig(path);
+  } catch (const InputError& e) {
+    return std::string(e.what()).substr(dir.path().string().size() + 1);
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(GripperConfig, ShippedFileHoldsTheReferenceGripper) {
+  const GripperModel g = loadGripperConfig(sourcePath("configs/gripper.yaml"));
+  EXPECT_DOUBLE_EQ(g.max_opening, 0.080);
+  EXPECT_DOUBLE_EQ(g.finger_width, 0.020);
+  EXPECT_DOUBLE_EQ(g.finger_thickness, 0.010);
+  EXPECT_DOUBLE_EQ(g.finger_length, 0.050);
+  EXPECT_DOUBLE_EQ(g.palm_width, 0.080);
+  EXPECT_DOUBLE_EQ(g.palm_depth, 0.030);
+  EXPECT_DOUBLE_EQ(g.palm_height, 0.030);
+  EXPECT_DOUBLE_EQ(g.approach_clearance, 0.050);
+}
+
+TEST(GripperConfig, ValuesAreRead) {
+  TempDir dir;
+  const GripperModel g = loadGripperConfig(dir.write("g.yaml", "max_opening: 0.1\nfinger: {length: 0.06}\napproach_clearance: 0\n"));
+  EXPECT_DOUBLE_EQ(g.max_opening, 0.1);
+  EXPECT_DOUBLE_EQ(g.finger_length, 0.06);
+  EXPECT_DOUBLE_EQ(g.finger_width, 0.020);  // kept
+  EXPECT_DOUBLE_EQ(g.approach_clearance, 0.0);
+}
+
+TEST(GripperConfig, BadValuesAreInputErrors) {
+  EXPECT_EQ(errorOf("max_opening: -0.08\n"), "g.yaml: max_opening: must be > 0 and <= 1 (metres), got -0.08");
+  EXPECT_EQ(errorOf("max_opening: 0\n"), "g.yaml: max_opening: must be > 0 and <= 1 (metres), got 0");
+  EXPECT_EQ(errorOf("max_opening: 80\n"), "g.yaml: max_opening: must be > 0 and <= 1 (metres), got 80");
+  EXPECT_EQ(errorOf("palm: {height: -1}\n"), "g.yaml: palm.height: must be > 0 and <= 1 (metres), got -1");
+  EXPECT_EQ(errorOf("approach_clearance: -0.01\n"),
+            "g.yaml: approach_clearance: must be >= 0 and <= 1 (metres), got -0.01");
+  EXPECT_EQ(errorOf("max_opening: wide\n"), "g.yaml: max_opening: expected a number, got 'wide'");
+  EXPECT_EQ(errorOf("max_opening: .nan\n"), "g.yaml: max_opening: not a finite number");
+}
+
+TEST(GripperConfig, UnknownKeysAreInputErrors) {
+  EXPECT_EQ(errorOf("max_openning: 0.08\n"), "g.yaml: max_openning: unknown key");
+  EXPECT_EQ(errorOf("finger: {lenght: 0.05}\n"), "g.yaml: finger.lenght: unknown key");
+  EXPECT_EQ(errorOf("finger: 0.05\n"), "g.yaml: finger: expected a map");
+}
+
+TEST(GripperConfig, EmptyOrBrokenFileIsAnInputError) {
+  EXPECT_EQ(errorOf(""), "g.yaml: empty document");
+  EXPECT_EQ(errorOf("max_opening: [0.08\n").substr(0, 23), "g.yaml: line 2: not val");
+  EXPECT_THROW(loadGripperConfig("/nonexistent/gripper.yaml"), InputError);
+}
