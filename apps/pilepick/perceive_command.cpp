@@ -22,6 +22,9 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--model", job->model, "Model file of the net segmenter")->capture_default_str();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
   cmd->add_option("--resolution", job->resolution, "Occupancy voxel edge (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
+  cmd->add_option("--mask-margin", job->mask_margin,
+                  "Pixels shaved off full masks before the occlusion vote (default: 3 for net, 0 otherwise)")
+      ->check(CLI::Range(0, 50));
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", job->threads, "Threads (0: all cores)");
   cmd->add_option("--out", job->out, "Output folder")->required();

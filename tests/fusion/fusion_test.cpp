@@ -136,3 +136,28 @@ TEST(Fusion, FlyingPixelsAreRemovedAsOutliers) {
   const Fusion out = fuse(f.cloud, f.camera, inst, {});
   EXPECT_NEAR(out.segments[1].top.z(), 0.09, 0.002);
 }
+
+TEST(Fusion, AMaskSpillingOntoItsNeighbourIsNoOcclusionWithAMargin) {
+  // Two boxes side by side, not touching; the left one's mask grows 2 px into the right
+  // one, as a learned mask's edge does.
+  const DepthCamera cam(overheadCamera(), {boxBody(0.08, 0.08, 0.04, {-0.05, 0, 0.02}, 1),
+                                           boxBody(0.08, 0.08, 0.04, {0.05, 0, 0.02}, 2)});
+  const Frame f = cam.render();
+  Instances inst = fullMasksOnly(f);
+  ASSERT_EQ(inst.size(), 2u);
+  const Mask left = inst[0].full;
+  for (int v = 0; v < left.height; ++v)
+    for (int u = 0; u < left.width; ++u)
+      for (int d = 1; d <= 40 && u + d < left.width; ++d)
+        if (left.at(u, v) && !left.at(u + 1, v)) {
+          if (d <= 2 || !inst[1].full.at(u + d, v)) continue;
+          for (int k = 1; k <= d + 2 && u + k < left.width; ++k) inst[0].full.at(u + k, v) = 1;
+          break;
+        }
+  const Image<float> depth = depthOfCloud(f.cloud);
+  const Image<std::uint16_t> owners = assignSurfaces(depth, inst);
+  EXPECT_FALSE(buildOcclusionGraph(depth, inst, owners).edges.empty()) << "the spill reads as an occlusion";
+  OcclusionConfig margin;
+  margin.mask_margin_px = 3;
+  EXPECT_TRUE(buildOcclusionGraph(depth, inst, owners, margin).edges.empty());
+}

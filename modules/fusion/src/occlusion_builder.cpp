@@ -36,6 +36,27 @@ double surfaceNear(const Image<float>& depth, const Image<std::uint16_t>& owners
   return median(std::move(d));
 }
 
+/// `m` shaved by `r` pixels: a pixel stays when its (2r+1)^2 neighbourhood lies inside
+/// (outside the image counts as outside). Separable: along rows, then along columns, each
+/// with a running count of set pixels in the window.
+Mask eroded(const Mask& m, int r) {
+  const int W = m.width, H = m.height, span = 2 * r + 1;
+  Mask rows(W, H, 1, 0), out(W, H, 1, 0);
+  auto pass = [&](const Mask& in, Mask& res, int lines, int length, auto index) {
+    for (int l = 0; l < lines; ++l) {
+      int inside = 0;
+      for (int k = 0; k < length; ++k) {
+        inside += in.data[index(l, k)];
+        if (k - span >= 0) inside -= in.data[index(l, k - span)];
+        if (inside == span) res.data[index(l, k - r)] = 1;
+      }
+    }
+  };
+  pass(m, rows, H, W, [W](int v, int u) { return static_cast<std::size_t>(v) * W + u; });
+  pass(rows, out, W, H, [W](int u, int v) { return static_cast<std::size_t>(v) * W + u; });
+  return out;
+}
+
 }  // namespace
 
 OcclusionGraph buildOcclusionGraph(const Image<float>& depth, const Instances& instances,
@@ -48,12 +69,17 @@ OcclusionGraph buildOcclusionGraph(const Image<float>& depth, const Instances& i
     if (inst.full.width != depth.width || inst.full.height != depth.height)
       throw std::invalid_argument("buildOcclusionGraph: a full mask and the depth image differ in size");
 
+  std::vector<Mask> shaved;
+  if (config.mask_margin_px > 0)
+    for (const auto& inst : instances) shaved.push_back(eroded(inst.full, config.mask_margin_px));
+  const auto full = [&](std::size_t i) -> const Mask& { return shaved.empty() ? instances[i].full : shaved[i]; };
+
   std::map<std::pair<int, int>, PairVotes> pairs;
   std::vector<int> here;
   for (std::size_t p = 0; p < N; ++p) {
     here.clear();
     for (std::size_t i = 0; i < instances.size(); ++i)
-      if (instances[i].full.data[p]) here.push_back(static_cast<int>(i));
+      if (full(i).data[p]) here.push_back(static_cast<int>(i));
     if (here.size() < 2) continue;
     const int owner = static_cast<int>(owners.data[p]) - 1;
     const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
@@ -96,6 +122,7 @@ OcclusionGraph buildOcclusionGraph(const Image<float>& depth, const Instances& i
     const double back_depth = surfaceNear(depth, owners, instances[front].full, static_cast<std::uint16_t>(back + 1), votes,
                                           config.gap_margin_px);
     edge.depth_gap = back_depth - front_depth;  // NaN when the occludee shows no surface nearby
+    if (edge.depth_gap < -config.ambiguous_gap) continue;
     graph.edges.push_back(edge);
   }
   return graph;

@@ -10,6 +10,7 @@
 #include "pilepick/dataset/coco_amodal_reader.h"
 #include "pilepick/fusion/occlusion_builder.h"
 #include "pilepick/fusion/surface_ownership.h"
+#include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/segment/net_segmenter.h"
 
 namespace pilepick {
@@ -99,7 +100,9 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
       for (std::size_t k = 0; k < truth.size(); ++k) match.push_back(static_cast<int>(k));
     }
     const Image<std::uint16_t> owners = assignSurfaces(depth, predicted);
-    OcclusionTally t = scoreOcclusion(buildOcclusionGraph(depth, predicted, owners), true_graph, match);
+    OcclusionConfig graph_config;
+    if (net) graph_config.mask_margin_px = kPredictedMaskMargin;
+    OcclusionTally t = scoreOcclusion(buildOcclusionGraph(depth, predicted, owners, graph_config), true_graph, match);
     if (!net)
       for (std::size_t p = 0; p < depth.pixels(); ++p) {
         int covering = 0;

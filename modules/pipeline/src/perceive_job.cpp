@@ -206,6 +206,7 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   for (const auto& c : catalog.classes()) names[c.id] = c.name;
   FusionConfig fcfg;
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
+  fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;
   try {
     p.fusion = fuse(p.cloud, p.camera, p.instances, names, fcfg);
   } catch (const std::invalid_argument& e) {

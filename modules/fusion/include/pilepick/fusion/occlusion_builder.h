@@ -7,7 +7,9 @@
 /// majority gives an edge front -> back. When both own a fair share (a can leaning in a
 /// bowl hides part of the bowl and the rim part of the can), the one whose share lies
 /// nearer the camera rests on the other; when the two shares lie at about the same depth
-/// the edge is marked ambiguous.
+/// the edge is marked ambiguous. An edge whose occludee shows its surface more than
+/// `ambiguous_gap` in front of the occluder right beside the overlap is dropped: nothing
+/// lies under what is nearer the camera.
 #include <cstdint>
 
 #include "pilepick/core/image.h"
@@ -22,6 +24,10 @@ struct OcclusionConfig {
   double mutual_fraction = 0.2;   ///< minority share above which an overlap counts as mutual
   double ambiguous_gap = 0.01;    ///< metres between the shares' depths below which a mutual overlap stays ambiguous
   int gap_margin_px = 8;          ///< how far around the overlap the occludee's surface is looked for
+  /// Pixels shaved off every full mask before the vote: a learned mask that spills a few
+  /// pixels onto its neighbour's surface must not read as that neighbour covering it.
+  /// 0 for exact masks (ground truth), a few pixels for predicted ones.
+  int mask_margin_px = 0;
 };
 
 /// \brief The graph over `instances` (indices as given). `owners` holds instance index + 1

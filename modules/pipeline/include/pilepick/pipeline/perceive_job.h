@@ -13,6 +13,10 @@
 
 namespace pilepick {
 
+/// \brief Pixels shaved off predicted full masks before the occlusion vote (see
+/// OcclusionConfig::mask_margin_px); ground truth and clusters need none.
+constexpr int kPredictedMaskMargin = 3;
+
 /// \brief What to perceive and how. Either `scene`, or `cloud` (+ `camera`, + `masks`
 /// unless the segmenter is `cluster`).
 struct PerceiveJob {
@@ -26,6 +30,7 @@ struct PerceiveJob {
   std::string out;
   float score_threshold = 0.3f;
   double resolution = 0.005;  ///< occupancy voxel edge, metres
+  int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
   int threads = 0;
 };
 
