@@ -3,6 +3,8 @@ find_package(CLI11 REQUIRED)
 add_executable(pilepick
   main.cpp
   dataset_command.cpp
+  decide_command.cpp
+  eval_decisions_command.cpp
   eval_occlusion_command.cpp
   perceive_command.cpp
   pile_command.cpp

@@ -18,5 +18,7 @@ void addSegment(CLI::App& app);
 void addEval(CLI::App& app);
 void addPerceive(CLI::App& app);
 void addEvalOcclusion(CLI::App& app);
+void addDecide(CLI::App& app);
+void addEvalDecisions(CLI::App& app);
 
 }  // namespace pilepick::cli

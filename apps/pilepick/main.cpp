@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   pilepick::cli::addEval(app);
   pilepick::cli::addPerceive(app);
   pilepick::cli::addEvalOcclusion(app);
+  pilepick::cli::addDecide(app);
+  pilepick::cli::addEvalDecisions(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,14 +2,17 @@ find_package(nlohmann_json 3 REQUIRED)
 
 pilepick_module(pipeline
   src/dataset_job.cpp
+  src/decision_eval_job.cpp
+  src/decide_job.cpp
   src/occlusion_eval_job.cpp
   src/perceive_job.cpp
+  src/perception_reader.cpp
   src/perception_writer.cpp
   src/render_job.cpp
   src/segment_job.cpp
   src/train_job.cpp
 )
 target_link_libraries(pilepick_pipeline
-  PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy
+  PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(pilepick_pipeline PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

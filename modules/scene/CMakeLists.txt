@@ -4,6 +4,7 @@ pilepick_module(scene
   src/appearance.cpp
   src/catalog.cpp
   src/dataset_config.cpp
+  src/decision_eval_config.cpp
   src/gripper_config.cpp
   src/mesh_io.cpp
   src/scene.cpp

@@ -1,6 +1,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 pilepick_module(viz
+  src/decision_overlay.cpp
   src/graph_overlay.cpp
   src/overlay.cpp
   src/png.cpp

@@ -18,9 +18,8 @@ const pcl::PCLPointField* field(const pcl::PCLPointCloud2& blob, const char* nam
   return nullptr;
 }
 
-}  // namespace
-
-RecordedCloud readPcd(const std::filesystem::path& path) {
+/// The checked blob of `path`: header sane, x y z present as floats, data complete.
+pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(file, "file", "does not exist or is not a file");
@@ -49,9 +48,14 @@ RecordedCloud readPcd(const std::filesystem::path& path) {
     throw InputError(file, "DATA", "is truncated or corrupt");
   if (blob.data.size() < static_cast<std::size_t>(blob.width) * blob.height * blob.point_step)
     throw InputError(file, "DATA", "holds fewer points than WIDTH x HEIGHT");
-  fx = field(blob, "x");
-  fy = field(blob, "y");
-  fz = field(blob, "z");
+  return blob;
+}
+
+}  // namespace
+
+RecordedCloud readPcd(const std::filesystem::path& path) {
+  const pcl::PCLPointCloud2 blob = readBlob(path);
+  const pcl::PCLPointField *fx = field(blob, "x"), *fy = field(blob, "y"), *fz = field(blob, "z");
   const pcl::PCLPointField* fc = field(blob, "rgb");
   if (!fc) fc = field(blob, "rgba");
 
@@ -80,6 +84,42 @@ RecordedCloud readPcd(const std::filesystem::path& path) {
       out.rgb.data[3 * p + 1] = static_cast<std::uint8_t>((packed >> 8) & 0xff);
       out.rgb.data[3 * p + 2] = static_cast<std::uint8_t>(packed & 0xff);
     }
+  }
+  return out;
+}
+
+std::vector<LabelledPoint> readLabelledPcd(const std::filesystem::path& path) {
+  const pcl::PCLPointCloud2 blob = readBlob(path);
+  const pcl::PCLPointField* fl = field(blob, "label");
+  if (!fl || fl->datatype != pcl::PCLPointField::UINT32) throw InputError(path.string(), "FIELDS", "has no 32-bit label");
+  const pcl::PCLPointField *fx = field(blob, "x"), *fy = field(blob, "y"), *fz = field(blob, "z");
+  const pcl::PCLPointField *nx = field(blob, "normal_x"), *ny = field(blob, "normal_y"), *nz = field(blob, "normal_z");
+  const pcl::PCLPointField* fc = field(blob, "rgb");
+  const bool normals = nx && ny && nz;
+  std::vector<LabelledPoint> out;
+  out.reserve(static_cast<std::size_t>(blob.width) * blob.height);
+  for (std::size_t p = 0; p < static_cast<std::size_t>(blob.width) * blob.height; ++p) {
+    const std::uint8_t* point = blob.data.data() + p * blob.point_step;
+    LabelledPoint lp;
+    std::memcpy(&lp.position.x(), point + fx->offset, 4);
+    std::memcpy(&lp.position.y(), point + fy->offset, 4);
+    std::memcpy(&lp.position.z(), point + fz->offset, 4);
+    if (!lp.position.allFinite()) continue;
+    std::memcpy(&lp.label, point + fl->offset, 4);
+    lp.normal = Eigen::Vector3f::UnitZ();
+    if (normals) {
+      std::memcpy(&lp.normal.x(), point + nx->offset, 4);
+      std::memcpy(&lp.normal.y(), point + ny->offset, 4);
+      std::memcpy(&lp.normal.z(), point + nz->offset, 4);
+    }
+    if (fc) {
+      std::uint32_t packed;
+      std::memcpy(&packed, point + fc->offset, 4);
+      lp.rgb[0] = static_cast<std::uint8_t>(packed >> 16);
+      lp.rgb[1] = static_cast<std::uint8_t>(packed >> 8);
+      lp.rgb[2] = static_cast<std::uint8_t>(packed);
+    }
+    out.push_back(lp);
   }
   return out;
 }

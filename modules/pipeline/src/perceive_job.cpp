@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "pilepick/core/error.h"
 #include "pilepick/core/rle.h"
@@ -163,6 +164,12 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     p.rgb = std::move(rec.rgb);
   }
 
+  segmentAndFuse(p, job, catalog);
+  return p;
+}
+
+void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net_in) {
+  const std::string& segmenter = p.segmenter;
   const int W = p.cloud.width, H = p.cloud.height;
   if (segmenter == "oracle") {
     if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
@@ -174,6 +181,7 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
       inst.full = p.frame->objects[i].full;
       inst.box = boundingBox(inst.full);
       p.instances.push_back(std::move(inst));
+      p.frame_object.push_back(static_cast<int>(i));
     }
   } else if (segmenter == "file") {
     if (job.masks.empty()) throw InputError("--masks", "", "the file segmenter needs --masks");
@@ -181,9 +189,13 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     p.instances = fs::is_directory(job.masks) ? instancesFromFolder(job.masks, W, H, catalog)
                                               : instancesFromResults(job.masks, W, H, catalog, job.score_threshold);
   } else if (segmenter == "net") {
-    NetDecode decode;
-    decode.score_threshold = job.score_threshold;
-    NetSegmenter net(job.model, decode, job.threads);
+    std::unique_ptr<NetSegmenter> own;
+    if (!net_in) {
+      NetDecode decode;
+      decode.score_threshold = job.score_threshold;
+      own = std::make_unique<NetSegmenter>(job.model, decode, job.threads);
+    }
+    NetSegmenter& net = net_in ? *net_in : *own;
     const Image<float> depth = depthOfCloud(p.cloud);
     SegmentInput in;
     in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
@@ -213,7 +225,6 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     throw InputError(job.masks.empty() ? p.source : job.masks, "", e.what());
   }
   p.bounds = p.bin ? binBounds(*p.bin) : recordedBounds(p);
-  return p;
 }
 
 OccupancyMap occupancyOf(const Perception& p, double resolution) {

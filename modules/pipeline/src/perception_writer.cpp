@@ -35,6 +35,14 @@ json rleJsonOf(const Mask& m) {
   return {{"size", {r.height, r.width}}, {"counts", rleCountsToString(r.counts)}};
 }
 
+json binJson(const Bin& b) {
+  json pose = json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) pose.push_back(round6(b.pose.matrix()(r, k)));
+  return {{"inner_size", {b.inner_size.x(), b.inner_size.y()}}, {"wall_height", b.wall_height},
+          {"wall_thickness", b.wall_thickness}, {"world_T_bin", pose}};
+}
+
 std::string label(const Segment& s, std::size_t id) { return std::to_string(id) + " " + s.class_name; }
 
 // Image for the overlay when the cloud came without colour: depth as grey.
@@ -93,6 +101,7 @@ std::string encodeSegmentsJson(const Perception& p) {
                {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy},
                 {"near", c.near}, {"far", c.far}, {"world_T_camera", pose}}},
               {"bounds", {{"min", vec(p.bounds.min)}, {"max", vec(p.bounds.max)}}},
+              {"bin", p.bin ? binJson(*p.bin) : json(nullptr)},
               {"segments", segs}};
   return out.dump(1) + "\n";
 }

@@ -1,24 +1,12 @@
 #include "pilepick/scene/dataset_config.h"
 
 #include "pilepick/scene/catalog.h"
+#include "class_list.h"
 #include "yaml_field.h"
 
 namespace pilepick {
-namespace {
-
-long boundedInt(const yaml::Field& f, const std::string& key, long fallback, long lo, long hi) {
-  const long v = f.getInt(key, fallback);
-  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
-}
-
-double boundedDouble(const yaml::Field& f, const std::string& key, double fallback, double lo, double hi) {
-  const double v = f.getDouble(key, fallback);
-  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
-}
-
-}  // namespace
+using yaml::boundedDouble;
+using yaml::boundedInt;
 
 DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog) {
   const yaml::Field root = yaml::Field::load(path);
@@ -35,18 +23,7 @@ DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog)
   const long seed = root.getInt("seed", 0);
   if (seed < 0) root["seed"].fail("must not be negative");
   c.seed = static_cast<std::uint64_t>(seed);
-  if (!root.has("classes") || (root["classes"].node().IsScalar() && root["classes"].asString() == "all")) {
-    for (const auto& k : catalog.classes()) c.classes.push_back(k.name);
-  } else {
-    const yaml::Field list = root["classes"];
-    list.requireSequence();
-    if (list.size() == 0) list.fail("no classes");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string name = list[i].asString();
-      if (!catalog.find(name)) list[i].fail("unknown class '" + name + "' (known: " + catalog.names() + ")");
-      c.classes.push_back(name);
-    }
-  }
+  c.classes = readClassList(root, catalog);
   if (root.has("camera")) {
     const yaml::Field cam = root["camera"];
     cam.requireMapWith({"width", "height", "fx", "fy", "cx", "cy", "near", "far", "distance", "max_tilt_deg",

@@ -70,4 +70,18 @@ private:
   std::string path_;
 };
 
+/// An integer key within lo..hi, or `fallback` when absent.
+inline long boundedInt(const Field& f, const std::string& key, long fallback, long lo, long hi) {
+  const long v = f.getInt(key, fallback);
+  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
+/// A number key within lo..hi, or `fallback` when absent.
+inline double boundedDouble(const Field& f, const std::string& key, double fallback, double lo, double hi) {
+  const double v = f.getDouble(key, fallback);
+  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return v;
+}
+
 }  // namespace pilepick::yaml

@@ -4,7 +4,10 @@
 /// into the plain arrays every stage uses.
 #include <filesystem>
 
+#include <vector>
+
 #include "pilepick/core/image.h"
+#include "pilepick/core/pcd_writer.h"
 
 namespace pilepick {
 
@@ -18,5 +21,10 @@ struct RecordedCloud {
 /// \brief Reads `path`. Throws InputError(file, field, problem) for a missing, truncated or
 /// malformed file, one without x y z, or one of more than 8192 x 8192 points.
 RecordedCloud readPcd(const std::filesystem::path& path);
+
+/// \brief Reads a labelled cloud as encodeLabelledPcd writes it (fields x y z rgb label
+/// normal_x normal_y normal_z; rgb and normals optional). Throws InputError like readPcd,
+/// and when the file has no label field.
+std::vector<LabelledPoint> readLabelledPcd(const std::filesystem::path& path);
 
 }  // namespace pilepick

@@ -44,12 +44,19 @@ struct Perception {
   std::optional<Bin> bin;  ///< known for scenes
   std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
   Instances instances;
+  std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
   Fusion fusion;
   Bounds3 bounds;          ///< the occupancy's region
 };
 
 /// \brief Loads, segments and fuses (no files written). Throws InputError on bad input.
 Perception perceive(const PerceiveJob& job, const Catalog& catalog);
+
+class NetSegmenter;
+
+/// \brief The second half of perceive: segments `p.cloud` (and `p.rgb`, `p.frame`) with
+/// `p.segmenter`, fuses, and sets the bounds. `net` may hold a loaded model to reuse.
+void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net = nullptr);
 
 /// \brief The occupancy of a perceived view over its bounds.
 OccupancyMap occupancyOf(const Perception& perception, double resolution);

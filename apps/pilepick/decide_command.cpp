@@ -1,0 +1,34 @@
+// pilepick decide SCENE.yaml|--perception DIR --target CLASS --out DIR
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "pilepick/pipeline/decide_job.h"
+
+namespace pilepick::cli {
+
+void addDecide(CLI::App& app) {
+  auto job = std::make_shared<DecideJob>();
+  job->perceive.catalog = defaultCatalog();
+  job->perceive.model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/full.pt";
+  job->gripper = std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml";
+  CLI::App* cmd = app.add_subcommand("decide", "The next action and the picking order that fetch a target class");
+  cmd->add_option("scene", job->perceive.scene, "Scene YAML, perceived first (or checked against --perception)");
+  cmd->add_option("--perception", job->perception, "Folder written by `pilepick perceive`");
+  cmd->add_option("--target", job->target, "Class to fetch")->required();
+  cmd->add_option("--segmenter", job->perceive.segmenter, "oracle | net | cluster, for a scene (default oracle)")
+      ->check(CLI::IsMember({"oracle", "net", "cluster"}));
+  cmd->add_option("--model", job->perceive.model, "Model file of the net segmenter")->capture_default_str();
+  cmd->add_option("--gripper", job->gripper, "Gripper (YAML)")->capture_default_str();
+  cmd->add_option("--catalog", job->perceive.catalog, "Object catalog (YAML)")->capture_default_str();
+  cmd->add_option("--threads", job->perceive.threads, "Threads (0: all cores)");
+  cmd->add_option("--out", job->out, "Output folder: decision.json, decision.png")->required();
+  cmd->callback([job] {
+    if (job->perceive.scene.empty() && job->perception.empty())
+      throw CLI::ValidationError("decide", "give a scene or --perception");
+    const Decision d = runDecideJob(*job);
+    std::cout << "decided: " << toString(d.action.kind) << " -> " << job->out << "/decision.json\n";
+  });
+}
+
+}  // namespace pilepick::cli

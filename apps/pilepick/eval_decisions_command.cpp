@@ -1,0 +1,32 @@
+// pilepick eval-decisions --config configs/eval/NAME.yaml [--out DIR]
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "pilepick/core/atomic_file.h"
+#include "pilepick/pipeline/decision_eval_job.h"
+
+namespace pilepick::cli {
+
+void addEvalDecisions(CLI::App& app) {
+  struct Args {
+    std::string config, out, catalog = defaultCatalog();
+    int threads = 0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("eval-decisions", "The Decision-maker Accuracy Tool on simulated piles");
+  cmd->add_option("--config", args->config, "Evaluation config (configs/eval/*.yaml)")->required();
+  cmd->add_option("--out", args->out, "Folder for decisions_eval.json and decisions_eval.md")->required();
+  cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
+  cmd->callback([args] {
+    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads);
+    const std::string md = decisionMarkdown(runs);
+    writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.json", decisionJson(runs));
+    writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.md", md);
+    std::cout << md;
+  });
+}
+
+}  // namespace pilepick::cli

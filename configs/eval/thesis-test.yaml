@@ -1,0 +1,12 @@
+# The Decision-maker Accuracy Tool at the thesis's scale: 100 piles of 12 objects, a random
+# target each (a tenth of them a class that is fully hidden, when a pile has one), with the
+# ground-truth masks and with the learned model side by side.
+name: thesis-test
+piles: 100
+objects: 12
+classes: all
+seed: 2024
+hidden_target_share: 0.1
+segmenters: [oracle, net]
+model: datasets/models/full.pt
+score: 0.3

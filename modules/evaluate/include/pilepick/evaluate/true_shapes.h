@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// \brief Ground truth from the simulator's true shapes (world-frame meshes), for scoring
+/// the decision-maker: which objects block which from being lifted straight up, and
+/// whether a grasp really closes on its object without hitting anything.
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pilepick/core/action.h"
+#include "pilepick/core/gripper.h"
+#include "pilepick/core/mesh.h"
+
+namespace pilepick {
+
+/// \brief Deterministic points on the surface of `mesh` (world units), about `spacing`
+/// apart: every vertex, then each triangle scanned in rows parallel to its longest edge,
+/// so thin slivers get few points and the count follows the area. Edge points shared by
+/// neighbouring triangles repeat. Throws std::invalid_argument when `spacing` <= 0.
+std::vector<Eigen::Vector3d> sampleSurface(const TriangleMesh& mesh, double spacing);
+
+/// \brief For each object i (world meshes, z up), the objects j != i that must be removed
+/// before i can be lifted straight up: some point of j lies more than `tolerance` above
+/// i's surface at the same (x, y), at least `tolerance` inside i's footprint (so objects
+/// that merely touch or interpenetrate by less than `tolerance` do not block each other).
+/// j is sampled about `spacing` apart. Both directions are reported when two objects
+/// interlock. Each list is sorted ascending.
+std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance = 0.002,
+                                             double spacing = 0.003);
+
+/// \brief Everything that must go before `target` can be lifted: the transitive closure
+/// of `direct` from `target`, sorted, without `target` itself (even within a cycle).
+/// Throws std::out_of_range for a target or blocker index outside `direct`.
+std::vector<int> allBlockers(const std::vector<std::vector<int>>& direct, int target);
+
+/// \brief True when every direct blocker of object `i` is removed. `removed[j]` != 0 marks
+/// j as removed; indices beyond `removed` count as not removed. Throws std::out_of_range
+/// when `i` is outside `direct`.
+bool liftable(int i, const std::vector<std::vector<int>>& direct, const std::vector<char>& removed);
+
+/// \brief The verdict on one grasp against the true shapes.
+struct GraspCheck {
+  bool closes = false;        ///< the grasped object lies between the jaws and fits the opening
+  bool collides = false;      ///< a finger (at the opening) or the palm hits something
+  std::string reason;         ///< "kind: details" for each failure, "; "-joined; empty when valid
+  int colliding_object = -1;  ///< object index hit (may be the grasped one), -2 an obstacle, -1 none
+  int points_between = 0;     ///< surface samples of the grasped object inside the closing region
+  double extent = 0;          ///< the object's width along the closing axis where the jaws sweep (m)
+
+  /// \brief The grasp would hold: it closes on the object and hits nothing.
+  bool valid() const { return closes && !collides; }
+};
+
+/// \brief Checks grasp `g` on object `object` of `objects` (world meshes) with `obstacles`
+/// (bin walls, floor; world meshes) in the way. The closing region is the box between
+/// the finger pads: `g.opening` wide along the tool x, `finger_width` along y, from the
+/// fingertips back `finger_length` along z. It closes when the object's surface reaches
+/// into that region and the object's width along x, over the region and the two finger
+/// boxes, is below the opening (and the opening within the gripper's range). It collides
+/// when a surface sample of any mesh (the grasped object included) lies in either finger
+/// box at the opening or in the palm box, or when a finger or the palm lies wholly inside
+/// an object. Meshes are sampled about `spacing` apart, only near the gripper.
+/// Throws std::out_of_range when `object` is not an index of `objects`.
+GraspCheck checkGrasp(const GraspCandidate& g, const GripperModel& gripper, int object,
+                      const std::vector<TriangleMesh>& objects, const std::vector<TriangleMesh>& obstacles,
+                      double spacing = 0.0025);
+
+}  // namespace pilepick

@@ -1,0 +1,83 @@
+#include "pilepick/evaluate/decision_eval.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace pilepick {
+namespace {
+
+std::string pct(int a, int b) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.1f %% (%d/%d)", 100 * rate(a, b), a, b);
+  return buf;
+}
+
+}  // namespace
+
+DecisionTally& DecisionTally::operator+=(const DecisionTally& o) {
+  piles += o.piles;
+  target_visible += o.target_visible;
+  found_visible += o.found_visible;
+  target_visible10 += o.target_visible10;
+  found_visible10 += o.found_visible10;
+  correct_pick += o.correct_pick;
+  sweeps_when_visible += o.sweeps_when_visible;
+  hidden_piles += o.hidden_piles;
+  sweeps_when_hidden += o.sweeps_when_hidden;
+  ltd_scored += o.ltd_scored;
+  ltd_exact += o.ltd_exact;
+  grasps += o.grasps;
+  valid_top3 += o.valid_top3;
+  return *this;
+}
+
+double rate(int a, int b) { return b ? static_cast<double>(a) / b : 1.0; }
+
+std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "[\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const DecisionTally& t = runs[k].second;
+    s << " {\"segmenter\": \"" << runs[k].first << "\", \"piles\": " << t.piles
+      << ", \"finds_target\": " << rate(t.found_visible, t.target_visible)
+      << ", \"finds_target_visible10\": " << rate(t.found_visible10, t.target_visible10)
+      << ", \"correct_object_to_pick\": " << rate(t.correct_pick, t.piles)
+      << ", \"false_sweeps\": " << rate(t.sweeps_when_visible, t.target_visible)
+      << ", \"sweeps_when_hidden\": " << rate(t.sweeps_when_hidden, t.hidden_piles)
+      << ", \"ltd_exact\": " << rate(t.ltd_exact, t.ltd_scored)
+      << ", \"valid_grasp_top3\": " << rate(t.valid_top3, t.grasps) << ", \"counts\": {\"target_visible\": "
+      << t.target_visible << ", \"found_visible\": " << t.found_visible << ", \"target_visible10\": " << t.target_visible10
+      << ", \"found_visible10\": " << t.found_visible10 << ", \"correct_pick\": " << t.correct_pick
+      << ", \"sweeps_when_visible\": " << t.sweeps_when_visible << ", \"hidden_piles\": " << t.hidden_piles
+      << ", \"sweeps_when_hidden\": " << t.sweeps_when_hidden << ", \"ltd_scored\": " << t.ltd_scored
+      << ", \"ltd_exact\": " << t.ltd_exact << ", \"grasps\": " << t.grasps << ", \"valid_top3\": " << t.valid_top3
+      << "}}" << (k + 1 < runs.size() ? "," : "") << "\n";
+  }
+  s << "]\n";
+  return s.str();
+}
+
+std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
+  std::ostringstream s;
+  s << "| metric |";
+  for (const auto& r : runs) s << " " << r.first << " masks |";
+  s << "\n|---|";
+  for (std::size_t k = 0; k < runs.size(); ++k) s << "---|";
+  s << "\n";
+  auto row = [&](const char* name, auto get) {
+    s << "| " << name << " |";
+    for (const auto& r : runs) s << " " << get(r.second) << " |";
+    s << "\n";
+  };
+  row("finds target (visible at all)", [](const DecisionTally& t) { return pct(t.found_visible, t.target_visible); });
+  row("finds target (visible fraction >= 10 %)", [](const DecisionTally& t) { return pct(t.found_visible10, t.target_visible10); });
+  row("correct object to pick", [](const DecisionTally& t) { return pct(t.correct_pick, t.piles); });
+  row("valid grasp among the top 3 candidates", [](const DecisionTally& t) { return pct(t.valid_top3, t.grasps); });
+  row("false sweeps (target visible)", [](const DecisionTally& t) { return pct(t.sweeps_when_visible, t.target_visible); });
+  row("sweeps when the target is hidden", [](const DecisionTally& t) { return pct(t.sweeps_when_hidden, t.hidden_piles); });
+  row("picking order (LTD) exact", [](const DecisionTally& t) { return pct(t.ltd_exact, t.ltd_scored); });
+  return s.str();
+}
+
+}  // namespace pilepick

@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// \brief `pilepick decide`: the decision-maker's next action and picking order for a target
+/// class, on a scene (perceived first) or on a perception folder.
+#include <string>
+
+#include "pilepick/core/action.h"
+#include "pilepick/decision/decision_maker.h"
+#include "pilepick/pipeline/perceive_job.h"
+#include "pilepick/scene/catalog.h"
+
+namespace pilepick {
+
+/// \brief What to decide on.
+struct DecideJob {
+  PerceiveJob perceive;    ///< the scene (or cloud) to perceive first, with its segmenter
+  std::string perception;  ///< a folder perceive wrote; with a scene too, its camera must be the scene's
+  std::string target;      ///< class name
+  std::string gripper;     ///< gripper YAML
+  std::string out;
+};
+
+/// \brief The target of `class_name` as the decision-maker wants it: id and size from the
+/// catalog. Throws InputError naming `--target` for an unknown class.
+TargetSpec targetOf(const Catalog& catalog, const std::string& class_name);
+
+/// \brief decision.json: target, next action (grasp with its candidates and rejections, or
+/// sweep), picking order, blocking edges, hiding places and the reasoning.
+std::string encodeDecisionJson(const Decision& decision, const Segments& segments);
+
+/// \brief One line saying what the robot does next, for people.
+std::string headline(const Decision& decision, const Segments& segments);
+
+/// \brief Decides and writes decision.json and decision.png into `job.out`.
+Decision runDecideJob(const DecideJob& job);
+
+}  // namespace pilepick

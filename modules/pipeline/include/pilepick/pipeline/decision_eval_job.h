@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// \brief `pilepick eval-decisions`: the Decision-maker Accuracy Tool. Simulated piles with
+/// a random target each, decided on through the whole perception chain, scored against the
+/// simulator's true shapes.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pilepick/evaluate/decision_eval.h"
+
+namespace pilepick {
+
+/// \brief Runs a config (configs/eval/*.yaml); one tally per segmenter, in config order.
+///
+/// Pile i: classes drawn and dropped with seed (config seed, i), the reference top-down
+/// camera; the target class is that of a random object, or, for a share of the piles, of a
+/// fully hidden one when some class is hidden entirely. Truth, from the true meshes: who
+/// blocks whose straight lift (directBlockers). The next action is correct when it grasps
+/// an object that nothing truly blocks and that is of the target class or truly blocks one,
+/// or when it sweeps and no object of the class is visible at all. The picking order is
+/// exact when it removes exactly the true blockers of the chosen target, each liftable in
+/// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
+/// hits nothing (checkGrasp).
+std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
+                                                                     const std::string& catalog_path, int threads = 0);
+
+}  // namespace pilepick

@@ -1,0 +1,172 @@
+#include "pilepick/pipeline/decide_job.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/atomic_file.h"
+#include "pilepick/core/error.h"
+#include "pilepick/pipeline/perception_reader.h"
+#include "pilepick/scene/gripper_config.h"
+#include "pilepick/viz/decision_overlay.h"
+#include "pilepick/viz/png.h"
+
+namespace pilepick {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+double round6(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 + 0.0 : 0.0; }
+json vec(const Eigen::Vector3d& v) { return {round6(v.x()), round6(v.y()), round6(v.z())}; }
+json poseJson(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {{"position", vec(p.translation())}, {"quaternion", {round6(q.w()), round6(q.x()), round6(q.y()), round6(q.z())}}};
+}
+
+std::string name(const Segments& segments, int i) {
+  return i >= 0 && i < static_cast<int>(segments.size()) ? std::to_string(i) + " " + segments[i].class_name : "none";
+}
+
+BinGeometry binGeometry(const Bin& bin) {
+  BinGeometry g;
+  g.inner_size = bin.inner_size;
+  g.wall_height = bin.wall_height;
+  g.wall_thickness = bin.wall_thickness;
+  g.pose = bin.pose;
+  return g;
+}
+
+// The two cameras see the same image from the same place (to a millimetre and a pixel).
+void checkSameCamera(const CameraModel& a, const CameraModel& b, const std::string& file) {
+  const bool same = a.width == b.width && a.height == b.height && std::abs(a.fx - b.fx) < 0.5 &&
+                    std::abs(a.fy - b.fy) < 0.5 && std::abs(a.cx - b.cx) < 0.5 && std::abs(a.cy - b.cy) < 0.5 &&
+                    (a.pose.translation() - b.pose.translation()).norm() < 1e-3 &&
+                    Eigen::AngleAxisd(a.pose.linear().transpose() * b.pose.linear()).angle() < 1e-3;
+  if (!same)
+    throw InputError(file, "camera", "the perception was made by another camera than the scene's (" +
+                                         std::to_string(a.width) + "x" + std::to_string(a.height) + " fx " +
+                                         std::to_string(a.fx) + " vs " + std::to_string(b.width) + "x" +
+                                         std::to_string(b.height) + " fx " + std::to_string(b.fx) + ", or another pose)");
+}
+
+}  // namespace
+
+TargetSpec targetOf(const Catalog& catalog, const std::string& class_name) {
+  const ObjectClass* c = catalog.find(class_name);
+  if (!c) throw InputError("--target", "", "unknown class '" + class_name + "' (known: " + catalog.names() + ")");
+  TargetSpec t;
+  t.class_id = c->id;
+  t.class_name = c->name;
+  t.dimensions = bounds(c->mesh).sizes().cast<double>();
+  return t;
+}
+
+std::string headline(const Decision& d, const Segments& segments) {
+  const Action& a = d.action;
+  if (a.kind == ActionKind::Grasp) {
+    const int s = a.grasp.segment;
+    std::string line = "next: grasp " + name(segments, s) + ", jaws " + std::to_string(std::lround(a.grasp.opening * 1000)) + " mm";
+    if (s != d.target) line += " (it blocks the " + d.target_class_name + ")";
+    return line;
+  }
+  if (a.kind == ActionKind::Sweep) return "next: sweep (no " + d.target_class_name + " in sight)";
+  return "no action: " + a.reason;
+}
+
+std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
+  json instances = json::array(), blocking = json::array(), places = json::array(), candidates = json::array();
+  for (const auto& t : d.instances)
+    instances.push_back({{"segment", t.segment}, {"score", round6(t.score)}, {"hidden_fraction", round6(t.hidden_fraction)}, {"rank", round6(t.rank)}});
+  for (const auto& e : d.blocking)
+    blocking.push_back({{"blocker", e.blocker}, {"blocked", e.blocked}, {"reason", toString(e.reason)},
+                        {"overlap_px", e.overlap_px}, {"blocker_front_px", e.blocker_front_px},
+                        {"depth_gap", round6(e.depth_gap)}, {"ambiguous", e.ambiguous},
+                        {"corridor_points", e.corridor_points}, {"corridor_overlap", round6(e.corridor_overlap)},
+                        {"height_above", round6(e.height_above)}, {"cycle_broken", e.cycle_broken}, {"evidence", e.evidence}});
+  for (const auto& h : d.hiding_places)
+    places.push_back({{"segment", h.segment}, {"probability", round6(h.probability)}, {"volume", round6(h.volume)},
+                      {"center", vec(h.center)}, {"evidence", h.evidence}});
+  const Action& a = d.action;
+  json action = {{"kind", toString(a.kind)}, {"reason", a.reason}};
+  if (a.kind == ActionKind::Grasp) {
+    for (const auto& c : a.grasp.candidates)
+      candidates.push_back({{"pose", poseJson(c.pose)}, {"opening", round6(c.opening)}, {"width", round6(c.width)},
+                            {"depth", round6(c.depth)}, {"angle", round6(c.angle)}, {"score", round6(c.score)},
+                            {"feasible", c.feasible}, {"rejection", c.rejection}});
+    action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},
+                       {"pose", poseJson(a.grasp.pose)}, {"opening", round6(a.grasp.opening)}, {"candidates", candidates}};
+  } else if (a.kind == ActionKind::Sweep) {
+    action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", round6(a.sweep.height)},
+                       {"direction", vec(a.sweep.direction)}};
+  }
+  json order = json::array();
+  for (const int s : d.order) order.push_back({{"segment", s}, {"class", segments.at(s).class_name}});
+  const json out = {{"target", {{"class", d.target_class_name}, {"class_id", d.target_class_id}, {"segment", d.target}}},
+                    {"next_action", action},
+                    {"picking_order", order},
+                    {"blockers", d.blockers},
+                    {"target_instances", instances},
+                    {"blocking", blocking},
+                    {"hiding_places", places},
+                    {"evidence", d.evidence},
+                    {"summary", headline(d, segments)}};
+  return out.dump(1) + "\n";
+}
+
+Decision runDecideJob(const DecideJob& job) {
+  const Catalog catalog = Catalog::load(job.perceive.catalog);
+  const TargetSpec target = targetOf(catalog, job.target);
+  const GripperModel gripper = loadGripperConfig(job.gripper);
+
+  CameraModel camera;
+  std::optional<Bin> bin;
+  Segments segments;
+  OcclusionGraph graph;
+  Image<std::uint8_t> rgb;
+  std::optional<OccupancyMap> occupancy;
+  if (!job.perception.empty()) {
+    PerceptionFolder folder = readPerceptionFolder(job.perception);
+    if (!job.perceive.scene.empty()) {
+      const Scene scene = loadScene(job.perceive.scene, catalog);
+      checkSameCamera(scene.camera, folder.camera, (fs::path(job.perception) / "segments.json").string());
+      if (!folder.bin) folder.bin = scene.bin;
+    }
+    camera = folder.camera;
+    bin = folder.bin;
+    segments = std::move(folder.segments);
+    graph = std::move(folder.graph);
+    rgb = std::move(folder.rgb);
+    occupancy = std::move(folder.occupancy);
+  } else {
+    Perception p = perceive(job.perceive, catalog);
+    occupancy = occupancyOf(p, job.perceive.resolution);
+    camera = p.camera;
+    bin = p.bin;
+    segments = std::move(p.fusion.segments);
+    graph = std::move(p.fusion.graph);
+    rgb = std::move(p.rgb);
+  }
+  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
+  if (segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
+
+  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{});
+  Decision d;
+  try {
+    d = maker.decide(target, segments, graph, occupancy ? &*occupancy : nullptr);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source, "", e.what());
+  }
+
+  const fs::path out = job.out;
+  std::vector<OverlayInstance> overlay;
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    overlay.push_back({segments[i].full, segments[i].visible, std::to_string(i) + " " + segments[i].class_name});
+  if (rgb.empty()) rgb = Image<std::uint8_t>(camera.width, camera.height, 3, 60);
+  writeFileAtomically(out / "decision.png", encodePng(drawDecision(rgb, overlay, camera, gripper, d, headline(d, segments))));
+  writeFileAtomically(out / "decision.json", encodeDecisionJson(d, segments));
+  return d;
+}
+
+}  // namespace pilepick

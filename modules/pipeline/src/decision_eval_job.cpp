@@ -1,0 +1,211 @@
+#include "pilepick/pipeline/decision_eval_job.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "pilepick/core/progress.h"
+#include "pilepick/core/random.h"
+#include "pilepick/decision/decision_maker.h"
+#include "pilepick/evaluate/true_shapes.h"
+#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/pipeline/decide_job.h"
+#include "pilepick/pipeline/perceive_job.h"
+#include "pilepick/scene/decision_eval_config.h"
+#include "pilepick/scene/gripper_config.h"
+#include "pilepick/segment/net_segmenter.h"
+#include "pilepick/sensor/depth_camera.h"
+
+namespace pilepick {
+namespace {
+
+double maskIou(const Mask& a, const Mask& b) {
+  std::size_t inter = 0, uni = 0;
+  for (std::size_t p = 0; p < a.pixels(); ++p) {
+    inter += a.data[p] && b.data[p];
+    uni += a.data[p] || b.data[p];
+  }
+  return uni ? static_cast<double>(inter) / uni : 0.0;
+}
+
+// The frame object each segment shows: the oracle knows; for others the full masks match
+// with IoU >= 0.5, best score first.
+std::vector<int> objectsOfSegments(const Perception& p) {
+  if (!p.frame_object.empty()) return p.frame_object;
+  std::vector<int> order(p.instances.size()), match(p.instances.size(), -1);
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.instances[a].score > p.instances[b].score; });
+  std::vector<char> taken(p.frame->objects.size(), 0);
+  for (const int k : order) {
+    double best = 0.5;
+    int best_o = -1;
+    for (std::size_t o = 0; o < p.frame->objects.size(); ++o) {
+      if (taken[o]) continue;
+      const double iou = maskIou(p.instances[k].full, p.frame->objects[o].full);
+      if (iou >= best) best = iou, best_o = static_cast<int>(o);
+    }
+    if (best_o >= 0) match[k] = best_o, taken[best_o] = 1;
+  }
+  return match;
+}
+
+struct Pile {
+  Scene scene;
+  Frame frame;
+  std::vector<TriangleMesh> meshes;
+  std::vector<TriangleMesh> obstacles;
+  std::vector<std::vector<int>> blockers;
+  std::vector<double> visible_fraction;
+  std::string target;
+};
+
+Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index) {
+  Pile pile;
+  const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
+  const DropReport drop = dropPile(pile.scene.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed);
+  pile.scene.seed = static_cast<unsigned>(seed);
+  pile.scene.camera = defaultCamera(pile.scene.bin);
+  pile.scene.objects = drop.objects;
+  pile.frame = renderScene(pile.scene, catalog);
+  for (const auto& o : pile.scene.objects) pile.meshes.push_back(objectMesh(o, catalog));
+  pile.obstacles.push_back(binMesh(pile.scene.bin));
+  pile.blockers = directBlockers(pile.meshes);
+  for (std::size_t i = 0; i < pile.frame.objects.size(); ++i) {
+    const std::size_t full = countPixels(pile.frame.objects[i].full);
+    pile.visible_fraction.push_back(full ? static_cast<double>(countPixels(pile.frame.visibleMask(i))) / full : 0.0);
+  }
+  // The target: a random object's class, or for a share of piles a class nobody can see.
+  Rng rng(seedFor(seed, 0x7a26));
+  std::set<std::string> seen, hidden;
+  for (std::size_t i = 0; i < pile.scene.objects.size(); ++i)
+    (pile.visible_fraction[i] > 0 ? seen : hidden).insert(pile.scene.objects[i].class_name);
+  std::vector<std::string> unseen;
+  for (const auto& c : hidden)
+    if (!seen.count(c)) unseen.push_back(c);
+  if (!unseen.empty() && rng.uniform() < cfg.hidden_target_share) pile.target = unseen[rng.below(unseen.size())];
+  else pile.target = pile.scene.objects[rng.below(pile.scene.objects.size())].class_name;
+  return pile;
+}
+
+DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d, const GripperModel& gripper) {
+  DecisionTally t;
+  t.piles = 1;
+  const std::vector<int> object_of = objectsOfSegments(p);
+  auto objectOf = [&](int s) { return s >= 0 && s < static_cast<int>(object_of.size()) ? object_of[s] : -1; };
+  const auto& objects = pile.scene.objects;
+  double best_visible = 0;
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].class_name == pile.target) best_visible = std::max(best_visible, pile.visible_fraction[i]);
+  const bool visible = best_visible > 0, visible10 = best_visible >= 0.1;
+  const int target_object = objectOf(d.target);
+  const bool found = target_object >= 0 && objects[target_object].class_name == pile.target;
+  t.target_visible = visible;
+  t.target_visible10 = visible10;
+  t.found_visible = visible && found;
+  t.found_visible10 = visible10 && found;
+  t.hidden_piles = !visible;
+
+  const Action& a = d.action;
+  if (a.kind == ActionKind::Sweep) {
+    t.correct_pick = !visible;
+    t.sweeps_when_visible = visible;
+    t.sweeps_when_hidden = !visible;
+  } else if (a.kind == ActionKind::Grasp) {
+    const int g = objectOf(a.grasp.segment);
+    if (g >= 0 && liftable(g, pile.blockers, {})) {
+      bool useful = objects[g].class_name == pile.target;
+      for (std::size_t i = 0; i < objects.size() && !useful; ++i)
+        if (objects[i].class_name == pile.target) {
+          const std::vector<int> all = allBlockers(pile.blockers, static_cast<int>(i));
+          useful = std::find(all.begin(), all.end(), g) != all.end();
+        }
+      t.correct_pick = useful;
+    }
+    // Grasp validity on the true shapes: any of the three best feasible candidates holds.
+    t.grasps = 1;
+    int tried = 0;
+    for (const GraspCandidate& c : a.grasp.candidates) {
+      if (!c.feasible || tried == 3) continue;
+      ++tried;
+      if (g >= 0 && checkGrasp(c, gripper, g, pile.meshes, pile.obstacles).valid()) {
+        t.valid_top3 = 1;
+        break;
+      }
+    }
+  }
+
+  if (found) {
+    t.ltd_scored = 1;
+    const std::vector<int> truth = allBlockers(pile.blockers, target_object);
+    std::vector<int> removed_order;
+    bool ok = !d.order.empty() && objectOf(d.order.back()) == target_object;
+    for (std::size_t k = 0; ok && k + 1 < d.order.size(); ++k) {
+      const int o = objectOf(d.order[k]);
+      if (o < 0) ok = false;
+      else removed_order.push_back(o);
+    }
+    std::vector<int> sorted = removed_order;
+    std::sort(sorted.begin(), sorted.end());
+    ok = ok && sorted == truth;
+    std::vector<char> removed(objects.size(), 0);
+    for (std::size_t k = 0; ok && k < removed_order.size(); ++k) {
+      ok = liftable(removed_order[k], pile.blockers, removed);
+      removed[removed_order[k]] = 1;
+    }
+    t.ltd_exact = ok && liftable(target_object, pile.blockers, removed);
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
+                                                                     const std::string& catalog_path, int threads) {
+  const Catalog catalog = Catalog::load(catalog_path);
+  const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
+  const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
+  std::unique_ptr<NetSegmenter> net;
+  PerceiveJob job;
+  job.score_threshold = static_cast<float>(cfg.score_threshold);
+  job.threads = threads;
+  if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
+    NetDecode decode;
+    decode.score_threshold = job.score_threshold;
+    const std::filesystem::path model = cfg.model;
+    net = std::make_unique<NetSegmenter>(model.is_absolute() ? model.string() : std::string(PILEPICK_DATA_DIR) + "/" + cfg.model,
+                                         decode, threads);
+  }
+  std::vector<std::pair<std::string, DecisionTally>> runs;
+  for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
+  Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
+  for (int i = 0; i < cfg.piles; ++i) {
+    const Pile pile = makePile(cfg, catalog, i);
+    const TargetSpec target = targetOf(catalog, pile.target);
+    BinGeometry bin;
+    bin.inner_size = pile.scene.bin.inner_size;
+    bin.wall_height = pile.scene.bin.wall_height;
+    bin.wall_thickness = pile.scene.bin.wall_thickness;
+    bin.pose = pile.scene.bin.pose;
+    const DecisionMaker maker(gripper, bin);
+    for (auto& [segmenter, tally] : runs) {
+      Perception p;
+      p.source = cfg.name;
+      p.segmenter = segmenter;
+      p.frame = pile.frame;
+      p.camera = pile.frame.camera;
+      p.cloud = pile.frame.cloud;
+      p.rgb = pile.frame.rgb;
+      p.bin = pile.scene.bin;
+      segmentAndFuse(p, job, catalog, net.get());
+      const OccupancyMap occupancy = occupancyOf(p, job.resolution);
+      const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
+      tally += scorePile(pile, p, d, gripper);
+    }
+    progress.tick();
+  }
+  progress.finish();
+  return runs;
+}
+
+}  // namespace pilepick

@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// \brief Configuration of the Decision-maker Accuracy Tool: how many piles, of what, and
+/// which segmenters to compare.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pilepick {
+
+class Catalog;
+
+/// \brief A run of `pilepick eval-decisions`.
+struct DecisionEvalConfig {
+  std::string name;
+  int piles = 100;
+  int objects = 12;                       ///< per pile
+  std::vector<std::string> classes;       ///< drawn from uniformly
+  std::uint64_t seed = 0;                 ///< pile i draws everything from (seed, i)
+  double hidden_target_share = 0.1;       ///< piles whose target is chosen among fully hidden classes, when there is one
+  std::vector<std::string> segmenters{"oracle"};  ///< oracle and/or net, scored side by side
+  std::string model;                      ///< the net's model file (relative paths: to the source tree)
+  double score_threshold = 0.3;
+};
+
+/// \brief Reads and validates a config. Throws InputError ("file: field: problem").
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog);
+
+}  // namespace pilepick

@@ -1,0 +1,35 @@
+#include "pilepick/scene/decision_eval_config.h"
+
+#include "pilepick/scene/catalog.h"
+#include "class_list.h"
+#include "yaml_field.h"
+
+namespace pilepick {
+
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog) {
+  const yaml::Field root = yaml::Field::load(path);
+  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score"});
+  DecisionEvalConfig c;
+  c.name = root.require("name").asString();
+  c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
+  c.objects = static_cast<int>(yaml::boundedInt(root, "objects", c.objects, 1, 100));
+  c.seed = static_cast<std::uint64_t>(yaml::boundedInt(root, "seed", 0, 0, 1L << 62));
+  c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);
+  c.score_threshold = yaml::boundedDouble(root, "score", c.score_threshold, 0, 1);
+  c.model = root.getString("model", "datasets/models/full.pt");
+  c.classes = readClassList(root, catalog);
+  if (root.has("segmenters")) {
+    const yaml::Field list = root["segmenters"];
+    list.requireSequence();
+    if (list.size() == 0) list.fail("no segmenters");
+    c.segmenters.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string s = list[i].asString();
+      if (s != "oracle" && s != "net") list[i].fail("unknown segmenter '" + s + "' (oracle, net)");
+      c.segmenters.push_back(s);
+    }
+  }
+  return c;
+}
+
+}  // namespace pilepick
