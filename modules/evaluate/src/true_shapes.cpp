@@ -190,7 +190,7 @@ bool isAbove(const std::vector<Vector3d>& samples_j, const Eigen::AlignedBox3d& 
   // heading (four would leave only 0.71 tol against diagonal walls).
   const double h = tol * std::sqrt(0.5);
   const Vector3d offsets[8] = {{tol, 0, 0}, {-tol, 0, 0}, {0, tol, 0}, {0, -tol, 0},
-                               {tol,0,0},{tol,0,0},{tol,0,0},{tol,0,0}};
+                               {h, h, 0},   {h, -h, 0},   {-h, h, 0}, {-h, -h, 0}};
   for (const Vector3d& p : samples_j) {
     if (p.z() <= box_i.min().z() + tol || p.x() < box_i.min().x() + tol || p.x() > box_i.max().x() - tol ||
         p.y() < box_i.min().y() + tol || p.y() > box_i.max().y() - tol)

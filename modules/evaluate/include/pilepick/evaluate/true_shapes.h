@@ -25,7 +25,7 @@ std::vector<Eigen::Vector3d> sampleSurface(const TriangleMesh& mesh, double spac
 /// i's surface at the same (x, y), at least `tolerance` inside i's footprint (so objects
 /// that merely touch or interpenetrate by less than `tolerance` do not block each other).
 /// j is sampled about `spacing` apart. Both directions are reported when two objects
-/// interlock. Each list is sorted ascending.
+/// interlock. Each list is sorted ascending. Throws std::invalid_argument when `spacing` <= 0.
 std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance = 0.002,
                                              double spacing = 0.003);
 
@@ -61,7 +61,8 @@ struct GraspCheck {
 /// when a surface sample of any mesh (the grasped object included) lies in either finger
 /// box at the opening or in the palm box, or when a finger or the palm lies wholly inside
 /// an object. Meshes are sampled about `spacing` apart, only near the gripper.
-/// Throws std::out_of_range when `object` is not an index of `objects`.
+/// Throws std::out_of_range when `object` is not an index of `objects`, and
+/// std::invalid_argument when `spacing` <= 0.
 GraspCheck checkGrasp(const GraspCandidate& g, const GripperModel& gripper, int object,
                       const std::vector<TriangleMesh>& objects, const std::vector<TriangleMesh>& obstacles,
                       double spacing = 0.0025);
