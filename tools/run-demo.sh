@@ -2,7 +2,9 @@
 # The main job on the built-in default scene: installs what is missing, builds
 # Release, renders datasets/scenes/demo.yaml into out/demo/, drops and renders a
 # simulated pile (out/pile/), generates the smoke dataset with its statistics
-# (out/smoke/), and segments the default scene with the trained model (out/segment/).
+# (out/smoke/), segments the default scene with the trained model (out/segment/),
+# perceives it with the learned masks (out/perceive/: 3D segments, occlusion graph,
+# OctoMap) and decides how to fetch the bowl (out/decide/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -16,4 +18,7 @@ rm -rf out/smoke
 $pilepick dataset generate --config configs/datagen/smoke.yaml --out out/smoke
 $pilepick dataset stats out/smoke
 $pilepick segment datasets/scenes/demo.yaml --out out/segment
-echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html and out/segment/overlays/0.png"
+$pilepick perceive datasets/scenes/demo.yaml --segmenter net --out out/perceive
+$pilepick decide --perception out/perceive --target bowl --out out/decide
+echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html, out/segment/overlays/0.png,"
+echo "     out/perceive/overlay.png (octovis out/perceive/occupancy.ot) and out/decide/decision.png"

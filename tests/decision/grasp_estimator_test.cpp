@@ -22,7 +22,7 @@ TEST(GraspEstimator, ClosesAcrossTheNarrowSideNearTheTop) {
   const GraspCandidate* best = bestGrasp(candidates);
   ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
   EXPECT_NEAR(best->width, 0.04, 1e-6);
-  EXPECT_NEAR(best->opening, 0.05, 1e-6);
+  EXPECT_NEAR(best->opening, 0.04 + GraspParams{}.opening_margin, 1e-6);
   EXPECT_NEAR(best->angle, 0.0, 1e-12);
   const Eigen::Vector3d across(-std::sin(0.5236), std::cos(0.5236), 0);
   EXPECT_NEAR(std::abs(best->pose.linear().col(0).dot(across)), 1.0, 1e-6);

@@ -12,8 +12,12 @@ std::vector<int> rankByPreference(const std::vector<int>& candidates, const Bloc
   while (!left.empty()) {
     double highest = -std::numeric_limits<double>::infinity();
     for (int i : left) highest = std::max(highest, topHeight(segments[i]));
-    // Among the (equally) highest: most target hidden, then higher, then lower index.
+    // Nearest the target first: a direct blocker is certainly in the way, one "through
+    // others" only if every link of its chain is right. Then among the (equally) highest:
+    // most target hidden, then higher, then lower index.
     auto better = [&](int a, int b) {
+      const int sa = relation.stepsToTarget(a), sb = relation.stepsToTarget(b);
+      if (sa != sb) return sa < sb;
       const bool ta = topHeight(segments[a]) >= highest - height_tie, tb = topHeight(segments[b]) >= highest - height_tie;
       if (ta != tb) return ta;
       const int pa = relation.occludedTargetPx(a), pb = relation.occludedTargetPx(b);
