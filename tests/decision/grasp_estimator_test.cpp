@@ -164,3 +164,32 @@ TEST(GraspEstimator, FullBoxWithoutHeightFallsBackToTheFloor) {
   ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
   EXPECT_NEAR(best->depth, 0.025, 1e-12);
 }
+
+TEST(GraspEstimator, ABowlTooWideToSpanIsTakenByItsWall) {
+  // A bowl seen from above: a rim 120 mm across with a 4 mm wall at 50 mm, its inside
+  // floor 45 mm below. Across the whole bowl the jaws cannot open wide enough; across
+  // one wall they can.
+  Segment bowl;
+  bowl.class_name = "bowl";
+  for (int k = 0; k < 720; ++k) {
+    const double phi = k * M_PI / 360;
+    for (const double r : {0.056, 0.058, 0.060})
+      bowl.points.emplace_back(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)), 0.05f);
+    for (const double r : {0.0, 0.015, 0.03, 0.045})
+      bowl.points.emplace_back(static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)), 0.005f);
+  }
+  bowl.normals.assign(bowl.points.size(), Eigen::Vector3f::UnitZ());
+  bowl.centroid = Eigen::Vector3d(0, 0, 0.03);
+  bowl.top = Eigen::Vector3d(0.06, 0, 0.05);
+  bowl.full_box.center = {0, 0, 0.025};
+  bowl.full_box.size = {0.12, 0.12, 0.05};
+  const auto candidates = GraspEstimator().estimate(bowl, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_LT(best->width, 0.01);
+  // The jaws straddle the wall: their centre lies on the rim, not over the cavity.
+  EXPECT_NEAR(best->pose.translation().head<2>().norm(), 0.058, 0.004);
+  EXPECT_TRUE(std::any_of(candidates.begin(), candidates.end(), [](const GraspCandidate& c) {
+    return c.rejection.rfind("too wide for the gripper", 0) == 0;
+  })) << "across the whole bowl the jaws cannot open wide enough";
+}

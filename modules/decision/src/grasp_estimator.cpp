@@ -144,79 +144,91 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
         continue;
       }
       const double tcp_z = local_top - c.depth;
-      double w_lo = std::numeric_limits<double>::infinity(), w_hi = -w_lo;
+      // The parts the jaws could close on: the points between the jaws above the fingertips,
+      // split where a finger fits between them. A box is one part; a bowl, mug or cup seen
+      // from above is two walls with its cavity between them, each a grasp of its own.
+      std::vector<double> ts;
       for (const auto* p : strip)
-        if (p->z() >= tcp_z) {
-          const double t = (p->head<2>() - pos).dot(a);
-          w_lo = std::min(w_lo, t);
-          w_hi = std::max(w_hi, t);
-        }
-      if (use_full) {  // a partly hidden object may be wider than what is seen of it
-        const footprint::Polygon band = footprint::rectangle(pos, a, 10.0, gripper_.finger_width);
-        const footprint::Polygon cut = footprint::intersect(full, band);
-        if (!cut.empty()) {
-          const Eigen::Vector2d e = footprint::extent(cut, pos, a);
-          w_lo = std::min(w_lo, e.x());
-          w_hi = std::max(w_hi, e.y());
-        }
+        if (p->z() >= tcp_z) ts.push_back((p->head<2>() - pos).dot(a));
+      std::sort(ts.begin(), ts.end());
+      std::vector<Eigen::Vector2d> parts_t;
+      const double finger_gap = gripper_.finger_thickness + params_.opening_margin;
+      for (std::size_t k = 0; k < ts.size(); ++k) {
+        if (k == 0 || ts[k] - ts[k - 1] > finger_gap) parts_t.push_back({ts[k], ts[k]});
+        else parts_t.back().y() = ts[k];
       }
-      c.width = w_hi - w_lo;
-      c.opening = c.width + params_.opening_margin;
-      const Eigen::Vector2d center = pos + a * (0.5 * (w_lo + w_hi));
-      c.pose = topDownPose(center, tcp_z, a);
-      c.width_margin = std::clamp((gripper_.max_opening - c.opening) / gripper_.max_opening, 0.0, 1.0);
-      c.centrality = 1 - std::clamp((center - centroid).norm() / half_length, 0.0, 1.0);
-      if (c.opening > gripper_.max_opening) {
-        reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
-               mm(params_.opening_margin) + " margin), max " + mm(gripper_.max_opening));
-        continue;
-      }
+      if (use_full || parts_t.size() < 2) parts_t.assign(1, {ts.empty() ? 0.0 : ts.front(), ts.empty() ? 0.0 : ts.back()});
+      const GraspCandidate base = c;
+      for (std::size_t part = 0; part < parts_t.size(); ++part) {
+        c = base;
+        double w_lo = parts_t[part].x(), w_hi = parts_t[part].y();
+        if (use_full) {  // a partly hidden object may be wider than what is seen of it
+          const footprint::Polygon band = footprint::rectangle(pos, a, 10.0, gripper_.finger_width);
+          const footprint::Polygon cut = footprint::intersect(full, band);
+          if (!cut.empty()) {
+            const Eigen::Vector2d e = footprint::extent(cut, pos, a);
+            w_lo = std::min(w_lo, e.x());
+            w_hi = std::max(w_hi, e.y());
+          }
+        }
+        c.width = w_hi - w_lo;
+        c.opening = c.width + params_.opening_margin;
+        const Eigen::Vector2d center = pos + a * (0.5 * (w_lo + w_hi));
+        c.pose = topDownPose(center, tcp_z, a);
+        c.width_margin = std::clamp((gripper_.max_opening - c.opening) / gripper_.max_opening, 0.0, 1.0);
+        c.centrality = 1 - std::clamp((center - centroid).norm() / half_length, 0.0, 1.0);
+        if (c.opening > gripper_.max_opening) {
+          reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
+                 mm(params_.opening_margin) + " margin), max " + mm(gripper_.max_opening));
+          continue;
+        }
 
-      struct Part {
-        const char* kind;
-        const char* what;
-        OrientedBox box;
-      };
-      const Part parts[] = {
-          {"finger blocked", "the finger on the +x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, +1)},
-          {"finger blocked", "the finger on the -x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, -1)},
-          {"palm blocked", "the palm", gripper_.palmBox(c.pose)},
-          {"approach blocked", "the approach column above the palm", gripper_.approachBox(c.pose, c.opening)},
-      };
-      std::string collision;
-      for (const Part& part : parts) {
-        const std::string wall = bin_.collision(part.box);
-        if (!wall.empty()) {
-          collision = std::string("bin collision: ") + part.what + " " + wall;
-          break;
+        struct Part {
+          const char* kind;
+          const char* what;
+          OrientedBox box;
+        };
+        const Part parts[] = {
+            {"finger blocked", "the finger on the +x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, +1)},
+            {"finger blocked", "the finger on the -x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, -1)},
+            {"palm blocked", "the palm", gripper_.palmBox(c.pose)},
+            {"approach blocked", "the approach column above the palm", gripper_.approachBox(c.pose, c.opening)},
+        };
+        std::string collision;
+        for (const Part& part : parts) {
+          const std::string wall = bin_.collision(part.box);
+          if (!wall.empty()) {
+            collision = std::string("bin collision: ") + part.what + " " + wall;
+            break;
+          }
+          if (occupancy && occupancy->blocked(part.box, index)) {
+            collision = std::string(part.kind) + ": " + part.what + " overlaps occupied or unknown space";
+            break;
+          }
         }
-        if (occupancy && occupancy->blocked(part.box, index)) {
-          collision = std::string(part.kind) + ": " + part.what + " overlaps occupied or unknown space";
-          break;
+        if (!collision.empty()) {
+          reject(collision);
+          continue;
         }
-      }
-      if (!collision.empty()) {
-        reject(collision);
-        continue;
-      }
 
-      // Room around the fingers: how many growths of both finger boxes stay free.
-      int free_steps = 0;
-      for (const double g : params_.clearance_steps) {
-        const bool free = !occupancy || (!occupancy->blocked(grown(parts[0].box, g), index) &&
-                                         !occupancy->blocked(grown(parts[1].box, g), index));
-        if (!free) break;  // a larger growth contains the smaller one
-        ++free_steps;
-      }
-      c.clearance = params_.clearance_steps.empty() ? 1.0 : double(free_steps) / params_.clearance_steps.size();
+        // Room around the fingers: how many growths of both finger boxes stay free.
+        int free_steps = 0;
+        for (const double g : params_.clearance_steps) {
+          const bool free = !occupancy || (!occupancy->blocked(grown(parts[0].box, g), index) &&
+                                           !occupancy->blocked(grown(parts[1].box, g), index));
+          if (!free) break;  // a larger growth contains the smaller one
+          ++free_steps;
+        }
+        c.clearance = params_.clearance_steps.empty() ? 1.0 : double(free_steps) / params_.clearance_steps.size();
 
-      const double wsum = params_.w_width + params_.w_alignment + params_.w_clearance + params_.w_centrality;
-      c.score = wsum > 0 ? (params_.w_width * c.width_margin + params_.w_alignment * c.alignment +
-                            params_.w_clearance * c.clearance + params_.w_centrality * c.centrality) /
-                               wsum
-                         : 0.0;
-      c.feasible = true;
-      out.push_back(c);
+        const double wsum = params_.w_width + params_.w_alignment + params_.w_clearance + params_.w_centrality;
+        c.score = wsum > 0 ? (params_.w_width * c.width_margin + params_.w_alignment * c.alignment +
+                              params_.w_clearance * c.clearance + params_.w_centrality * c.centrality) /
+                                 wsum
+                           : 0.0;
+        c.feasible = true;
+        out.push_back(c);
+      }
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const GraspCandidate& x, const GraspCandidate& y) {
