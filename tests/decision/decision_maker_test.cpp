@@ -158,6 +158,7 @@ TEST(DecisionMaker, TargetAbsentSweepsInsideTheBin) {
   const TargetSpec soda{kSoda, "soda_can", Eigen::Vector3d(0.066, 0.066, 0.122)};
   const BinGeometry bin;
   const Decision d = DecisionMaker({}, bin).decide(soda, segs, OcclusionGraph{2, {}}, nullptr);
+  EXPECT_EQ(d.next_object, -1);
   EXPECT_EQ(d.target, -1);
   EXPECT_TRUE(d.order.empty());
   ASSERT_EQ(d.action.kind, ActionKind::Sweep) << d.action.reason;
@@ -201,6 +202,8 @@ TEST(DecisionMaker, TargetTooWideIsNoGraspWithTheReason) {
   EXPECT_TRUE(has(d.action.reason, "no grasp")) << d.action.reason;
   EXPECT_TRUE(has(d.action.reason, "too wide for the gripper")) << d.action.reason;
   EXPECT_EQ(d.order, std::vector<int>{0});
+  // The rules still name what to take next; only the gripper cannot hold it.
+  EXPECT_EQ(d.next_object, 0);
 }
 
 TEST(DecisionMaker, ClassMatchesByNameWhenIdIsZero) {

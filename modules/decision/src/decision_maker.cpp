@@ -83,6 +83,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
 
   if (d.blockers.empty()) {
+    d.next_object = d.target;
     auto candidates = grasps_.estimate(segments[d.target], d.target, occupancy);
     if (const GraspCandidate* best = bestGrasp(candidates)) {
       d.action.kind = ActionKind::Grasp;
@@ -102,6 +103,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
     if (relation.unblocked(b)) free.push_back(b);
   const std::vector<int> ranked = rankByPreference(free, relation, segments, params_.height_tie);
   d.evidence.push_back("unblocked blockers, preferred first: " + list(ranked));
+  if (!ranked.empty()) d.next_object = ranked.front();
   std::string failures;
   for (std::size_t k = 0; k < ranked.size(); ++k) {
     const int b = ranked[k];
@@ -114,6 +116,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
       continue;
     }
     const int steps = relation.stepsToTarget(b);
+    d.next_object = b;
     d.action.kind = ActionKind::Grasp;
     d.action.grasp = {b, best->pose, best->opening, {}};
     d.action.reason = text::segment(segments, b) + " blocks the target " +

@@ -72,6 +72,7 @@ std::string headline(const Decision& d, const Segments& segments) {
     return line;
   }
   if (a.kind == ActionKind::Sweep) return "next: sweep (no " + d.target_class_name + " in sight)";
+  if (d.next_object >= 0) return "take " + name(segments, d.next_object) + " next, but no grasp: " + a.reason;
   return "no action: " + a.reason;
 }
 
@@ -105,6 +106,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   for (const int s : d.order) order.push_back({{"segment", s}, {"class", segments.at(s).class_name}});
   const json out = {{"target", {{"class", d.target_class_name}, {"class_id", d.target_class_id}, {"segment", d.target}}},
                     {"next_action", action},
+                    {"next_object", d.next_object},
                     {"picking_order", order},
                     {"blockers", d.blockers},
                     {"target_instances", instances},

@@ -111,8 +111,9 @@ DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d
     t.correct_pick = !visible;
     t.sweeps_when_visible = visible;
     t.sweeps_when_hidden = !visible;
-  } else if (a.kind == ActionKind::Grasp) {
-    const int g = objectOf(a.grasp.segment);
+  } else {
+    // Which object the decision names, whether or not the gripper found a hold on it.
+    const int g = objectOf(d.next_object);
     if (g >= 0 && liftable(g, pile.blockers, {})) {
       bool useful = objects[g].class_name == pile.target;
       for (std::size_t i = 0; i < objects.size() && !useful; ++i)
@@ -122,6 +123,9 @@ DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d
         }
       t.correct_pick = useful;
     }
+  }
+  if (a.kind == ActionKind::Grasp) {
+    const int g = objectOf(a.grasp.segment);
     // Grasp validity on the true shapes: any of the three best feasible candidates holds.
     t.grasps = 1;
     int tried = 0;

@@ -115,6 +115,10 @@ struct Decision {
   std::vector<BlockingEdge> blocking;       ///< the target's blocking sub-graph
   std::vector<int> order;                   ///< long-term: picks that clear the target, target last
   Action action;                            ///< short-term: the next action
+  /// \brief The object the short-term decision names to take next: the one grasped, or, when
+  /// the gripper finds no grasp for it, the one the rules still name (the target when
+  /// nothing blocks it, else the preferred unblocked blocker); -1 when it sweeps or none is free.
+  int next_object = -1;
   std::vector<HidingPlace> hiding_places;   ///< when the target is not seen, most probable first
   std::vector<std::string> evidence;        ///< the reasoning, one line per step
 };

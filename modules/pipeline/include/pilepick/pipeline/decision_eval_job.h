@@ -16,9 +16,10 @@ namespace pilepick {
 /// Pile i: classes drawn and dropped with seed (config seed, i), the reference top-down
 /// camera; the target class is that of a random object, or, for a share of the piles, of a
 /// fully hidden one when some class is hidden entirely. Truth, from the true meshes: who
-/// blocks whose straight lift (directBlockers). The next action is correct when it grasps
-/// an object that nothing truly blocks and that is of the target class or truly blocks one,
-/// or when it sweeps and no object of the class is visible at all. The picking order is
+/// blocks whose straight lift (directBlockers). The short-term decision is correct when the
+/// object it names next (Decision::next_object, grasp found or not) is one nothing truly
+/// blocks and of the target class or truly blocking one, or when it sweeps and no object of
+/// the class is visible at all. The picking order is
 /// exact when it removes exactly the true blockers of the chosen target, each liftable in
 /// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
 /// hits nothing (checkGrasp).
