@@ -16,38 +16,17 @@
 #include "pilepick/scene/gripper_config.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "mask_matching.h"
 
 namespace pilepick {
 namespace {
 
-double maskIou(const Mask& a, const Mask& b) {
-  std::size_t inter = 0, uni = 0;
-  for (std::size_t p = 0; p < a.pixels(); ++p) {
-    inter += a.data[p] && b.data[p];
-    uni += a.data[p] || b.data[p];
-  }
-  return uni ? static_cast<double>(inter) / uni : 0.0;
-}
-
-// The frame object each segment shows: the oracle knows; for others the full masks match
-// with IoU >= 0.5, best score first.
+// The frame object each segment shows: the oracle knows; for others the full masks match.
 std::vector<int> objectsOfSegments(const Perception& p) {
   if (!p.frame_object.empty()) return p.frame_object;
-  std::vector<int> order(p.instances.size()), match(p.instances.size(), -1);
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return p.instances[a].score > p.instances[b].score; });
-  std::vector<char> taken(p.frame->objects.size(), 0);
-  for (const int k : order) {
-    double best = 0.5;
-    int best_o = -1;
-    for (std::size_t o = 0; o < p.frame->objects.size(); ++o) {
-      if (taken[o]) continue;
-      const double iou = maskIou(p.instances[k].full, p.frame->objects[o].full);
-      if (iou >= best) best = iou, best_o = static_cast<int>(o);
-    }
-    if (best_o >= 0) match[k] = best_o, taken[best_o] = 1;
-  }
-  return match;
+  std::vector<const Mask*> truth;
+  for (const auto& o : p.frame->objects) truth.push_back(&o.full);
+  return matchByIou(p.instances, truth);
 }
 
 struct Pile {

@@ -12,46 +12,9 @@
 #include "pilepick/fusion/surface_ownership.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/segment/net_segmenter.h"
+#include "mask_matching.h"
 
 namespace pilepick {
-namespace {
-
-double maskIou(const Mask& a, const Mask& b) {
-  std::size_t inter = 0, uni = 0;
-  for (std::size_t p = 0; p < a.pixels(); ++p) {
-    inter += a.data[p] && b.data[p];
-    uni += a.data[p] || b.data[p];
-  }
-  return uni ? static_cast<double>(inter) / uni : 0.0;
-}
-
-// Greedy one-to-one matching, best score first, as COCO matches detections.
-std::vector<int> matchByIou(const Instances& predicted, const Instances& truth) {
-  std::vector<int> order(predicted.size()), match(predicted.size(), -1);
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return predicted[a].score > predicted[b].score; });
-  std::vector<char> taken(truth.size(), 0);
-  for (const int k : order) {
-    double best = 0.5;
-    int best_t = -1;
-    for (std::size_t t = 0; t < truth.size(); ++t) {
-      if (taken[t]) continue;
-      const double iou = maskIou(predicted[k].full, truth[t].full);
-      if (iou >= best) {
-        best = iou;
-        best_t = static_cast<int>(t);
-      }
-    }
-    if (best_t >= 0) {
-      match[k] = best_t;
-      taken[best_t] = 1;
-    }
-  }
-  return match;
-}
-
-}  // namespace
-
 OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
   const std::vector<GtImage> images = readCocoAmodal(job.ground_truth);
   const std::string root = std::filesystem::path(job.ground_truth).parent_path().string();
@@ -94,7 +57,9 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
       in.depth = &depth;
       in.image_id = image.id;
       predicted = net->segment(in);
-      match = matchByIou(predicted, truth);
+      std::vector<const Mask*> truth_masks;
+      for (const auto& inst : truth) truth_masks.push_back(&inst.full);
+      match = matchByIou(predicted, truth_masks);
     } else {
       predicted = truth;
       for (std::size_t k = 0; k < truth.size(); ++k) match.push_back(static_cast<int>(k));
