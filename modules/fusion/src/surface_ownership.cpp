@@ -67,16 +67,20 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
     checkSize(instances[i].full, depth, i, "full");
     const bool has_visible = !instances[i].visible.empty();
     if (has_visible) checkSize(instances[i].visible, depth, i, "visible");
-    for (std::size_t p = 0; p < N; ++p) {
-      if (instances[i].full.data[p]) {
-        cand.add(p, i);
-        if (count[p] < 255) ++count[p];
-      }
-      if (has_visible && instances[i].visible.data[p]) {
-        visible_owner[p] = static_cast<std::uint16_t>(i + 1);
-        if (visible_count[p] < 255) ++visible_count[p];
-      }
-    }
+    // Only the mask's box: the masks are image-sized, the objects small.
+    const PixelBox box = boundingBox(instances[i].full);
+    for (int v = box.y; v < box.y + box.height; ++v)
+      for (std::size_t p = static_cast<std::size_t>(v) * W + box.x, end = p + box.width; p < end; ++p)
+        if (instances[i].full.data[p]) {
+          cand.add(p, i);
+          if (count[p] < 255) ++count[p];
+        }
+    if (has_visible)
+      for (std::size_t p = 0; p < N; ++p)
+        if (instances[i].visible.data[p]) {
+          visible_owner[p] = static_cast<std::uint16_t>(i + 1);
+          if (visible_count[p] < 255) ++visible_count[p];
+        }
   }
   auto valid = [&](std::size_t p) { return std::isfinite(depth.data[p]); };
 
