@@ -9,10 +9,12 @@
 
 namespace pilepick {
 
-/// \brief `candidates` best first: the highest top first, because what lies highest is
-/// least likely to rest on something unseen; tops within `height_tie` of the highest count
-/// as equally high and among those the one hiding most of the target wins (its removal
-/// reveals most); then the lower index, so the order is deterministic.
+/// \brief `candidates` best first: the fewest steps from the target first (a direct blocker
+/// is in the way for certain, one blocking through others only if every link holds); then
+/// the highest top, because what lies highest is least likely to rest on something unseen;
+/// tops within `height_tie` of the highest count as equally high and among those the one
+/// hiding most of the target wins (its removal reveals most); then the lower index, so the
+/// order is deterministic.
 std::vector<int> rankByPreference(const std::vector<int>& candidates, const BlockingRelation& relation,
                                   const Segments& segments, double height_tie = 0.01);
 
