@@ -17,11 +17,15 @@ void addEvalDecisions(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval-decisions", "The Decision-maker Accuracy Tool on simulated piles");
   cmd->add_option("--config", args->config, "Evaluation config (configs/eval/*.yaml)")->required();
-  cmd->add_option("--out", args->out, "Folder for decisions_eval.json and decisions_eval.md")->required();
+  cmd->add_option("--out", args->out, "Folder for decisions_eval.json, decisions_eval.md and decisions_piles.jsonl (one line per pile)")->required();
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
   cmd->callback([args] {
-    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads);
+    std::vector<std::string> piles;
+    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads, &piles);
+    std::string lines;
+    for (const auto& l : piles) lines += l + "\n";
+    writeFileAtomically(std::filesystem::path(args->out) / "decisions_piles.jsonl", lines);
     const std::string md = decisionMarkdown(runs);
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.json", decisionJson(runs));
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.md", md);

@@ -98,4 +98,14 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   EXPECT_DOUBLE_EQ(runs[0]["false_sweeps"].get<double>(), 0.0);
   EXPECT_GE(runs[0]["correct_object_to_pick"].get<double>(), 0.75);
   EXPECT_TRUE(fs::exists(out / "decisions_eval.md"));
+  // One line per pile, each naming the target and whether the decision was right.
+  std::ifstream lines(out / "decisions_piles.jsonl");
+  int n = 0, correct = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    const json pile = json::parse(line);
+    EXPECT_FALSE(pile["target"].get<std::string>().empty());
+    correct += pile["correct"].get<bool>();
+  }
+  EXPECT_EQ(n, 4);
+  EXPECT_DOUBLE_EQ(correct / 4.0, runs[0]["correct_object_to_pick"].get<double>());
 }

@@ -5,6 +5,8 @@
 #include <memory>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
@@ -141,10 +143,31 @@ DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d
   return t;
 }
 
+// One line of the per-pile record.
+std::string pileLine(int index, const std::string& segmenter, const Pile& pile, const Perception& p, const Decision& d,
+                     const DecisionTally& t) {
+  const std::vector<int> object_of = objectsOfSegments(p);
+  auto nameOf = [&](int s) -> nlohmann::json {
+    if (s < 0 || s >= static_cast<int>(p.fusion.segments.size())) return nullptr;
+    const int o = s < static_cast<int>(object_of.size()) ? object_of[s] : -1;
+    return {{"segment", s}, {"class", p.fusion.segments[s].class_name}, {"true_object", o}};
+  };
+  nlohmann::json order = nlohmann::json::array();
+  for (const int s : d.order) order.push_back(nameOf(s));
+  return nlohmann::json({{"pile", index}, {"segmenter", segmenter}, {"target", pile.target},
+                         {"target_visible", t.target_visible == 1}, {"found", t.found_visible == 1},
+                         {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
+                         {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
+                         {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
+                         {"reason", d.action.reason}})
+      .dump();
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
-                                                                     const std::string& catalog_path, int threads) {
+                                                                     const std::string& catalog_path, int threads,
+                                                                     std::vector<std::string>* piles) {
   const Catalog catalog = Catalog::load(catalog_path);
   const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
@@ -183,7 +206,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       segmentAndFuse(p, job, catalog, net.get());
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
-      tally += scorePile(pile, p, d, gripper);
+      const DecisionTally t = scorePile(pile, p, d, gripper);
+      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, d, t));
+      tally += t;
     }
     progress.tick();
   }

@@ -23,7 +23,10 @@ namespace pilepick {
 /// exact when it removes exactly the true blockers of the chosen target, each liftable in
 /// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
 /// hits nothing (checkGrasp).
+/// `piles`, when given, receives one JSON line per pile and segmenter: the target, what
+/// the decision named and did, whether that was right, and the decision's reason.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
-                                                                     const std::string& catalog_path, int threads = 0);
+                                                                     const std::string& catalog_path, int threads = 0,
+                                                                     std::vector<std::string>* piles = nullptr);
 
 }  // namespace pilepick
