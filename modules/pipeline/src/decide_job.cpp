@@ -11,6 +11,7 @@
 #include "pilepick/scene/gripper_config.h"
 #include "pilepick/viz/decision_overlay.h"
 #include "pilepick/viz/png.h"
+#include "json_numbers.h"
 
 namespace pilepick {
 namespace {
@@ -18,24 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-double round6(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 + 0.0 : 0.0; }
-json vec(const Eigen::Vector3d& v) { return {round6(v.x()), round6(v.y()), round6(v.z())}; }
-json poseJson(const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.linear());
-  return {{"position", vec(p.translation())}, {"quaternion", {round6(q.w()), round6(q.x()), round6(q.y()), round6(q.z())}}};
-}
+using json_numbers::number;
+using json_numbers::vec;
+constexpr auto poseJson = json_numbers::positionQuaternion;
 
 std::string name(const Segments& segments, int i) {
   return i >= 0 && i < static_cast<int>(segments.size()) ? std::to_string(i) + " " + segments[i].class_name : "none";
-}
-
-BinGeometry binGeometry(const Bin& bin) {
-  BinGeometry g;
-  g.inner_size = bin.inner_size;
-  g.wall_height = bin.wall_height;
-  g.wall_thickness = bin.wall_thickness;
-  g.pose = bin.pose;
-  return g;
 }
 
 // The two cameras see the same image from the same place (to a millimetre and a pixel).
@@ -52,6 +41,15 @@ void checkSameCamera(const CameraModel& a, const CameraModel& b, const std::stri
 }
 
 }  // namespace
+
+BinGeometry binGeometry(const Bin& bin) {
+  BinGeometry g;
+  g.inner_size = bin.inner_size;
+  g.wall_height = bin.wall_height;
+  g.wall_thickness = bin.wall_thickness;
+  g.pose = bin.pose;
+  return g;
+}
 
 TargetSpec targetOf(const Catalog& catalog, const std::string& class_name) {
   const ObjectClass* c = catalog.find(class_name);
@@ -79,27 +77,27 @@ std::string headline(const Decision& d, const Segments& segments) {
 std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   json instances = json::array(), blocking = json::array(), places = json::array(), candidates = json::array();
   for (const auto& t : d.instances)
-    instances.push_back({{"segment", t.segment}, {"score", round6(t.score)}, {"hidden_fraction", round6(t.hidden_fraction)}, {"rank", round6(t.rank)}});
+    instances.push_back({{"segment", t.segment}, {"score", number(t.score)}, {"hidden_fraction", number(t.hidden_fraction)}, {"rank", number(t.rank)}});
   for (const auto& e : d.blocking)
     blocking.push_back({{"blocker", e.blocker}, {"blocked", e.blocked}, {"reason", toString(e.reason)},
                         {"overlap_px", e.overlap_px}, {"blocker_front_px", e.blocker_front_px},
-                        {"depth_gap", round6(e.depth_gap)}, {"ambiguous", e.ambiguous},
-                        {"corridor_points", e.corridor_points}, {"corridor_overlap", round6(e.corridor_overlap)},
-                        {"height_above", round6(e.height_above)}, {"cycle_broken", e.cycle_broken}, {"evidence", e.evidence}});
+                        {"depth_gap", number(e.depth_gap)}, {"ambiguous", e.ambiguous},
+                        {"corridor_points", e.corridor_points}, {"corridor_overlap", number(e.corridor_overlap)},
+                        {"height_above", number(e.height_above)}, {"cycle_broken", e.cycle_broken}, {"evidence", e.evidence}});
   for (const auto& h : d.hiding_places)
-    places.push_back({{"segment", h.segment}, {"probability", round6(h.probability)}, {"volume", round6(h.volume)},
+    places.push_back({{"segment", h.segment}, {"probability", number(h.probability)}, {"volume", number(h.volume)},
                       {"center", vec(h.center)}, {"evidence", h.evidence}});
   const Action& a = d.action;
   json action = {{"kind", toString(a.kind)}, {"reason", a.reason}};
   if (a.kind == ActionKind::Grasp) {
     for (const auto& c : a.grasp.candidates)
-      candidates.push_back({{"pose", poseJson(c.pose)}, {"opening", round6(c.opening)}, {"width", round6(c.width)},
-                            {"depth", round6(c.depth)}, {"angle", round6(c.angle)}, {"score", round6(c.score)},
+      candidates.push_back({{"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
+                            {"depth", number(c.depth)}, {"angle", number(c.angle)}, {"score", number(c.score)},
                             {"feasible", c.feasible}, {"rejection", c.rejection}});
     action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},
-                       {"pose", poseJson(a.grasp.pose)}, {"opening", round6(a.grasp.opening)}, {"candidates", candidates}};
+                       {"pose", poseJson(a.grasp.pose)}, {"opening", number(a.grasp.opening)}, {"candidates", candidates}};
   } else if (a.kind == ActionKind::Sweep) {
-    action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", round6(a.sweep.height)},
+    action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", number(a.sweep.height)},
                        {"direction", vec(a.sweep.direction)}};
   }
   json order = json::array();

@@ -69,10 +69,9 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index) 
   return pile;
 }
 
-DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d, const GripperModel& gripper) {
+DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, const Decision& d, const GripperModel& gripper) {
   DecisionTally t;
   t.piles = 1;
-  const std::vector<int> object_of = objectsOfSegments(p);
   auto objectOf = [&](int s) { return s >= 0 && s < static_cast<int>(object_of.size()) ? object_of[s] : -1; };
   const auto& objects = pile.scene.objects;
   double best_visible = 0;
@@ -144,9 +143,8 @@ DecisionTally scorePile(const Pile& pile, const Perception& p, const Decision& d
 }
 
 // One line of the per-pile record.
-std::string pileLine(int index, const std::string& segmenter, const Pile& pile, const Perception& p, const Decision& d,
-                     const DecisionTally& t) {
-  const std::vector<int> object_of = objectsOfSegments(p);
+std::string pileLine(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
+                     const std::vector<int>& object_of, const Decision& d, const DecisionTally& t) {
   auto nameOf = [&](int s) -> nlohmann::json {
     if (s < 0 || s >= static_cast<int>(p.fusion.segments.size())) return nullptr;
     const int o = s < static_cast<int>(object_of.size()) ? object_of[s] : -1;
@@ -188,12 +186,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   for (int i = 0; i < cfg.piles; ++i) {
     const Pile pile = makePile(cfg, catalog, i);
     const TargetSpec target = targetOf(catalog, pile.target);
-    BinGeometry bin;
-    bin.inner_size = pile.scene.bin.inner_size;
-    bin.wall_height = pile.scene.bin.wall_height;
-    bin.wall_thickness = pile.scene.bin.wall_thickness;
-    bin.pose = pile.scene.bin.pose;
-    const DecisionMaker maker(gripper, bin);
+    const DecisionMaker maker(gripper, binGeometry(pile.scene.bin));
     for (auto& [segmenter, tally] : runs) {
       Perception p;
       p.source = cfg.name;
@@ -206,8 +199,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       segmentAndFuse(p, job, catalog, net.get());
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
-      const DecisionTally t = scorePile(pile, p, d, gripper);
-      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, d, t));
+      const std::vector<int> object_of = objectsOfSegments(p);
+      const DecisionTally t = scorePile(pile, object_of, d, gripper);
+      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, t));
       tally += t;
     }
     progress.tick();

@@ -20,6 +20,9 @@ struct DecideJob {
   std::string out;
 };
 
+/// \brief The scene's bin as the decision-maker sees it (decision depends on core only).
+BinGeometry binGeometry(const Bin& bin);
+
 /// \brief The target of `class_name` as the decision-maker wants it: id and size from the
 /// catalog. Throws InputError naming `--target` for an unknown class.
 TargetSpec targetOf(const Catalog& catalog, const std::string& class_name);
