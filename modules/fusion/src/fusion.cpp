@@ -16,11 +16,11 @@ Fusion fuse(const Image<float>& cloud, const CameraModel& camera, const Instance
   if (cloud.channels != 3 || cloud.height < 2 || cloud.width < 2)
     throw std::invalid_argument("the cloud is not organized (" + std::to_string(cloud.width) + "x" +
                                 std::to_string(cloud.height) + "): masks need one point per pixel");
-  const Image<float> depth = depthOfCloud(cloud);
   Fusion out;
-  out.owners = assignSurfaces(depth, instances, config.ownership);
+  out.depth = depthOfCloud(cloud);
+  out.owners = assignSurfaces(out.depth, instances, config.ownership);
   out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
-  out.graph = buildOcclusionGraph(depth, instances, out.owners, config.occlusion);
+  out.graph = buildOcclusionGraph(out.depth, instances, out.owners, config.occlusion);
   return out;
 }
 

@@ -233,7 +233,7 @@ OccupancyMap occupancyOf(const Perception& p, double resolution) {
   // Keep the region within a few million voxels: a recorded room is not a bin.
   const Eigen::Vector3d extent = p.bounds.max - p.bounds.min;
   while (extent.x() * extent.y() * extent.z() / std::pow(cfg.resolution, 3) > 8e6) cfg.resolution *= 2;
-  return OccupancyMap::fromDepth(depthOfCloud(p.cloud), p.camera, p.fusion.owners, p.bounds, cfg);
+  return OccupancyMap::fromDepth(p.fusion.depth, p.camera, p.fusion.owners, p.bounds, cfg);
 }
 
 int runPerceiveJob(const PerceiveJob& job) {

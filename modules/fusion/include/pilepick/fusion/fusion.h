@@ -26,6 +26,7 @@ struct FusionConfig {
 
 /// \brief What fusion makes of one view.
 struct Fusion {
+  Image<float> depth;           ///< the cloud's Z-depth, as fused (occupancy reads it too)
   Image<std::uint16_t> owners;  ///< segment index + 1 of the surface seen per pixel, 0 = none
   Segments segments;            ///< one per instance, same order
   OcclusionGraph graph;
