@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_numbers.h"
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/pcd_writer.h"
 #include "pilepick/core/rle.h"
@@ -20,14 +21,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Millimetre precision is what the numbers mean; more digits only make diffs noisy.
-double round6(double v) { return std::isfinite(v) ? std::round(v * 1e6) / 1e6 + 0.0 : v; }  // + 0.0: no "-0"
-
-json vec(const Eigen::Vector3d& v) { return {round6(v.x()), round6(v.y()), round6(v.z())}; }
+using json_numbers::matrix;
+using json_numbers::number;
+using json_numbers::vec;
 
 json boxJson(const OrientedBox& b) {
   const Eigen::Quaterniond q = b.rotation.normalized();
-  return {{"center", vec(b.center)}, {"size", vec(b.size)}, {"quaternion", {round6(q.w()), round6(q.x()), round6(q.y()), round6(q.z())}}};
+  return {{"center", vec(b.center)}, {"size", vec(b.size)}, {"quaternion", json_numbers::quaternion(q)}};
 }
 
 json rleJsonOf(const Mask& m) {
@@ -36,11 +36,8 @@ json rleJsonOf(const Mask& m) {
 }
 
 json binJson(const Bin& b) {
-  json pose = json::array();
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) pose.push_back(round6(b.pose.matrix()(r, k)));
   return {{"inner_size", {b.inner_size.x(), b.inner_size.y()}}, {"wall_height", b.wall_height},
-          {"wall_thickness", b.wall_thickness}, {"world_T_bin", pose}};
+          {"wall_thickness", b.wall_thickness}, {"world_T_bin", matrix(b.pose)}};
 }
 
 std::string label(const Segment& s, std::size_t id) { return std::to_string(id) + " " + s.class_name; }
@@ -75,11 +72,11 @@ std::string encodeSegmentsJson(const Perception& p) {
     segs.push_back({{"id", i},
                     {"class", s.class_name},
                     {"class_id", s.class_id},
-                    {"score", round6(s.score)},
+                    {"score", number(s.score)},
                     {"visible_points", s.points.size()},
                     {"visible_pixels", countPixels(s.visible)},
                     {"full_pixels", countPixels(s.full)},
-                    {"hidden_fraction", round6(s.hidden_fraction)},
+                    {"hidden_fraction", number(s.hidden_fraction)},
                     {"centroid", vec(s.centroid)},
                     {"top", vec(s.top)},
                     {"normal", vec(s.normal)},
@@ -92,14 +89,11 @@ std::string encodeSegmentsJson(const Perception& p) {
                     {"visible_mask", rleJsonOf(s.visible)}});
   }
   const CameraModel& c = p.camera;
-  json pose = json::array();
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) pose.push_back(round6(c.pose.matrix()(r, k)));
   json out = {{"source", fs::path(p.source).filename().string()},
               {"segmenter", p.segmenter},
               {"camera",
                {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy},
-                {"near", c.near}, {"far", c.far}, {"world_T_camera", pose}}},
+                {"near", c.near}, {"far", c.far}, {"world_T_camera", matrix(c.pose)}}},
               {"bounds", {{"min", vec(p.bounds.min)}, {"max", vec(p.bounds.max)}}},
               {"bin", p.bin ? binJson(*p.bin) : json(nullptr)},
               {"segments", segs}};
@@ -118,7 +112,7 @@ std::string encodeOcclusionJson(const Perception& p) {
                      {"overlap_px", e.overlap_px},
                      {"occluder_front_px", e.occluder_front_px},
                      {"occludee_front_px", e.occludee_front_px},
-                     {"depth_gap", std::isfinite(e.depth_gap) ? json(round6(e.depth_gap)) : json(nullptr)},
+                     {"depth_gap", number(e.depth_gap)},
                      {"ambiguous", e.ambiguous}});
   return json({{"nodes", nodes}, {"edges", edges}, {"uncovered", uncovered}}).dump(1) + "\n";
 }
