@@ -1,16 +1,13 @@
 #include "pilepick/evaluate/decision_eval.h"
 
-#include <cstdio>
 #include <sstream>
+
+#include "percent.h"
 
 namespace pilepick {
 namespace {
 
-std::string pct(int a, int b) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.1f %% (%d/%d)", 100 * rate(a, b), a, b);
-  return buf;
-}
+std::string pct(int a, int b) { return percent(rate(a, b)) + " (" + std::to_string(a) + "/" + std::to_string(b) + ")"; }
 
 }  // namespace
 

@@ -1,9 +1,10 @@
 #include "pilepick/evaluate/occlusion_eval.h"
 
-#include <cstdio>
 #include <set>
 #include <sstream>
 #include <utility>
+
+#include "percent.h"
 
 namespace pilepick {
 
@@ -66,17 +67,12 @@ std::string occlusionJson(const OcclusionTally& t, const std::string& label) {
 
 std::string occlusionMarkdown(const std::vector<std::pair<std::string, OcclusionTally>>& runs) {
   std::ostringstream s;
-  auto pct = [](double v) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%.1f %%", 100 * v);
-    return std::string(buf);
-  };
   s << "| masks | images | edge precision | edge recall | top-of-pile accuracy | true edges | overlap pixels owned right |\n"
     << "|---|---|---|---|---|---|---|\n";
   for (const auto& [label, t] : runs)
-    s << "| " << label << " | " << t.images << " | " << pct(t.precision()) << " | " << pct(t.recall()) << " | "
-      << pct(t.topAccuracy()) << " | " << t.true_edges << " | "
-      << (t.overlap_pixels ? pct(t.ownership()) : std::string("—")) << " |\n";
+    s << "| " << label << " | " << t.images << " | " << percent(t.precision()) << " | " << percent(t.recall()) << " | "
+      << percent(t.topAccuracy()) << " | " << t.true_edges << " | "
+      << (t.overlap_pixels ? percent(t.ownership()) : std::string("—")) << " |\n";
   return s.str();
 }
 
