@@ -8,19 +8,13 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/scene/shapes.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "bodies.h"
 #include "temp_dir.h"
 
 namespace pilepick::testing {
 
 inline Body boxBody(double sx, double sy, double sz, const Eigen::Vector3d& centre, std::uint16_t instance) {
-  Body b;
-  const TriangleMesh local = shapes::box(sx, sy, sz);
-  b.pose = Eigen::Isometry3d(Eigen::Translation3d(centre));
-  b.mesh = transformed(local, b.pose);
-  b.local_box = bounds(local);
-  b.instance = instance;
-  b.class_name = "box" + std::to_string(instance);
-  return b;
+  return placedBody(shapes::box(sx, sy, sz), centre, instance);
 }
 
 inline CameraModel overheadCamera() {

@@ -7,6 +7,7 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/scene/shapes.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "bodies.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
@@ -22,13 +23,7 @@ CameraModel camera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target = E
 }
 
 Body body(const TriangleMesh& local, const Eigen::Vector3d& at, std::uint16_t instance) {
-  Body b;
-  b.pose = Eigen::Isometry3d(Eigen::Translation3d(at));
-  b.mesh = transformed(local, b.pose);
-  b.local_box = bounds(local);
-  b.instance = instance;
-  b.class_name = "thing" + std::to_string(instance);
-  return b;
+  return pilepick::testing::placedBody(local, at, instance);
 }
 
 }  // namespace
