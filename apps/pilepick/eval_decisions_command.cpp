@@ -1,4 +1,5 @@
 // pilepick eval-decisions --config configs/eval/NAME.yaml [--out DIR]
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,6 +14,7 @@ void addEvalDecisions(CLI::App& app) {
   struct Args {
     std::string config, out, catalog = defaultCatalog();
     int threads = 0;
+    bool scenes = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval-decisions", "The Decision-maker Accuracy Tool on simulated piles");
@@ -20,9 +22,15 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--out", args->out, "Folder for decisions_eval.json, decisions_eval.md and decisions_piles.jsonl (one line per pile)")->required();
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
+  cmd->add_flag("--scenes", args->scenes, "Also write every pile as piles/pile_NNN.yaml, to replay it with pilepick decide");
   cmd->callback([args] {
-    std::vector<std::string> piles;
-    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads, &piles);
+    std::vector<std::string> piles, scenes;
+    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads, &piles, args->scenes ? &scenes : nullptr);
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "pile_%03zu.yaml", i);
+      writeFileAtomically(std::filesystem::path(args->out) / "piles" / name, scenes[i]);
+    }
     std::string lines;
     for (const auto& l : piles) lines += l + "\n";
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_piles.jsonl", lines);

@@ -180,6 +180,19 @@ TEST(TrueShapes, InterlockedBlockEachOther) {
   EXPECT_EQ(allBlockers(d, 0), std::vector<int>{1});  // target left out even in a cycle
 }
 
+TEST(TrueShapes, InterlocksDoNotBlockLifting) {
+  // 0 <-> 1 interlock, 2 lies on 0, and 3 -> 4 -> 5 -> 3 is a longer cycle that stays.
+  const std::vector<std::vector<int>> d = {{1, 2}, {0}, {}, {5}, {3}, {4}};
+  const auto lift = withoutInterlocks(d);
+  EXPECT_EQ(lift[0], std::vector<int>{2});
+  EXPECT_TRUE(lift[1].empty());
+  EXPECT_TRUE(liftable(1, lift, {}));
+  EXPECT_FALSE(liftable(0, lift, {}));
+  EXPECT_EQ(lift[3], std::vector<int>{5});
+  EXPECT_EQ(lift[4], std::vector<int>{3});
+  EXPECT_THROW(withoutInterlocks({{1}}), std::out_of_range);
+}
+
 TEST(TrueShapes, LiftableAfterRemoval) {
   const std::vector<TriangleMesh> pile = {block(0, 0, 0, 0.1, 0.1, 0.05), block(0, 0, 0.05, 0.06, 0.06, 0.04)};
   const auto d = directBlockers(pile);

@@ -81,6 +81,39 @@ TEST(Fusion, OwnershipOfOverlapsAgreesWithTheRenderer) {
   EXPECT_GE(static_cast<double>(agree) / overlap, 0.99) << agree << " of " << overlap;
 }
 
+TEST(Fusion, AnObjectInsideOthersSilhouettesOwnsItsSurface) {
+  // A thin plank bridging two touching boxes, its low end resting on the left one: every
+  // pixel of it is also theirs, and its surface runs on from the left box's top without a
+  // step, so only its raised contour can tell that the surface there is its own.
+  const double tilt = 8 * M_PI / 180, length = 0.13, thick = 0.003;
+  Body plank = boxBody(length, 0.04, thick, Eigen::Vector3d::Zero(), 3);
+  plank.pose = Eigen::Translation3d(-0.045 + 0.5 * length * std::cos(tilt), 0,
+                                    0.05 + 0.5 * length * std::sin(tilt) + 0.5 * thick * std::cos(tilt)) *
+               Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY());
+  plank.mesh = transformed(shapes::box(length, 0.04, thick), plank.pose);
+  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.15, 0.05, {-0.05, 0, 0.025}, 1),
+                                           boxBody(0.10, 0.15, 0.05, {0.05, 0, 0.025}, 2), plank});
+  const Frame f = cam.render();
+  const Instances inst = fullMasksOnly(f);
+  ASSERT_EQ(inst.size(), 3u);
+  std::size_t exclusive = 0;
+  for (std::size_t p = 0; p < f.visible.pixels(); ++p) exclusive += inst[2].full.data[p] && !inst[0].full.data[p] && !inst[1].full.data[p];
+  ASSERT_EQ(exclusive, 0u);
+  const Image<std::uint16_t> owners = assignSurfaces(depthOfCloud(f.cloud), inst);
+  std::size_t seen = 0, owned = 0;
+  for (std::size_t p = 0; p < owners.pixels(); ++p)
+    if (f.visible.data[p] == 3) {
+      ++seen;
+      owned += owners.data[p] == 3;
+    }
+  ASSERT_GT(seen, 500u);
+  EXPECT_GE(static_cast<double>(owned) / seen, 0.95) << owned << " of " << seen;
+  const Fusion out = fuse(f.cloud, f.camera, inst, {});
+  EXPECT_TRUE(out.graph.uncovered(2));
+  EXPECT_FALSE(out.graph.uncovered(0));
+  EXPECT_FALSE(out.graph.uncovered(1));
+}
+
 TEST(Fusion, VisibleMasksAreTakenAsGiven) {
   const Frame f = boxOnBox();
   Instances inst = fullMasksOnly(f);

@@ -313,6 +313,17 @@ std::vector<int> allBlockers(const std::vector<std::vector<int>>& direct, int ta
   return out;
 }
 
+std::vector<std::vector<int>> withoutInterlocks(const std::vector<std::vector<int>>& direct) {
+  const int n = static_cast<int>(direct.size());
+  std::vector<std::vector<int>> out(direct.size());
+  for (int i = 0; i < n; ++i)
+    for (int j : direct[i]) {
+      if (j < 0 || j >= n) throw std::out_of_range("withoutInterlocks: blocker " + std::to_string(j) + " out of range");
+      if (std::find(direct[j].begin(), direct[j].end(), i) == direct[j].end()) out[i].push_back(j);
+    }
+  return out;
+}
+
 bool liftable(int i, const std::vector<std::vector<int>>& direct, const std::vector<char>& removed) {
   if (i < 0 || i >= static_cast<int>(direct.size()))
     throw std::out_of_range("liftable: object " + std::to_string(i) + " out of range");

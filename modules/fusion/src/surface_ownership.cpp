@@ -111,8 +111,39 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
       worst[p] = sum[p] = 0;
     }
   }
-  // Only seeds on the border of contested pixels start floods: the rest is settled.
   const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+  // Occluding contours seed too: a contested pixel on the edge of i's full mask whose
+  // neighbour outside the mask lies a step farther shows i's surface in front of what is
+  // seen beyond its edge, when every other candidate there also covers that neighbour (so
+  // the step cannot be their contour). An object lying wholly inside others' silhouettes,
+  // a can across a bowl, has no pixel of its own and would otherwise be seen by nobody.
+  std::vector<std::pair<std::size_t, std::uint16_t>> contour_seeds;
+  for (std::size_t p = 0; p < N; ++p) {
+    if (owner.data[p] || !valid(p) || count[p] < 2 || visible_count[p]) continue;
+    const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);
+    std::uint16_t label = 0;
+    bool clash = false;
+    cand.forEach(p, [&](std::size_t i) {
+      for (int k = 0; k < 4; ++k) {
+        const int nu = u + du[k], nv = v + dv[k];
+        if (nu < 0 || nv < 0 || nu >= W || nv >= H) continue;
+        const std::size_t q = static_cast<std::size_t>(nv) * W + nu;
+        if (cand.has(q, i) || !valid(q) || depth.data[q] - depth.data[p] <= config.max_step) continue;
+        bool others_cover = true;
+        cand.forEach(p, [&](std::size_t j) { others_cover = others_cover && (j == i || cand.has(q, j)); });
+        if (!others_cover) continue;
+        if (label && label != i + 1) clash = true;
+        label = static_cast<std::uint16_t>(i + 1);
+      }
+    });
+    if (label && !clash) contour_seeds.push_back({p, label});
+  }
+  for (const auto& [p, label] : contour_seeds) {
+    owner.data[p] = label;
+    worst[p] = sum[p] = 0;
+  }
+
+  // Only seeds on the border of contested pixels start floods: the rest is settled.
   for (std::size_t p = 0; p < N; ++p) {
     if (!owner.data[p]) continue;
     const int u = static_cast<int>(p % W), v = static_cast<int>(p / W);

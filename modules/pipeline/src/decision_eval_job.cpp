@@ -16,6 +16,7 @@
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/scene/decision_eval_config.h"
 #include "pilepick/scene/gripper_config.h"
+#include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
 #include "mask_matching.h"
@@ -37,6 +38,7 @@ struct Pile {
   std::vector<TriangleMesh> meshes;
   std::vector<TriangleMesh> obstacles;
   std::vector<std::vector<int>> blockers;
+  std::vector<std::vector<int>> lift_blockers;  // blockers without mutual interlocks: what liftability asks
   std::vector<double> visible_fraction;
   std::string target;
 };
@@ -52,6 +54,7 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index) 
   for (const auto& o : pile.scene.objects) pile.meshes.push_back(objectMesh(o, catalog));
   pile.obstacles.push_back(binMesh(pile.scene.bin));
   pile.blockers = directBlockers(pile.meshes);
+  pile.lift_blockers = withoutInterlocks(pile.blockers);
   for (std::size_t i = 0; i < pile.frame.objects.size(); ++i) {
     const std::size_t full = countPixels(pile.frame.objects[i].full);
     pile.visible_fraction.push_back(full ? static_cast<double>(countPixels(pile.frame.visibleMask(i))) / full : 0.0);
@@ -94,7 +97,7 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
   } else {
     // Which object the decision names, whether or not the gripper found a hold on it.
     const int g = objectOf(d.next_object);
-    if (g >= 0 && liftable(g, pile.blockers, {})) {
+    if (g >= 0 && liftable(g, pile.lift_blockers, {})) {
       bool useful = objects[g].class_name == pile.target;
       for (std::size_t i = 0; i < objects.size() && !useful; ++i)
         if (objects[i].class_name == pile.target) {
@@ -134,10 +137,10 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
     ok = ok && sorted == truth;
     std::vector<char> removed(objects.size(), 0);
     for (std::size_t k = 0; ok && k < removed_order.size(); ++k) {
-      ok = liftable(removed_order[k], pile.blockers, removed);
+      ok = liftable(removed_order[k], pile.lift_blockers, removed);
       removed[removed_order[k]] = 1;
     }
-    t.ltd_exact = ok && liftable(target_object, pile.blockers, removed);
+    t.ltd_exact = ok && liftable(target_object, pile.lift_blockers, removed);
   }
   return t;
 }
@@ -152,12 +155,33 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
   };
   nlohmann::json order = nlohmann::json::array();
   for (const int s : d.order) order.push_back(nameOf(s));
+  // The truth beside the decision, in true object indices: what blocks the target (the
+  // one perception found, else the first of its class) and what blocks the named object.
+  int target = d.target >= 0 && d.target < static_cast<int>(object_of.size()) ? object_of[d.target] : -1;
+  for (std::size_t i = 0; i < pile.scene.objects.size() && target < 0; ++i)
+    if (pile.scene.objects[i].class_name == pile.target) target = static_cast<int>(i);
+  nlohmann::json truth = nullptr;
+  if (target >= 0) {
+    truth = {{"target_object", target}, {"target_blockers", pile.blockers[target]},
+             {"target_all_blockers", allBlockers(pile.blockers, target)}};
+    const int named = d.next_object >= 0 && d.next_object < static_cast<int>(object_of.size()) ? object_of[d.next_object] : -1;
+    if (named >= 0) truth["named_blockers"] = pile.blockers[named];
+  }
+  // Each blocking edge the decision used, with whether the true shapes agree.
+  nlohmann::json edges = nlohmann::json::array();
+  for (const BlockingEdge& e : d.blocking) {
+    const int a = e.blocker < static_cast<int>(object_of.size()) ? object_of[e.blocker] : -1;
+    const int b = e.blocked < static_cast<int>(object_of.size()) ? object_of[e.blocked] : -1;
+    const bool real = a >= 0 && b >= 0 && std::binary_search(pile.blockers[b].begin(), pile.blockers[b].end(), a);
+    edges.push_back({{"blocker", a}, {"blocked", b}, {"reason", toString(e.reason)}, {"dropped", e.cycle_broken},
+                     {"true", real}, {"evidence", e.evidence}});
+  }
   return nlohmann::json({{"pile", index}, {"segmenter", segmenter}, {"target", pile.target},
                          {"target_visible", t.target_visible == 1}, {"found", t.found_visible == 1},
                          {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
-                         {"reason", d.action.reason}})
+                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}})
       .dump();
 }
 
@@ -165,7 +189,8 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
 
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads,
-                                                                     std::vector<std::string>* piles) {
+                                                                     std::vector<std::string>* piles,
+                                                                     std::vector<std::string>* scenes) {
   const Catalog catalog = Catalog::load(catalog_path);
   const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
@@ -185,6 +210,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
   for (int i = 0; i < cfg.piles; ++i) {
     const Pile pile = makePile(cfg, catalog, i);
+    if (scenes) scenes->push_back(encodeScene(pile.scene));
     const TargetSpec target = targetOf(catalog, pile.target);
     const DecisionMaker maker(gripper, binGeometry(pile.scene.bin));
     for (auto& [segmenter, tally] : runs) {

@@ -34,6 +34,12 @@ std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& ob
 /// Throws std::out_of_range for a target or blocker index outside `direct`.
 std::vector<int> allBlockers(const std::vector<std::vector<int>>& direct, int target);
 
+/// \brief `direct` with every mutual pair dropped (i blocks j and j blocks i): interlocked
+/// objects cannot be lifted one before the other, so taking either first is the only
+/// possible move and neither may count as blocked by the other. Longer cycles stay.
+/// Throws std::out_of_range for a blocker index outside `direct`.
+std::vector<std::vector<int>> withoutInterlocks(const std::vector<std::vector<int>>& direct);
+
 /// \brief True when every direct blocker of object `i` is removed. `removed[j]` != 0 marks
 /// j as removed; indices beyond `removed` count as not removed. Throws std::out_of_range
 /// when `i` is outside `direct`.

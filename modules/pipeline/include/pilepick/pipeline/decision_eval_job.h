@@ -18,15 +18,20 @@ namespace pilepick {
 /// fully hidden one when some class is hidden entirely. Truth, from the true meshes: who
 /// blocks whose straight lift (directBlockers). The short-term decision is correct when the
 /// object it names next (Decision::next_object, grasp found or not) is one nothing truly
-/// blocks and of the target class or truly blocking one, or when it sweeps and no object of
+/// blocks (an object interlocked with it aside: withoutInterlocks) and of the target class
+/// or truly blocking one, or when it sweeps and no object of
 /// the class is visible at all. The picking order is
 /// exact when it removes exactly the true blockers of the chosen target, each liftable in
 /// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
 /// hits nothing (checkGrasp).
 /// `piles`, when given, receives one JSON line per pile and segmenter: the target, what
-/// the decision named and did, whether that was right, and the decision's reason.
+/// the decision named and did, whether that was right, the decision's reason, the true
+/// blockers of the target and of the named object, and each blocking edge with whether
+/// the true shapes agree. `scenes`, when given, receives each pile as a scene file
+/// (encodeScene), so `pilepick decide` can replay and draw any pile.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
-                                                                     std::vector<std::string>* piles = nullptr);
+                                                                     std::vector<std::string>* piles = nullptr,
+                                                                     std::vector<std::string>* scenes = nullptr);
 
 }  // namespace pilepick

@@ -1,0 +1,10 @@
+# Piles to tune the decision-maker's thresholds on, drawn with another seed than
+# thesis-test so the figures reported on thesis-test stay unseen while tuning.
+name: decisions-val
+piles: 100
+objects: 12
+classes: all
+seed: 77
+hidden_target_share: 0.1
+segmenters: [oracle]
+score: 0.3
