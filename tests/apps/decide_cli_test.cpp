@@ -88,7 +88,8 @@ TEST(DecideCli, BadInputIsRejectedWithOneLine) {
 TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  const CliResult r = runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --out " + out.string(), dir);
+  const CliResult r =
+      runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --scenes --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json runs = load(out / "decisions_eval.json");
   ASSERT_EQ(runs.size(), 1u);
@@ -101,11 +102,24 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   // One line per pile, each naming the target and whether the decision was right.
   std::ifstream lines(out / "decisions_piles.jsonl");
   int n = 0, correct = 0;
+  json first;
   for (std::string line; std::getline(lines, line); ++n) {
     const json pile = json::parse(line);
     EXPECT_FALSE(pile["target"].get<std::string>().empty());
+    EXPECT_TRUE(pile["edges"].is_array());
+    if (pile["found"].get<bool>()) EXPECT_TRUE(pile["truth"]["target_blockers"].is_array());
     correct += pile["correct"].get<bool>();
+    if (n == 0) first = pile;
   }
   EXPECT_EQ(n, 4);
   EXPECT_DOUBLE_EQ(correct / 4.0, runs[0]["correct_object_to_pick"].get<double>());
+  // Each pile is written as a scene; deciding on it again names the same object.
+  const fs::path replay = dir.path() / "replay";
+  ASSERT_EQ(runPilepick("decide " + (out / "piles" / "pile_000.yaml").string() + " --target " + first["target"].get<std::string>() +
+                            " --out " + replay.string(),
+                        dir)
+                .exit_code,
+            0);
+  const json d = load(replay / "decision.json");
+  EXPECT_EQ(d["next_object"], first["next_object"].is_null() ? json(-1) : first["next_object"]["segment"]);
 }
