@@ -122,7 +122,7 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     inst.box = boundingBox(inst.full);
     if (inst.box.width > 0) result.push_back(std::move(inst));
   }
-  return result;
+  return withoutRepeats(std::move(result), d.mask_nms_iou);  // candidates come strongest first
 }
 
 }  // namespace pilepick

@@ -33,4 +33,9 @@ public:
 /// and visible mask, score 1. For testing what comes after segmentation.
 Instances oracleInstances(const Frame& frame);
 
+/// \brief `strongest_first` without the instances whose full mask overlaps an earlier
+/// kept one's by an IoU above `max_iou`, whatever the classes: one object detected twice
+/// would otherwise give fusion two surfaces fighting over one. Instances keep their order.
+Instances withoutRepeats(Instances strongest_first, float max_iou);
+
 }  // namespace pilepick
