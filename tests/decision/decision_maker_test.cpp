@@ -38,8 +38,8 @@ TEST(DecisionMaker, TargetOnTopIsGrasped) {
   EXPECT_EQ(d.action.grasp.segment, 1);
   EXPECT_TRUE(d.blockers.empty());
   EXPECT_EQ(d.order, std::vector<int>{1});
-  // Across the 40 mm side, with the margin.
-  EXPECT_NEAR(d.action.grasp.opening, 0.04 + GraspParams{}.opening_margin, 1e-6);
+  // Across the 40 mm side, with the margin and, free all round, the widest extra.
+  EXPECT_NEAR(d.action.grasp.opening, 0.04 + GraspParams{}.opening_margin + GraspParams{}.extra_openings.front(), 1e-6);
   EXPECT_NEAR(std::abs(d.action.grasp.pose.linear().col(0).y()), 1.0, 1e-6);
   EXPECT_NEAR(d.action.grasp.pose.linear().col(2).z(), -1.0, 1e-9);
   EXPECT_GT(d.action.grasp.pose.translation().z(), 0.0);

@@ -22,7 +22,8 @@ TEST(GraspEstimator, ClosesAcrossTheNarrowSideNearTheTop) {
   const GraspCandidate* best = bestGrasp(candidates);
   ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
   EXPECT_NEAR(best->width, 0.04, 1e-6);
-  EXPECT_NEAR(best->opening, 0.04 + GraspParams{}.opening_margin, 1e-6);
+  // Nothing around it: the jaws open the widest extra beyond width + margin.
+  EXPECT_NEAR(best->opening, 0.04 + GraspParams{}.opening_margin + GraspParams{}.extra_openings.front(), 1e-6);
   EXPECT_NEAR(best->angle, 0.0, 1e-12);
   const Eigen::Vector3d across(-std::sin(0.5236), std::cos(0.5236), 0);
   EXPECT_NEAR(std::abs(best->pose.linear().col(0).dot(across)), 1.0, 1e-6);
@@ -88,6 +89,32 @@ TEST(GraspEstimator, FingerBlockedByANeighbourPicksAnotherCandidate) {
   const auto free = GraspEstimator().estimate(segs[0], 0, &alone);
   ASSERT_NE(bestGrasp(free), nullptr);
   EXPECT_LT(bestGrasp(free)->pose.translation().head<2>().norm(), 1e-6);
+}
+
+TEST(GraspEstimator, OpensWiderOnlyWhereTheFingersStayFree) {
+  // 100 x 40 mm box, closing along y; posts on both sides 7 mm beyond the needed opening's
+  // fingers: +10 mm of extra opening fits, +20 mm does not.
+  const Segment box = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  const GripperModel g;
+  const double needed = 0.04 + GraspParams{}.opening_margin;
+  const double post_y = 0.5 * needed + g.finger_thickness + 0.007 + 0.01;  // post centre, 2 cm wide
+  BoxOccupancy occ;
+  occ.add(box.full_box, 0);
+  occ.add(aabb({-0.3, post_y - 0.01, 0}, {0.3, post_y + 0.01, 0.2}), 1);
+  occ.add(aabb({-0.3, -post_y - 0.01, 0}, {0.3, -post_y + 0.01, 0.2}), 2);
+  const auto candidates = GraspEstimator().estimate(box, 0, &occ);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_NEAR(best->opening, needed + 0.010, 1e-6);
+  EXPECT_FALSE(occ.blocked(g.fingerBox(best->pose, best->opening, +1), 0));
+  EXPECT_FALSE(occ.blocked(g.fingerBox(best->pose, best->opening, -1), 0));
+  // Without extras the opening is what the width needs.
+  GraspParams plain;
+  plain.extra_openings.clear();
+  const auto tight_candidates = GraspEstimator(g, BinGeometry{}, plain).estimate(box, 0, &occ);
+  const GraspCandidate* tight = bestGrasp(tight_candidates);
+  ASSERT_NE(tight, nullptr);
+  EXPECT_NEAR(tight->opening, needed, 1e-6);
 }
 
 TEST(GraspEstimator, OwnVoxelsAreIgnoredOthersAreNot) {

@@ -1,6 +1,7 @@
 #include "pilepick/decision/grasp_estimator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -188,24 +189,32 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
           const char* what;
           OrientedBox box;
         };
-        const Part parts[] = {
-            {"finger blocked", "the finger on the +x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, +1)},
-            {"finger blocked", "the finger on the -x side of the closing axis", gripper_.fingerBox(c.pose, c.opening, -1)},
-            {"palm blocked", "the palm", gripper_.palmBox(c.pose)},
-            {"approach blocked", "the approach column above the palm", gripper_.approachBox(c.pose, c.opening)},
+        auto partsAt = [&](double opening) -> std::array<Part, 4> {
+          return {{{"finger blocked", "the finger on the +x side of the closing axis", gripper_.fingerBox(c.pose, opening, +1)},
+                   {"finger blocked", "the finger on the -x side of the closing axis", gripper_.fingerBox(c.pose, opening, -1)},
+                   {"palm blocked", "the palm", gripper_.palmBox(c.pose)},
+                   {"approach blocked", "the approach column above the palm", gripper_.approachBox(c.pose, opening)}}};
         };
-        std::string collision;
-        for (const Part& part : parts) {
-          const std::string wall = bin_.collision(part.box);
-          if (!wall.empty()) {
-            collision = std::string("bin collision: ") + part.what + " " + wall;
-            break;
+        auto collisionOf = [&](const std::array<Part, 4>& parts) -> std::string {
+          for (const Part& part : parts) {
+            const std::string wall = bin_.collision(part.box);
+            if (!wall.empty()) return std::string("bin collision: ") + part.what + " " + wall;
+            if (occupancy && occupancy->blocked(part.box, index))
+              return std::string(part.kind) + ": " + part.what + " overlaps occupied or unknown space";
           }
-          if (occupancy && occupancy->blocked(part.box, index)) {
-            collision = std::string(part.kind) + ": " + part.what + " overlaps occupied or unknown space";
+          return "";
+        };
+        // The widest free opening of those tried; the narrowest needed one says why none is.
+        const double needed = c.opening;
+        for (const double extra : params_.extra_openings) {
+          const double wider = std::min(gripper_.max_opening, needed + extra);
+          if (wider > needed && collisionOf(partsAt(wider)).empty()) {
+            c.opening = wider;
             break;
           }
         }
+        const std::array<Part, 4> parts = partsAt(c.opening);
+        const std::string collision = c.opening > needed ? std::string() : collisionOf(parts);
         if (!collision.empty()) {
           reject(collision);
           continue;

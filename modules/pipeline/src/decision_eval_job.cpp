@@ -147,7 +147,8 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
 
 // One line of the per-pile record.
 std::string pileLine(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
-                     const std::vector<int>& object_of, const Decision& d, const DecisionTally& t) {
+                     const std::vector<int>& object_of, const Decision& d, const DecisionTally& t,
+                     const GripperModel& gripper) {
   auto nameOf = [&](int s) -> nlohmann::json {
     if (s < 0 || s >= static_cast<int>(p.fusion.segments.size())) return nullptr;
     const int o = s < static_cast<int>(object_of.size()) ? object_of[s] : -1;
@@ -167,6 +168,16 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
     const int named = d.next_object >= 0 && d.next_object < static_cast<int>(object_of.size()) ? object_of[d.next_object] : -1;
     if (named >= 0) truth["named_blockers"] = pile.blockers[named];
   }
+  // Why the top three feasible grasps fail on the true shapes, when none holds.
+  nlohmann::json grasp_failures = nlohmann::json::array();
+  if (d.action.kind == ActionKind::Grasp && t.valid_top3 == 0) {
+    const int g = d.action.grasp.segment < static_cast<int>(object_of.size()) ? object_of[d.action.grasp.segment] : -1;
+    for (const GraspCandidate& c : d.action.grasp.candidates) {
+      if (!c.feasible) continue;
+      grasp_failures.push_back(g >= 0 ? checkGrasp(c, gripper, g, pile.meshes, pile.obstacles).reason : "no true object");
+      if (grasp_failures.size() == 3) break;
+    }
+  }
   // Each blocking edge the decision used, with whether the true shapes agree.
   nlohmann::json edges = nlohmann::json::array();
   for (const BlockingEdge& e : d.blocking) {
@@ -181,7 +192,7 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
                          {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
-                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}})
+                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", grasp_failures}})
       .dump();
 }
 
@@ -227,7 +238,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
       const DecisionTally t = scorePile(pile, object_of, d, gripper);
-      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, t));
+      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, t, gripper));
       tally += t;
     }
     progress.tick();

@@ -17,6 +17,10 @@ namespace pilepick {
 /// \brief How candidates are made and scored.
 struct GraspParams {
   double opening_margin = 0.010;   ///< added to the measured width: 5 mm of slack per finger
+  /// \brief Wider openings tried first, beyond width + margin, when the fingers still find
+  /// free space there (up to the gripper's limit): what is seen of an object is often
+  /// narrower than the object, and a wider approach forgives it.
+  std::vector<double> extra_openings = {0.020, 0.010};
   double grasp_depth = 0.025;      ///< fingertips this far below the local top, at most
   double min_depth = 0.005;        ///< less than this to pinch: the object is too flat
   double palm_gap = 0.010;         ///< the palm stays this far above the top (depth <= finger - gap)
