@@ -9,8 +9,8 @@
 /// behind the step, so floods run along smooth surfaces and stop at the crease where two
 /// objects meet. Occluding contours seed as well: where a full mask's edge sits on a step
 /// away from the camera, the surface inside is that object's, which lets an object lying
-/// wholly inside others' silhouettes own what is seen of it. A flood that meets a step towards the camera
-/// learns that something lies in front of its object there; overlap regions no flood can
+/// wholly inside others' silhouettes own what is seen of it. A flood that meets a step
+/// towards the camera learns that something lies in front of its object there; overlap regions no flood can
 /// reach go to the one candidate not known to lie behind them. Where the evidence does
 /// not settle it, the pixel keeps no owner.
 #include <cstdint>
