@@ -192,7 +192,8 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
                          {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
-                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", grasp_failures}})
+                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", grasp_failures},
+                         {"segment_objects", object_of}})
       .dump();
 }
 

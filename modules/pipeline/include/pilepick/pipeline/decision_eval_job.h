@@ -26,8 +26,9 @@ namespace pilepick {
 /// hits nothing (checkGrasp).
 /// `piles`, when given, receives one JSON line per pile and segmenter: the target, what
 /// the decision named and did, whether that was right, the decision's reason, the true
-/// blockers of the target and of the named object, and each blocking edge with whether
-/// the true shapes agree. `scenes`, when given, receives each pile as a scene file
+/// blockers of the target and of the named object, each blocking edge with whether the
+/// true shapes agree, why the top grasps fail when none holds, and the true object each
+/// segment stands for (-1: none). `scenes`, when given, receives each pile as a scene file
 /// (encodeScene), so `pilepick decide` can replay and draw any pile.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
