@@ -72,16 +72,26 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index) 
   return pile;
 }
 
-DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, const Decision& d, const GripperModel& gripper) {
-  DecisionTally t;
+// The true object segment `s` stands for; -1 for none or no segment.
+int objectOf(const std::vector<int>& object_of, int s) {
+  return s >= 0 && s < static_cast<int>(object_of.size()) ? object_of[s] : -1;
+}
+
+struct PileScore {
+  DecisionTally tally;
+  std::vector<std::string> grasp_failures;  // why each of the top three grasps fails, when none holds
+};
+
+PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const Decision& d, const GripperModel& gripper) {
+  PileScore score;
+  DecisionTally& t = score.tally;
   t.piles = 1;
-  auto objectOf = [&](int s) { return s >= 0 && s < static_cast<int>(object_of.size()) ? object_of[s] : -1; };
   const auto& objects = pile.scene.objects;
   double best_visible = 0;
   for (std::size_t i = 0; i < objects.size(); ++i)
     if (objects[i].class_name == pile.target) best_visible = std::max(best_visible, pile.visible_fraction[i]);
   const bool visible = best_visible > 0, visible10 = best_visible >= 0.1;
-  const int target_object = objectOf(d.target);
+  const int target_object = objectOf(object_of, d.target);
   const bool found = target_object >= 0 && objects[target_object].class_name == pile.target;
   t.target_visible = visible;
   t.target_visible10 = visible10;
@@ -96,7 +106,7 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
     t.sweeps_when_hidden = !visible;
   } else {
     // Which object the decision names, whether or not the gripper found a hold on it.
-    const int g = objectOf(d.next_object);
+    const int g = objectOf(object_of, d.next_object);
     if (g >= 0 && liftable(g, pile.lift_blockers, {})) {
       bool useful = objects[g].class_name == pile.target;
       for (std::size_t i = 0; i < objects.size() && !useful; ++i)
@@ -108,27 +118,30 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
     }
   }
   if (a.kind == ActionKind::Grasp) {
-    const int g = objectOf(a.grasp.segment);
+    const int g = objectOf(object_of, a.grasp.segment);
     // Grasp validity on the true shapes: any of the three best feasible candidates holds.
     t.grasps = 1;
-    int tried = 0;
+    std::vector<std::string> failures;
     for (const GraspCandidate& c : a.grasp.candidates) {
-      if (!c.feasible || tried == 3) continue;
-      ++tried;
-      if (g >= 0 && checkGrasp(c, gripper, g, pile.meshes, pile.obstacles).valid()) {
+      if (!c.feasible) continue;
+      const GraspCheck check = g >= 0 ? checkGrasp(c, gripper, g, pile.meshes, pile.obstacles) : GraspCheck{};
+      if (check.valid()) {
         t.valid_top3 = 1;
         break;
       }
+      failures.push_back(g >= 0 ? check.reason : "no true object");
+      if (failures.size() == 3) break;
     }
+    if (!t.valid_top3) score.grasp_failures = std::move(failures);
   }
 
   if (found) {
     t.ltd_scored = 1;
     const std::vector<int> truth = allBlockers(pile.blockers, target_object);
     std::vector<int> removed_order;
-    bool ok = !d.order.empty() && objectOf(d.order.back()) == target_object;
+    bool ok = !d.order.empty() && objectOf(object_of, d.order.back()) == target_object;
     for (std::size_t k = 0; ok && k + 1 < d.order.size(); ++k) {
-      const int o = objectOf(d.order[k]);
+      const int o = objectOf(object_of, d.order[k]);
       if (o < 0) ok = false;
       else removed_order.push_back(o);
     }
@@ -142,47 +155,35 @@ DecisionTally scorePile(const Pile& pile, const std::vector<int>& object_of, con
     }
     t.ltd_exact = ok && liftable(target_object, pile.lift_blockers, removed);
   }
-  return t;
+  return score;
 }
 
 // One line of the per-pile record.
 std::string pileLine(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
-                     const std::vector<int>& object_of, const Decision& d, const DecisionTally& t,
-                     const GripperModel& gripper) {
+                     const std::vector<int>& object_of, const Decision& d, const PileScore& score) {
+  const DecisionTally& t = score.tally;
   auto nameOf = [&](int s) -> nlohmann::json {
     if (s < 0 || s >= static_cast<int>(p.fusion.segments.size())) return nullptr;
-    const int o = s < static_cast<int>(object_of.size()) ? object_of[s] : -1;
-    return {{"segment", s}, {"class", p.fusion.segments[s].class_name}, {"true_object", o}};
+    return {{"segment", s}, {"class", p.fusion.segments[s].class_name}, {"true_object", objectOf(object_of, s)}};
   };
   nlohmann::json order = nlohmann::json::array();
   for (const int s : d.order) order.push_back(nameOf(s));
   // The truth beside the decision, in true object indices: what blocks the target (the
   // one perception found, else the first of its class) and what blocks the named object.
-  int target = d.target >= 0 && d.target < static_cast<int>(object_of.size()) ? object_of[d.target] : -1;
+  int target = objectOf(object_of, d.target);
   for (std::size_t i = 0; i < pile.scene.objects.size() && target < 0; ++i)
     if (pile.scene.objects[i].class_name == pile.target) target = static_cast<int>(i);
   nlohmann::json truth = nullptr;
   if (target >= 0) {
     truth = {{"target_object", target}, {"target_blockers", pile.blockers[target]},
              {"target_all_blockers", allBlockers(pile.blockers, target)}};
-    const int named = d.next_object >= 0 && d.next_object < static_cast<int>(object_of.size()) ? object_of[d.next_object] : -1;
+    const int named = objectOf(object_of, d.next_object);
     if (named >= 0) truth["named_blockers"] = pile.blockers[named];
-  }
-  // Why the top three feasible grasps fail on the true shapes, when none holds.
-  nlohmann::json grasp_failures = nlohmann::json::array();
-  if (d.action.kind == ActionKind::Grasp && t.valid_top3 == 0) {
-    const int g = d.action.grasp.segment < static_cast<int>(object_of.size()) ? object_of[d.action.grasp.segment] : -1;
-    for (const GraspCandidate& c : d.action.grasp.candidates) {
-      if (!c.feasible) continue;
-      grasp_failures.push_back(g >= 0 ? checkGrasp(c, gripper, g, pile.meshes, pile.obstacles).reason : "no true object");
-      if (grasp_failures.size() == 3) break;
-    }
   }
   // Each blocking edge the decision used, with whether the true shapes agree.
   nlohmann::json edges = nlohmann::json::array();
   for (const BlockingEdge& e : d.blocking) {
-    const int a = e.blocker < static_cast<int>(object_of.size()) ? object_of[e.blocker] : -1;
-    const int b = e.blocked < static_cast<int>(object_of.size()) ? object_of[e.blocked] : -1;
+    const int a = objectOf(object_of, e.blocker), b = objectOf(object_of, e.blocked);
     const bool real = a >= 0 && b >= 0 && std::binary_search(pile.blockers[b].begin(), pile.blockers[b].end(), a);
     edges.push_back({{"blocker", a}, {"blocked", b}, {"reason", toString(e.reason)}, {"dropped", e.cycle_broken},
                      {"true", real}, {"evidence", e.evidence}});
@@ -192,7 +193,7 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
                          {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
-                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", grasp_failures},
+                         {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", score.grasp_failures},
                          {"segment_objects", object_of}})
       .dump();
 }
@@ -238,9 +239,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
-      const DecisionTally t = scorePile(pile, object_of, d, gripper);
-      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, t, gripper));
-      tally += t;
+      const PileScore score = scorePile(pile, object_of, d, gripper);
+      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
+      tally += score.tally;
     }
     progress.tick();
   }
