@@ -20,6 +20,7 @@ void addSegment(CLI::App& app) {
   cmd->add_option("--model", job->model, "Model file")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder: predictions.json (COCO results) and overlays/")->required();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
+  cmd->add_option("--views", job->views, "Mirror views averaged: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}))->capture_default_str();
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", job->threads, "Threads (0: all cores)");
   cmd->callback([job] {
@@ -31,7 +32,7 @@ void addSegment(CLI::App& app) {
 void addEval(CLI::App& app) {
   struct Args {
     std::string pred, gt, out, annotation = "full", catalog = defaultCatalog();
-    double score = 0.3;
+    double score = SegmentJob{}.score_threshold;  // what `segment` keeps by default
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval", "Score predictions (COCO results) against a COCO-amodal file");

@@ -1,6 +1,6 @@
 // The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores:
-// the whole segment() call (resize, network, decoding, mask pasting) beside the network's
-// forward pass alone, measured in the same run.
+// the whole segment() call (resize, network, decoding, mask pasting), with one view, with the
+// left-right mirror image averaged in (the default) and with all four mirror views, beside one forward pass alone, measured in the same run.
 //   build/release/tests/bench/segment_bench
 #include <benchmark/benchmark.h>
 
@@ -37,8 +37,10 @@ void forwardOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(model->forward(x).heatmap.data_ptr());
 }
 
-void segmentFrame(benchmark::State& state) {
-  NetSegmenter net(kModel, {}, 2);
+void segmentFrame(benchmark::State& state, int views) {
+  NetDecode decode;
+  decode.views = views;
+  NetSegmenter net(kModel, decode, 2);
   std::size_t found = net.segment({&frame().rgb, &frame().depth, 0}).size();  // warm-up
   for (auto _ : state) found = net.segment({&frame().rgb, &frame().depth, 0}).size();
   state.counters["instances"] = static_cast<double>(found);
@@ -47,7 +49,9 @@ void segmentFrame(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(forwardOnly)->Name("segment/network_forward")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(segmentFrame)->Name("segment/segment_640x480")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(segmentFrame, one, 1)->Name("segment/segment_640x480_one_view")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(segmentFrame, two, 2)->Name("segment/segment_640x480_two_views")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(segmentFrame, four, 4)->Name("segment/segment_640x480_four_views")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

@@ -97,3 +97,53 @@ TEST(Net, AModelFileOfTheWrongKindIsBadInput) {
     EXPECT_NE(std::string(e.what()).find("pilepick_meta: not a pilepick segmenter model"), std::string::npos);
   }
 }
+
+namespace {
+
+template <typename T>
+Image<T> mirrored(const Image<T>& in) {
+  Image<T> out(in.width, in.height, in.channels);
+  for (int v = 0; v < in.height; ++v)
+    for (int u = 0; u < in.width; ++u)
+      for (int c = 0; c < in.channels; ++c) out.at(in.width - 1 - u, v, c) = in.at(u, v, c);
+  return out;
+}
+
+double maskIou(const Mask& a, const Mask& b) {
+  std::size_t inter = 0, uni = 0;
+  for (std::size_t p = 0; p < a.data.size(); ++p) {
+    inter += a.data[p] && b.data[p];
+    uni += a.data[p] || b.data[p];
+  }
+  return uni ? double(inter) / uni : 1.0;
+}
+
+}  // namespace
+
+// Averaging the image with its mirror image makes the segmenter exactly mirror-symmetric:
+// the mirrored frame gives the mirrored instances with the same scores. A wrong flip axis or
+// unswapped left/right box distances breaks the symmetry.
+TEST(Net, MirrorAverageIsMirrorSymmetric) {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  for (const int views : {2, 4}) {
+    NetDecode d;
+    d.score_threshold = 0.1f;
+    d.views = views;
+    NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), d, 1);
+    // At the network's input size, so that no resampling breaks the symmetry.
+    const Image<std::uint8_t> rgb = resizeRgb(f.rgb, net.shape().input_width, net.shape().input_height), rgb_m = mirrored(rgb);
+    const Image<float> depth = resizeDepth(f.depth, net.shape().input_width, net.shape().input_height), depth_m = mirrored(depth);
+    const Instances a = net.segment({&rgb, &depth, 0}), b = net.segment({&rgb_m, &depth_m, 0});
+    ASSERT_GE(a.size(), 4u) << views;
+    ASSERT_EQ(a.size(), b.size()) << views;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].class_id, b[k].class_id) << views << " views, instance " << k;
+      EXPECT_NEAR(a[k].score, b[k].score, 1e-5) << views << " views, instance " << k;
+      EXPECT_GT(maskIou(mirrored(a[k].full), b[k].full), 0.99) << views << " views, instance " << k;
+    }
+  }
+  NetDecode three;
+  three.views = 3;
+  EXPECT_THROW(NetSegmenter(pilepick::testing::sourcePath("datasets/models/full.pt"), three), std::invalid_argument);
+}

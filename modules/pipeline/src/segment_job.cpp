@@ -46,6 +46,7 @@ int runSegmentJob(const SegmentJob& job) {
   const Catalog catalog = Catalog::load(job.catalog);
   NetDecode decode;
   decode.score_threshold = job.score_threshold;
+  decode.views = job.views;
   NetSegmenter net(job.model, decode, job.threads);
 
   // Gather the images lazily: a dataset can hold more than memory likes.

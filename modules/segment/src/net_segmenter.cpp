@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <thread>
 
 #include "center_mask_net.h"
@@ -22,6 +23,8 @@ NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decod
   torch::set_num_threads(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   impl_->model = net::loadModel(model_path);
   impl_->decode = decode;
+  if (decode.views != 1 && decode.views != 2 && decode.views != 4)
+    throw std::invalid_argument("net segmenter: views must be 1, 2 or 4, not " + std::to_string(decode.views));
 }
 
 NetSegmenter::~NetSegmenter() = default;
@@ -53,13 +56,31 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
 
   torch::NoGradGuard no_grad;
   const torch::Tensor x = net::inputTensor(s, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
-  const auto out = impl_->model->forward(x);
-  const torch::Tensor heat = torch::sigmoid(out.heatmap[0]);  // [K, h, w]
+  // View v mirrors the image left-right when bit 0 is set, top-bottom when bit 1 is.
+  const int views = d.views;
+  auto unflip = [](const torch::Tensor& t, int v, int64_t x_dim, int64_t y_dim) {
+    std::vector<int64_t> dims;
+    if (v & 1) dims.push_back(x_dim);
+    if (v & 2) dims.push_back(y_dim);
+    return dims.empty() ? t : t.flip(dims);
+  };
+  std::vector<torch::Tensor> batch;
+  for (int v = 0; v < views; ++v) batch.push_back(unflip(x, v, 3, 2));
+  const auto out = impl_->model->forward(torch::cat(batch, 0));
+  torch::Tensor heat = torch::zeros_like(out.heatmap[0]);  // [K, h, w]
+  torch::Tensor boxes = torch::zeros_like(out.boxes[0]);   // [4, h, w] log distances l, t, r, b
+  for (int v = 0; v < views; ++v) {
+    // A mirrored view's left distance is the right one here, its top the bottom.
+    const torch::Tensor order = torch::tensor({v & 1 ? 2 : 0, v & 2 ? 3 : 1, v & 1 ? 0 : 2, v & 2 ? 1 : 3}, torch::kInt64);
+    heat += unflip(torch::sigmoid(out.heatmap[v]), v, 2, 1);
+    boxes += unflip(out.boxes[v], v, 2, 1).index_select(0, order);
+  }
+  heat /= views;
+  boxes /= views;
   const torch::Tensor peaks = heat * (heat == F::max_pool2d(heat.unsqueeze(0), F::MaxPool2dFuncOptions(3).stride(1).padding(1))[0]);
   const auto k = std::min<int64_t>(d.max_instances * 2, peaks.numel());
   const auto [scores, flat] = peaks.flatten().topk(k);
   const int64_t hw = heat.size(1) * heat.size(2), w = heat.size(2);
-  const auto boxes = out.boxes[0];  // [4, h, w]
 
   struct Candidate {
     int k;
@@ -92,7 +113,16 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   std::vector<float> flat_boxes;
   for (const Candidate& c : kept) flat_boxes.insert(flat_boxes.end(), c.box.begin(), c.box.end());
   const torch::Tensor box_t = torch::tensor(flat_boxes).view({static_cast<int64_t>(kept.size()), 4});
-  const torch::Tensor logits = impl_->model->masks(out.features, box_t, torch::zeros({box_t.size(0)}, torch::kInt64));
+  const auto n_kept = box_t.size(0);
+  const float W = static_cast<float>(s.input_width), H = static_cast<float>(s.input_height);
+  torch::Tensor logits;
+  for (int v = 0; v < views; ++v) {
+    const torch::Tensor x0 = box_t.select(1, 0), y0 = box_t.select(1, 1), x1 = box_t.select(1, 2), y1 = box_t.select(1, 3);
+    const torch::Tensor seen = torch::stack({v & 1 ? W - x1 : x0, v & 2 ? H - y1 : y0, v & 1 ? W - x0 : x1, v & 2 ? H - y0 : y1}, 1);
+    const torch::Tensor l = unflip(impl_->model->masks(out.features, seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
+    logits = v ? logits + l : l;
+  }
+  logits /= views;
   const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
   for (std::size_t n = 0; n < kept.size(); ++n) {
     const Candidate& c = kept[n];

@@ -13,7 +13,10 @@ struct SegmentJob {
   std::string input;      ///< an RGB PNG, a scene YAML, a COCO-amodal JSON, or a dataset folder holding one
   std::string out;        ///< predictions.json and overlays/ go here
   std::string catalog;    ///< for scene inputs and class names
-  float score_threshold = 0.3f;
+  /// The segmenter's own operating point, chosen on thesis-val (best F1 of segmentation
+  /// accuracy and recall): all four mirror views, and the lower score that their average allows.
+  float score_threshold = 0.2f;
+  int views = 4;          ///< NetDecode::views
   int threads = 0;
   bool overlays = true;
 };

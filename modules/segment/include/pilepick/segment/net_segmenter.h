@@ -32,6 +32,9 @@ struct NetDecode {
   /// \brief A detection whose full mask overlaps a stronger one's (any class) by more than
   /// this IoU is the same object seen twice and is dropped; 1 keeps all.
   float mask_nms_iou = 0.7f;
+  /// \brief Views averaged (heatmaps, boxes and masks): 1 the image alone, 2 with its
+  /// left-right mirror image, 4 with its top-bottom and both-ways mirror images too.
+  int views = 2;
 };
 
 /// \brief Runs a trained model file.
