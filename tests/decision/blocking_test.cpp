@@ -18,6 +18,13 @@ const BlockingEdge* find(const BlockingRelation& r, int blocker, int blocked, Bl
   return nullptr;
 }
 
+// For the tests of the graph logic alone: occlusion edges count wherever the segments lie.
+BlockingParams graphOnly() {
+  BlockingParams p;
+  p.min_over_points = 0;
+  return p;
+}
+
 }  // namespace
 
 TEST(Blocking, NothingAboveMeansNoBlockers) {
@@ -32,6 +39,18 @@ TEST(Blocking, TallNeighbourBesideTheTargetIsNoBlocker) {
   Segments segs{boxSegment(1, "a", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "b", {0, 0.045}, 0.05, 0.04, 0, 0.12)};
   const BlockingRelation r(0, segs, OcclusionGraph{2, {}});
   EXPECT_TRUE(r.blockers().empty());
+}
+
+TEST(Blocking, OcclusionByANeighbourBesideTheTargetIsNoBlocker) {
+  // Seen at a slant, a taller neighbour hides the target's side: the graph has the edge,
+  // but none of the neighbour's surface lies over the target.
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12)};
+  EXPECT_TRUE(BlockingRelation(0, segs, OcclusionGraph{2, {edge(1, 0)}}).blockers().empty());
+  // Reaching a few millimetres over the target's footprint, it counts again.
+  segs[1] = boxSegment(2, "overhanging", {0, 0.035}, 0.05, 0.04, 0, 0.12);
+  const BlockingRelation r(0, segs, OcclusionGraph{2, {edge(1, 0)}});
+  EXPECT_EQ(r.blockers(), std::vector<int>{1});
+  EXPECT_NE(find(r, 1, 0, BlockReason::Occlusion), nullptr);
 }
 
 TEST(Blocking, CorridorByPointsAndByHiddenFullBox) {
@@ -76,7 +95,7 @@ TEST(Blocking, TransitiveBlockersAndSteps) {
   segs[2] = boxSegment(1, "c", {0.05, 0}, 0.05, 0.05, 0, 0.06);
   segs[3] = boxSegment(1, "unrelated", {0.15, 0}, 0.05, 0.05, 0, 0.08);
   // Footprints apart, so only the graph relates them: 2 covers 1 covers 0.
-  const BlockingRelation r(0, segs, OcclusionGraph{4, {edge(2, 1), edge(1, 0), edge(3, 3)}});
+  const BlockingRelation r(0, segs, OcclusionGraph{4, {edge(2, 1), edge(1, 0), edge(3, 3)}}, graphOnly());
   EXPECT_EQ(r.blockers(), (std::vector<int>{1, 2}));
   EXPECT_EQ(r.stepsToTarget(1), 1);
   EXPECT_EQ(r.stepsToTarget(2), 2);
@@ -90,7 +109,7 @@ TEST(Blocking, TransitiveBlockersAndSteps) {
 TEST(Blocking, CycleThroughTheTargetIsBrokenAtItsWeakestEdge) {
   Segments segs{boxSegment(1, "t", {-0.1, 0}, 0.05, 0.05, 0, 0.03), boxSegment(2, "a", {0.1, 0}, 0.05, 0.05, 0, 0.05)};
   // 1 covers the target clearly; the target "covers" 1 only ambiguously.
-  const BlockingRelation r(0, segs, OcclusionGraph{2, {edge(1, 0, 500), edge(0, 1, 20, true)}});
+  const BlockingRelation r(0, segs, OcclusionGraph{2, {edge(1, 0, 500), edge(0, 1, 20, true)}}, graphOnly());
   EXPECT_EQ(r.blockers(), std::vector<int>{1});
   ASSERT_EQ(r.cycleNotes().size(), 1u);
   EXPECT_EQ(r.cycleNotes()[0].substr(0, 29), "cycle 0 -> 1 -> 0: dropped 0 ");
@@ -100,7 +119,7 @@ TEST(Blocking, CycleThroughTheTargetIsBrokenAtItsWeakestEdge) {
 TEST(Blocking, PreferenceIsHighestThenMostTargetHidden) {
   Segments segs{boxSegment(1, "t", {0, 0}, 0.05, 0.05, 0, 0.02), boxSegment(2, "low", {-0.1, 0}, 0.05, 0.05, 0, 0.05),
                 boxSegment(3, "high", {0.1, 0}, 0.05, 0.05, 0, 0.09), boxSegment(4, "high, hides more", {0.1, 0.1}, 0.05, 0.05, 0, 0.085)};
-  const BlockingRelation r(0, segs, OcclusionGraph{4, {edge(1, 0, 900), edge(2, 0, 100), edge(3, 0, 300)}});
+  const BlockingRelation r(0, segs, OcclusionGraph{4, {edge(1, 0, 900), edge(2, 0, 100), edge(3, 0, 300)}}, graphOnly());
   // 2 and 3 are equally high (within 1 cm); 3 hides more of the target; 1 is lowest.
   EXPECT_EQ(rankByPreference({1, 2, 3}, r, segs), (std::vector<int>{3, 2, 1}));
   EXPECT_EQ(rankByPreference({1, 2, 3}, r, segs, 0.001), (std::vector<int>{2, 3, 1}));

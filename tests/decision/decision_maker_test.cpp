@@ -99,8 +99,8 @@ TEST(DecisionMaker, ChainOfThreeIsPickedTopDown) {
 
 TEST(DecisionMaker, TwoObjectsOnTheTargetEitherFirstBothInTheOrder) {
   Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
-                boxSegment(kMint, "mint_box", {-0.035, 0.0}, 0.05, 0.05, 0.03, 0.055),
-                boxSegment(kTuna, "tuna_can", {0.035, 0.0}, 0.05, 0.05, 0.03, 0.058)};
+                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
+                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
   hideUnder(segs[0], segs[1]);
   hideUnder(segs[0], segs[2]);
   OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
@@ -134,8 +134,8 @@ TEST(DecisionMaker, CorridorIntrusionWithoutAnEdgeBlocks) {
 
 TEST(DecisionMaker, CycleIsBrokenAndMarked) {
   Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
-                boxSegment(kMint, "mint_box", {-0.035, 0.0}, 0.05, 0.05, 0.03, 0.055),
-                boxSegment(kTuna, "tuna_can", {0.035, 0.0}, 0.05, 0.05, 0.03, 0.058)};
+                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
+                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
   // 1 and 2 each claim to cover the other; 1 -> 2 is the ambiguous one.
   OcclusionGraph graph{3, {edge(1, 0), edge(2, 0), edge(1, 2, 50, true), edge(2, 1, 60)}};
   const Decision d = DecisionMaker().decide(sponge(), segs, graph, nullptr);

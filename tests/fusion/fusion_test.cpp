@@ -194,3 +194,27 @@ TEST(Fusion, AMaskSpillingOntoItsNeighbourIsNoOcclusionWithAMargin) {
   margin.mask_margin_px = 3;
   EXPECT_TRUE(buildOcclusionGraph(depth, inst, owners, margin).edges.empty());
 }
+
+// A low box beside a tall one that hides its side from the camera: the rays through the
+// hidden side cross the low box's top height over the tall box. With the class's least
+// height known, those rays drop out of the footprint, which then ends at the box's edge.
+TEST(Fusion, FullBoxFootprintEndsAtTheSideATallerNeighbourHides) {
+  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.08, 0.06, {0.15, 0, 0.03}, 1),
+                                           boxBody(0.06, 0.08, 0.16, {0.07, 0, 0.08}, 2)});
+  const Frame f = cam.render();
+  Instances inst = fullMasksOnly(f);
+  ASSERT_EQ(inst.size(), 2u);
+  inst[0].class_id = 7;
+  auto nearEdge = [](const OrientedBox& b) {  // smallest x of the box's footprint
+    return b.center.x() - 0.5 * (std::abs(b.rotation.toRotationMatrix()(0, 0)) * b.size.x() +
+                                 std::abs(b.rotation.toRotationMatrix()(0, 1)) * b.size.y());
+  };
+  FusionConfig config;
+  config.segments.support_height = 0.0;
+  const double grazing = nearEdge(fuse(f.cloud, f.camera, inst, {}, config).segments[0].full_box);
+  config.segments.min_height[7] = 0.06;
+  const OrientedBox exact = fuse(f.cloud, f.camera, inst, {}, config).segments[0].full_box;
+  EXPECT_LT(grazing, 0.096);  // the top-height rays reach over the tall box
+  EXPECT_NEAR(nearEdge(exact), 0.10, 0.002);
+  EXPECT_NEAR(std::max(exact.size.x(), exact.size.y()), 0.10, 0.004);
+}

@@ -40,6 +40,17 @@ int category(const BlockingEdge& e) {
   return e.ambiguous ? 0 : 2;
 }
 
+// An occluder none of whose seen surface lies over the occludee's footprint only hides its
+// side in the image (a taller neighbour, seen at a slant): lifting the occludee does not move it.
+bool besideOnly(const Segment& occluder, const Segment& occludee, const BlockingParams& params) {
+  if (occluder.hidden() || occludee.hidden() || !footprint::valid(occludee.full_box)) return false;
+  const footprint::Polygon under = footprint::ofBox(occludee.full_box, params.over_margin);
+  int over = 0;
+  for (const auto& p : occluder.points)
+    if (p.allFinite() && footprint::contains(under, p.head<2>().cast<double>())) ++over;
+  return over < params.min_over_points;
+}
+
 }  // namespace
 
 double topHeight(const Segment& s) {
@@ -56,6 +67,7 @@ std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, con
 
   for (const auto& g : graph.edges) {
     if (g.occludee != i || g.occluder == i) continue;
+    if (besideOnly(segments[g.occluder], segments[i], params)) continue;
     BlockingEdge e;
     e.blocker = g.occluder;
     e.blocked = i;

@@ -92,6 +92,15 @@ bool rayAtHeight(const CameraModel& camera, int u, int v, double height, Eigen::
   return true;
 }
 
+/// The pixel nearest the projection of world point `x`; false behind the camera.
+bool pixelOf(const CameraModel& camera, const Eigen::Vector3d& x, int& u, int& v) {
+  const Eigen::Vector3d c = camera.pose.linear().transpose() * (x - camera.pose.translation());
+  if (c.z() <= 0) return false;
+  u = static_cast<int>(std::lround(camera.fx * c.x() / c.z() + camera.cx));
+  v = static_cast<int>(std::lround(camera.fy * c.y() / c.z() + camera.cy));
+  return true;
+}
+
 }  // namespace
 
 Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, const Instances& instances,
@@ -164,15 +173,29 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
       std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
       top_height = bottom = heights[heights.size() / 2];
     }
+    const double lowest_seen = bottom;
     if (config.support_height) bottom = std::min(bottom, *config.support_height);
 
-    // The hidden part's extent: the full mask's footprint where its rays cross the top height.
-    std::vector<Eigen::Vector3f> footprint;
+    // The hidden part's extent: the full mask's footprint where its rays cross the top height,
+    // kept where the vertical column below, down to the least the object can stand, also
+    // projects into the mask. A ray that grazes the object's side crosses the top height
+    // beside it, over a neighbour's top; the column there projects out of the mask.
+    const auto least = config.min_height.find(inst.class_id);
+    double column_bottom = lowest_seen;
+    if (least != config.min_height.end()) column_bottom = std::min(column_bottom, top_height - least->second);
+    if (config.support_height) column_bottom = std::max(column_bottom, *config.support_height);
+    std::vector<Eigen::Vector3f> footprint, columns;
     const int step = full_px > 5000 ? 2 : 1;
     forEachFullPixel([&](int u, int v, std::size_t) {
       Eigen::Vector3f x;
-      if (u % step == 0 && v % step == 0 && rayAtHeight(camera, u, v, top_height, x)) footprint.push_back(x);
+      if (u % step || v % step || !rayAtHeight(camera, u, v, top_height, x)) return;
+      footprint.push_back(x);
+      int bu = 0, bv = 0;
+      const bool seen = pixelOf(camera, Eigen::Vector3d(x.x(), x.y(), column_bottom), bu, bv) && bu >= 0 && bv >= 0 &&
+                        bu < W && bv < inst.full.height;
+      if (!seen || inst.full.data[static_cast<std::size_t>(bv) * W + bu]) columns.push_back(x);
     });
+    if (!columns.empty()) footprint.swap(columns);
     seg.full_box = principalFootprint(footprint, bottom, top_height);
     if (seg.points.empty()) {
       seg.centroid = seg.full_box.center;

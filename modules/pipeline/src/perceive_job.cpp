@@ -215,8 +215,16 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   }
 
   std::map<int, std::string> names;
-  for (const auto& c : catalog.classes()) names[c.id] = c.name;
   FusionConfig fcfg;
+  for (const auto& c : catalog.classes()) {
+    names[c.id] = c.name;
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+    for (const auto& v : c.mesh.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    if (!c.mesh.vertices.empty()) fcfg.segments.min_height[c.id] = (hi - lo).minCoeff();
+  }
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
   fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;
   try {

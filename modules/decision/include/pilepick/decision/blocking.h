@@ -26,6 +26,10 @@ struct BlockingParams {
   /// \brief Full-box footprint overlap, as a fraction of the smaller footprint, that makes an
   /// intrusion when the intruder's full box rises above the blocked segment's top.
   double min_box_overlap = 0.2;
+  /// \brief An occlusion edge blocks only when at least this many of the occluder's visible
+  /// points lie over the occludee's full-box footprint grown by `over_margin` (m).
+  int min_over_points = 5;
+  double over_margin = 0.0;
 };
 
 /// \brief The blocking sub-graph of one target: every segment that must go before it, each

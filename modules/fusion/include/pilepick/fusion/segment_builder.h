@@ -23,6 +23,9 @@ struct SegmentConfig {
   /// World height of what objects rest on (the bin floor); the full box reaches down to
   /// it. Unset: the full box reaches down to the lowest visible point.
   std::optional<double> support_height;
+  /// Per class id, the least height an object of that class stands above what it rests on
+  /// (its mesh's smallest extent), however it lies.
+  std::map<int, double> min_height;
 };
 
 /// \brief Segments in instance order. `cloud` is 3-channel, camera frame, NaN = no return;
