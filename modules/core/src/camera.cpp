@@ -1,5 +1,6 @@
 #include "pilepick/core/camera.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace pilepick {
@@ -20,6 +21,13 @@ Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
   pose.linear().col(2) = z;
   pose.translation() = eye;
   return pose;
+}
+
+std::optional<Eigen::Vector2i> pixelOf(const CameraModel& camera, const Eigen::Vector3d& world) {
+  const Eigen::Vector3d c = camera.pose.inverse() * world;
+  if (c.z() <= 1e-6) return std::nullopt;
+  return Eigen::Vector2i(static_cast<int>(std::lround(camera.fx * c.x() / c.z() + camera.cx)),
+                         static_cast<int>(std::lround(camera.fy * c.y() / c.z() + camera.cy)));
 }
 
 }  // namespace pilepick

@@ -92,15 +92,6 @@ bool rayAtHeight(const CameraModel& camera, int u, int v, double height, Eigen::
   return true;
 }
 
-/// The pixel nearest the projection of world point `x`; false behind the camera.
-bool pixelOf(const CameraModel& camera, const Eigen::Vector3d& x, int& u, int& v) {
-  const Eigen::Vector3d c = camera.pose.linear().transpose() * (x - camera.pose.translation());
-  if (c.z() <= 0) return false;
-  u = static_cast<int>(std::lround(camera.fx * c.x() / c.z() + camera.cx));
-  v = static_cast<int>(std::lround(camera.fy * c.y() / c.z() + camera.cy));
-  return true;
-}
-
 }  // namespace
 
 Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, const Instances& instances,
@@ -190,10 +181,10 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
       Eigen::Vector3f x;
       if (u % step || v % step || !rayAtHeight(camera, u, v, top_height, x)) return;
       footprint.push_back(x);
-      int bu = 0, bv = 0;
-      const bool seen = pixelOf(camera, Eigen::Vector3d(x.x(), x.y(), column_bottom), bu, bv) && bu >= 0 && bv >= 0 &&
-                        bu < W && bv < inst.full.height;
-      if (!seen || inst.full.data[static_cast<std::size_t>(bv) * W + bu]) columns.push_back(x);
+      if (column_bottom >= top_height) return;  // no column: the footprint stays as it is
+      const auto below = pixelOf(camera, Eigen::Vector3d(x.x(), x.y(), column_bottom));
+      const bool in_image = below && below->x() >= 0 && below->y() >= 0 && below->x() < W && below->y() < inst.full.height;
+      if (!in_image || inst.full.at(below->x(), below->y())) columns.push_back(x);
     });
     if (!columns.empty()) footprint.swap(columns);
     seg.full_box = principalFootprint(footprint, bottom, top_height);

@@ -6,11 +6,9 @@ namespace pilepick {
 namespace {
 
 bool project(const CameraModel& camera, const Eigen::Vector3d& world, cv::Point& out) {
-  const Eigen::Vector3d c = camera.pose.inverse() * world;
-  if (c.z() <= 1e-6) return false;
-  out = cv::Point(static_cast<int>(std::lround(camera.fx * c.x() / c.z() + camera.cx)),
-                  static_cast<int>(std::lround(camera.fy * c.y() / c.z() + camera.cy)));
-  return true;
+  const auto px = pixelOf(camera, world);
+  if (px) out = cv::Point(px->x(), px->y());
+  return px.has_value();
 }
 
 // The outline of a box as the camera sees it: the convex hull of its projected corners.

@@ -1,6 +1,8 @@
 #pragma once
 /// \file
 /// \brief A pinhole depth camera: intrinsics, pose, working range and noise model.
+#include <optional>
+
 #include <Eigen/Geometry>
 
 namespace pilepick {
@@ -34,6 +36,10 @@ struct CameraModel {
 /// pointing to the top of the image. Throws std::invalid_argument when degenerate.
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
+
+/// \brief The pixel nearest where world point `world` projects, or nullopt when it lies
+/// on or behind the camera's plane. The pixel may fall outside the image.
+std::optional<Eigen::Vector2i> pixelOf(const CameraModel& camera, const Eigen::Vector3d& world);
 
 template <typename T>
 struct Image;
