@@ -40,15 +40,19 @@ int category(const BlockingEdge& e) {
   return e.ambiguous ? 0 : 2;
 }
 
+// Visible points of `s` above height `floor` whose ground position lies in `area`.
+int pointsOver(const Segment& s, const footprint::Polygon& area, double floor = -std::numeric_limits<double>::infinity()) {
+  int n = 0;
+  for (const auto& p : s.points)
+    if (p.allFinite() && p.z() > floor && footprint::contains(area, p.head<2>().cast<double>())) ++n;
+  return n;
+}
+
 // An occluder none of whose seen surface lies over the occludee's footprint only hides its
 // side in the image (a taller neighbour, seen at a slant): lifting the occludee does not move it.
 bool besideOnly(const Segment& occluder, const Segment& occludee, const BlockingParams& params) {
   if (occluder.hidden() || occludee.hidden() || !footprint::valid(occludee.full_box)) return false;
-  const footprint::Polygon under = footprint::ofBox(occludee.full_box, params.over_margin);
-  int over = 0;
-  for (const auto& p : occluder.points)
-    if (p.allFinite() && footprint::contains(under, p.head<2>().cast<double>())) ++over;
-  return over < params.min_over_points;
+  return pointsOver(occluder, footprint::ofBox(occludee.full_box, params.over_margin)) < params.min_over_points;
 }
 
 }  // namespace
@@ -98,9 +102,7 @@ std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, con
   for (int j = 0; j < n; ++j) {
     if (j == i) continue;
     const Segment& b = segments[j];
-    int inside = 0;
-    for (const auto& p : b.points)
-      if (p.allFinite() && p.z() > floor && footprint::contains(corridor, p.head<2>().cast<double>())) ++inside;
+    const int inside = pointsOver(b, corridor, floor);
     const bool by_points = inside >= params.min_corridor_points &&
                            inside >= params.min_corridor_fraction * static_cast<double>(b.points.size());
     // The full box catches the hidden part of an object lying across the target. It is not
