@@ -1,6 +1,7 @@
-// The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores:
-// the whole segment() call (resize, network, decoding, mask pasting), with one view, with the
-// left-right mirror image averaged in (the default) and with all four mirror views, beside one forward pass alone, measured in the same run.
+// The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores: the
+// whole segment() call (resize, network, decoding, mask pasting) with one view, with the
+// left-right mirror image averaged in (the default) and with all four mirror views, beside
+// one forward pass alone, measured in the same run.
 //   build/release/tests/bench/segment_bench
 #include <benchmark/benchmark.h>
 

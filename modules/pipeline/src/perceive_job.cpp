@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "pilepick/core/error.h"
+#include "pilepick/core/mesh.h"
 #include "pilepick/core/rle.h"
 #include "pilepick/dataset/coco_results.h"
 #include "pilepick/fusion/cluster_segmenter.h"
@@ -218,12 +219,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   FusionConfig fcfg;
   for (const auto& c : catalog.classes()) {
     names[c.id] = c.name;
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
-    for (const auto& v : c.mesh.vertices) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
-    if (!c.mesh.vertices.empty()) fcfg.segments.min_height[c.id] = (hi - lo).minCoeff();
+    if (!c.mesh.vertices.empty()) fcfg.segments.min_height[c.id] = bounds(c.mesh).sizes().minCoeff();
   }
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
   fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;
