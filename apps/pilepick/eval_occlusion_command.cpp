@@ -23,6 +23,9 @@ void addEvalOcclusion(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"oracle", "net"}));
   cmd->add_option("--model", args->job.model, "Model file of the net segmenter")->capture_default_str();
   cmd->add_option("--score", args->job.score_threshold, "Lowest score kept")->capture_default_str();
+  cmd->add_option("--mask-threshold", args->job.mask_threshold, "Net only: full-mask probability where a mask ends")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 0.99));
   cmd->add_option("--limit", args->job.limit, "Images scored (0: all)");
   cmd->add_option("--threads", args->job.threads, "Threads (0: all cores)");
   cmd->add_option("--out", args->out, "Folder for occlusion_eval.json and occlusion_eval.md")->required();

@@ -21,6 +21,9 @@ void addPerceive(CLI::App& app) {
       ->check(CLI::IsMember({"oracle", "net", "file", "cluster"}));
   cmd->add_option("--model", job->model, "Model file of the net segmenter")->capture_default_str();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
+  cmd->add_option("--mask-threshold", job->mask_threshold, "Net only: full-mask probability where a mask ends")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 0.99));
   cmd->add_option("--resolution", job->resolution, "Occupancy voxel edge (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
   cmd->add_option("--mask-margin", job->mask_margin,
                   "Pixels shaved off full masks before the occlusion vote (default: 3 for net, 0 otherwise)")

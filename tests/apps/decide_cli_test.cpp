@@ -123,3 +123,14 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   const json d = load(replay / "decision.json");
   EXPECT_EQ(d["next_object"], first["next_object"].is_null() ? json(-1) : first["next_object"]["segment"]);
 }
+
+TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: [net]\nmask_threshold: 1.5\n");
+  const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml: mask_threshold: must be in"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -119,3 +119,31 @@ TEST(PerceiveCli, RecordedCloudsWorkWithTheClusterSegmenter) {
     for (const auto& seg : s["segments"]) EXPECT_GT(seg["visible_points"].get<int>(), 100) << e.path();
   }
 }
+
+// Perception cuts the net's full masks lower than 0.5 so their hidden parts reach under the
+// occluders; the cut is the user's to choose.
+TEST(PerceiveCli, ALowerMaskThresholdGivesLargerFullMasks) {
+  const TempDir dir;
+  auto fullPixels = [&](const std::string& threshold) {
+    const fs::path out = dir.path() / ("t" + threshold);
+    const CliResult r = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --mask-threshold " +
+                                        threshold + " --out " + out.string(),
+                                    dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "segments.json");
+    const json s = json::parse(in);
+    std::vector<long> px;
+    for (const auto& seg : s["segments"]) px.push_back(seg["full_pixels"].get<long>());
+    return px;
+  };
+  const std::vector<long> tight = fullPixels("0.5"), loose = fullPixels("0.2");
+  ASSERT_EQ(tight.size(), loose.size());
+  ASSERT_FALSE(tight.empty());
+  long sum_tight = 0, sum_loose = 0;
+  for (std::size_t i = 0; i < tight.size(); ++i) {
+    EXPECT_GE(loose[i], tight[i]) << "segment " << i;
+    sum_tight += tight[i];
+    sum_loose += loose[i];
+  }
+  EXPECT_GT(sum_loose, sum_tight * 103 / 100);
+}

@@ -212,9 +212,44 @@ TEST(Fusion, FullBoxFootprintEndsAtTheSideATallerNeighbourHides) {
   FusionConfig config;
   config.segments.support_height = 0.0;
   const double grazing = nearEdge(fuse(f.cloud, f.camera, inst, {}, config).segments[0].full_box);
-  config.segments.min_height[7] = 0.06;
+  config.segments.class_size[7] = {0.10, 0.06, 0.06};
   const OrientedBox exact = fuse(f.cloud, f.camera, inst, {}, config).segments[0].full_box;
   EXPECT_LT(grazing, 0.096);  // the top-height rays reach over the tall box
   EXPECT_NEAR(nearEdge(exact), 0.10, 0.002);
   EXPECT_NEAR(std::max(exact.size.x(), exact.size.y()), 0.10, 0.004);
+}
+
+// A full mask that spreads far over the neighbours (a loose learned mask) must not make the
+// object larger than its class: the full box is cut to the class's size around what is seen.
+TEST(Fusion, FullBoxFootprintIsNoLargerThanTheClass) {
+  const Frame f = boxOnBox();
+  Instances inst = fullMasksOnly(f);
+  ASSERT_EQ(inst.size(), 2u);
+  inst[1].class_id = 5;
+  // Spread the top box's mask 30 px on every side, over the large box.
+  Mask spread = inst[1].full;
+  const PixelBox bb = boundingBox(inst[1].full);
+  for (int v = std::max(0, bb.y - 30); v < std::min(spread.height, bb.y + bb.height + 30); ++v)
+    for (int u = std::max(0, bb.x - 30); u < std::min(spread.width, bb.x + bb.width + 30); ++u) spread.at(u, v) = 1;
+  inst[1].full = spread;
+  FusionConfig config;
+  config.segments.support_height = 0.0;
+  const OrientedBox loose = fuse(f.cloud, f.camera, inst, {}, config).segments[1].full_box;
+  EXPECT_GT(std::max(loose.size.x(), loose.size.y()), 0.13) << "the spread mask widens the box";
+
+  config.segments.class_size[5] = {0.04, 0.10, 0.08};
+  const OrientedBox b = fuse(f.cloud, f.camera, inst, {}, config).segments[1].full_box;
+  EXPECT_LE(std::max(b.size.x(), b.size.y()), 0.10 + config.segments.size_slack + 1e-9);
+  EXPECT_LE(std::min(b.size.x(), b.size.y()), 0.08 + config.segments.size_slack + 1e-9);
+  // It keeps the box's own seen surface inside (not the large box's, which the spread
+  // mask took in part).
+  OrientedBox grown = b;
+  grown.size += Eigen::Vector3d(0.004, 0.004, 0.01);
+  int outside = 0;
+  for (std::size_t p = 0; p < f.visible.pixels(); ++p)
+    if (f.visible.data[p] == 2 && std::isfinite(f.cloud.data[3 * p + 2]))
+      outside += !grown.contains(f.camera.pose * Eigen::Vector3d(f.cloud.data[3 * p], f.cloud.data[3 * p + 1], f.cloud.data[3 * p + 2]));
+  EXPECT_EQ(outside, 0);
+  EXPECT_NEAR(b.center.x(), 0.02, 0.01);
+  EXPECT_NEAR(b.center.y(), 0.01, 0.01);
 }

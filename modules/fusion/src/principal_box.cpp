@@ -1,7 +1,9 @@
 #include "pilepick/fusion/principal_box.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace pilepick {
 namespace {
@@ -67,6 +69,35 @@ OrientedBox principalFootprint(const std::vector<Eigen::Vector3f>& points, doubl
   box.center.z() = 0.5 * (z_min + z_max);
   box.size.z() = std::max(0.0, z_max - z_min);
   return box;
+}
+
+OrientedBox boundedFootprint(const OrientedBox& box, const std::vector<Eigen::Vector3f>& anchor, double longest,
+                             double second) {
+  OrientedBox out = box;
+  const Eigen::Matrix3d axes = box.rotation.toRotationMatrix();
+  const int major = box.size.x() >= box.size.y() ? 0 : 1;
+  Eigen::Vector3d local_center = axes.transpose() * box.center;
+  for (int k = 0; k < 2; ++k) {
+    const double limit = k == major ? longest : second;
+    if (!(box.size[k] > limit)) continue;
+    std::vector<double> t;
+    t.reserve(anchor.size());
+    for (const auto& p : anchor) t.push_back(axes.col(k).dot(p.cast<double>()));
+    std::sort(t.begin(), t.end());
+    // The window of length `limit` holding the most seen points (a mask that took some of a
+    // neighbour's surface leaves them out), then the placement of it nearest the old centre.
+    double start = local_center[k] - 0.5 * limit;
+    std::size_t best = 0, first = 0, last = 0;
+    for (std::size_t i = 0, j = 0; i < t.size(); ++i) {
+      while (j < t.size() && t[j] <= t[i] + limit) ++j;
+      if (j - i > best) best = j - i, first = i, last = j - 1;
+    }
+    if (best > 0) start = std::clamp(start, t[last] - limit, t[first]);
+    local_center[k] = start + 0.5 * limit;
+    out.size[k] = limit;
+  }
+  out.center = axes * local_center;
+  return out;
 }
 
 }  // namespace pilepick

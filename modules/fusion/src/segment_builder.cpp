@@ -1,6 +1,7 @@
 #include "pilepick/fusion/segment_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
@@ -171,9 +172,14 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
     // kept where the vertical column below, down to the least the object can stand, also
     // projects into the mask. A ray that grazes the object's side crosses the top height
     // beside it, over a neighbour's top; the column there projects out of the mask.
-    const auto least = config.min_height.find(inst.class_id);
+    const auto size = config.class_size.find(inst.class_id);
+    std::array<double, 3> edges{};
+    if (size != config.class_size.end()) {
+      edges = {size->second.x(), size->second.y(), size->second.z()};
+      std::sort(edges.begin(), edges.end());
+    }
     double column_bottom = lowest_seen;
-    if (least != config.min_height.end()) column_bottom = std::min(column_bottom, top_height - least->second);
+    if (size != config.class_size.end()) column_bottom = std::min(column_bottom, top_height - edges[0]);
     if (config.support_height) column_bottom = std::max(column_bottom, *config.support_height);
     std::vector<Eigen::Vector3f> footprint, columns;
     const int step = full_px > 5000 ? 2 : 1;
@@ -188,6 +194,8 @@ Segments buildSegments(const Image<float>& cloud, const CameraModel& camera, con
     });
     if (!columns.empty()) footprint.swap(columns);
     seg.full_box = principalFootprint(footprint, bottom, top_height);
+    if (size != config.class_size.end())
+      seg.full_box = boundedFootprint(seg.full_box, seg.points, edges[2] + config.size_slack, edges[1] + config.size_slack);
     if (seg.points.empty()) {
       seg.centroid = seg.full_box.center;
       seg.top = seg.full_box.center;

@@ -210,13 +210,12 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;
   job.score_threshold = static_cast<float>(cfg.score_threshold);
+  if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   job.threads = threads;
   if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
-    NetDecode decode;
-    decode.score_threshold = job.score_threshold;
     const std::filesystem::path model = cfg.model;
-    net = std::make_unique<NetSegmenter>(model.is_absolute() ? model.string() : std::string(PILEPICK_DATA_DIR) + "/" + cfg.model,
-                                         decode, threads);
+    job.model = model.is_absolute() ? model.string() : std::string(PILEPICK_DATA_DIR) + "/" + cfg.model;
+    net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});

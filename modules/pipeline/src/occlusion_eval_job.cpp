@@ -22,6 +22,7 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
   if (job.segmenter == "net") {
     NetDecode decode;
     decode.score_threshold = job.score_threshold;
+    decode.mask_threshold = job.mask_threshold;
     net = std::make_unique<NetSegmenter>(job.model, decode, job.threads);
   } else if (job.segmenter != "oracle") {
     throw InputError("--segmenter", "", "unknown segmenter '" + job.segmenter + "' (oracle, net)");

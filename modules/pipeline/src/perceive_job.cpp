@@ -169,6 +169,13 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   return p;
 }
 
+std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
+  NetDecode decode;
+  decode.score_threshold = job.score_threshold;
+  decode.mask_threshold = job.mask_threshold;
+  return std::make_unique<NetSegmenter>(job.model, decode, job.threads);
+}
+
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net_in) {
   const std::string& segmenter = p.segmenter;
   const int W = p.cloud.width, H = p.cloud.height;
@@ -191,11 +198,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
                                               : instancesFromResults(job.masks, W, H, catalog, job.score_threshold);
   } else if (segmenter == "net") {
     std::unique_ptr<NetSegmenter> own;
-    if (!net_in) {
-      NetDecode decode;
-      decode.score_threshold = job.score_threshold;
-      own = std::make_unique<NetSegmenter>(job.model, decode, job.threads);
-    }
+    if (!net_in) own = perceptionNet(job);
     NetSegmenter& net = net_in ? *net_in : *own;
     const Image<float> depth = depthOfCloud(p.cloud);
     SegmentInput in;
@@ -219,7 +222,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   FusionConfig fcfg;
   for (const auto& c : catalog.classes()) {
     names[c.id] = c.name;
-    if (!c.mesh.vertices.empty()) fcfg.segments.min_height[c.id] = bounds(c.mesh).sizes().minCoeff();
+    if (!c.mesh.vertices.empty()) fcfg.segments.class_size[c.id] = bounds(c.mesh).sizes().cast<double>();
   }
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
   fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;

@@ -23,9 +23,13 @@ struct SegmentConfig {
   /// World height of what objects rest on (the bin floor); the full box reaches down to
   /// it. Unset: the full box reaches down to the lowest visible point.
   std::optional<double> support_height;
-  /// Per class id, the least height an object of that class stands above what it rests on
-  /// (its mesh's smallest extent), however it lies.
-  std::map<int, double> min_height;
+  /// Per class id, the size of its objects (their meshes' bounding box, any order). The
+  /// smallest edge is the least such an object stands above what it rests on, however it
+  /// lies; the two largest bound the full box's footprint, so a full mask that spreads over
+  /// a neighbour cannot make the object larger than it is.
+  std::map<int, Eigen::Vector3d> class_size;
+  /// Slack on the footprint bound (m): a tilted object's footprint can exceed its edges.
+  double size_slack = 0.01;
 };
 
 /// \brief Segments in instance order. `cloud` is 3-channel, camera frame, NaN = no return;

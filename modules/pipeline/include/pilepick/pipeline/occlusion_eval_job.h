@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pilepick/evaluate/occlusion_eval.h"
+#include "pilepick/pipeline/perception_defaults.h"
 
 namespace pilepick {
 
@@ -14,6 +15,7 @@ struct OcclusionEvalJob {
   std::string segmenter = "oracle";  ///< oracle: the true full masks (no visible ones); net: the learned model
   std::string model;             ///< for net
   float score_threshold = 0.3f;
+  float mask_threshold = kPerceptionMaskThreshold;  ///< for net: where its full masks end, as perception cuts them
   int limit = 0;                 ///< images scored; 0 = all
   int threads = 0;
 };

@@ -2,20 +2,18 @@
 /// \file
 /// \brief `pilepick perceive`: a scene, or a recorded cloud with masks, to 3D segments, the
 /// occlusion graph and the occupancy of the pile.
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "pilepick/core/frame.h"
 #include "pilepick/fusion/fusion.h"
 #include "pilepick/occupancy/occupancy_map.h"
+#include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
 
 namespace pilepick {
-
-/// \brief Pixels shaved off predicted full masks before the occlusion vote (see
-/// OcclusionConfig::mask_margin_px); ground truth and clusters need none.
-constexpr int kPredictedMaskMargin = 3;
 
 /// \brief What to perceive and how. Either `scene`, or `cloud` (+ `camera`, + `masks`
 /// unless the segmenter is `cluster`).
@@ -29,6 +27,7 @@ struct PerceiveJob {
   std::string catalog;
   std::string out;
   float score_threshold = 0.3f;
+  float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
   double resolution = 0.005;  ///< occupancy voxel edge, metres
   int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
   int threads = 0;
@@ -57,6 +56,10 @@ class NetSegmenter;
 /// \brief The second half of perceive: segments `p.cloud` (and `p.rgb`, `p.frame`) with
 /// `p.segmenter`, fuses, and sets the bounds. `net` may hold a loaded model to reuse.
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net = nullptr);
+
+/// \brief The net segmenter of `job.model` as perception runs it: `job`'s score and mask
+/// thresholds and threads.
+std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job);
 
 /// \brief The occupancy of a perceived view over its bounds.
 OccupancyMap occupancyOf(const Perception& perception, double resolution);

@@ -3,6 +3,7 @@
 /// \brief Configuration of the Decision-maker Accuracy Tool: how many piles, of what, and
 /// which segmenters to compare.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct DecisionEvalConfig {
   std::vector<std::string> segmenters{"oracle"};  ///< oracle and/or net, scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.3;
+  std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
 };
 
 /// \brief Reads and validates a config. Throws InputError ("file: field: problem").
