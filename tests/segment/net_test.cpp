@@ -54,6 +54,35 @@ TEST(Net, FewTrainingStepsLowerTheLoss) {
   EXPECT_LT(last, 0.6 * first) << first << " -> " << last;
 }
 
+// Fine-tuning starts from the given model's weights: its first steps already have the low
+// loss the model reached, where random weights start high. A model of another shape is
+// bad input.
+TEST(Net, TrainingFromAModelStartsWhereItLeftOff) {
+  TempDir dir;
+  TrainSettings s;
+  s.shape = tinyShape();
+  s.epochs = 15;
+  s.batch = 2;
+  s.learning_rate = 5e-3;
+  s.seed = 3;
+  const std::vector<TrainSample> samples(4, demoSample());
+  const std::string trained = (dir.path() / "trained.pt").string();
+  std::vector<double> scratch;
+  trainNet(samples, s, trained, [&](const TrainStep& st) { scratch.push_back(st.heatmap_loss + st.box_loss + st.mask_loss); });
+  ASSERT_GE(scratch.size(), 4u);
+
+  s.epochs = 1;
+  s.init = trained;
+  std::vector<double> tuned;
+  trainNet(samples, s, (dir.path() / "tuned.pt").string(),
+           [&](const TrainStep& st) { tuned.push_back(st.heatmap_loss + st.box_loss + st.mask_loss); });
+  ASSERT_FALSE(tuned.empty());
+  EXPECT_LT(tuned.front(), 0.6 * scratch.front()) << scratch.front() << " from scratch vs " << tuned.front();
+
+  s.shape.width = 16;
+  EXPECT_THROW(trainNet(samples, s, (dir.path() / "wide.pt").string()), InputError);
+}
+
 TEST(Net, SaveThenLoadGivesIdenticalOutputs) {
   TempDir dir;
   torch::manual_seed(0);

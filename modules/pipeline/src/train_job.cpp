@@ -36,6 +36,11 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.threads = threads;
   s.checkpoint = c.checkpoint;
   s.resume = resume;
+  if (!c.init.empty()) {
+    const std::filesystem::path init = c.init;
+    s.init = init.is_absolute() || std::filesystem::exists(init) ? c.init : std::string(PILEPICK_DATA_DIR) + "/" + c.init;
+    if (!std::filesystem::exists(s.init)) throw InputError(config_path, "init", "model file '" + c.init + "' does not exist");
+  }
 
   std::vector<TrainSample> samples;
   const std::size_t n = c.max_images > 0 ? std::min<std::size_t>(c.max_images, images.size()) : images.size();
@@ -61,7 +66,8 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   std::ofstream log(c.model + ".log", resume ? std::ios::app : std::ios::trunc);
   log << "# pilepick train " << config_path << ": " << n << " images, annotation " << c.annotation << ", input "
       << c.input << " " << c.input_width << "x" << c.input_height << ", width " << c.width << ", " << c.epochs
-      << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed << "\n";
+      << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed
+      << (c.init.empty() ? "" : ", from " + c.init) << "\n";
   const double loss = trainNet(samples, s, c.model, [&](const TrainStep& st) {
     char line[256];
     std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f  %.1f img/s", st.epoch,

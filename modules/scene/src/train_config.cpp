@@ -7,7 +7,7 @@ namespace pilepick {
 TrainConfig loadTrainConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "dataset", "annotation", "input", "input_size", "width", "epochs", "batch",
-                       "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images"});
+                       "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init"});
   TrainConfig c;
   c.name = root.require("name").asString();
   c.dataset = root.require("dataset").asString();
@@ -38,6 +38,7 @@ TrainConfig loadTrainConfig(const std::string& path) {
   c.seed = static_cast<std::uint64_t>(bounded("seed", 0, 0, 2147483647));
   c.model = root.require("model").asString();
   c.checkpoint = root.getString("checkpoint", c.model + ".ckpt");
+  c.init = root.getString("init", "");
   return c;
 }
 

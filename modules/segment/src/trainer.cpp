@@ -68,15 +68,24 @@ double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cf
   torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
   int start_epoch = 0;
   const std::string optim_path = cfg.checkpoint + ".optim", epoch_path = cfg.checkpoint + ".epoch";
-  if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
-    net::CenterMaskNet saved = net::loadModel(cfg.checkpoint);
+  auto copyWeights = [&](const std::string& path) {
+    net::CenterMaskNet saved = net::loadModel(path);
+    const NetShape& o = saved->shape;
+    if (o.input != shape.input || o.input_width != shape.input_width || o.input_height != shape.input_height ||
+        o.width != shape.width || o.class_ids != shape.class_ids)
+      throw InputError(path, "shape", "differs from the model being trained (input, input size, width or classes)");
     torch::NoGradGuard no_grad;
     auto from = saved->named_parameters(), to = model->named_parameters();
     for (auto& item : to) item.value().copy_(from[item.key()]);
     auto bfrom = saved->named_buffers(), bto = model->named_buffers();
     for (auto& item : bto) item.value().copy_(bfrom[item.key()]);
+  };
+  if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
+    copyWeights(cfg.checkpoint);
     torch::load(optimizer, optim_path);
     std::ifstream(epoch_path) >> start_epoch;
+  } else if (!cfg.init.empty()) {
+    copyWeights(cfg.init);
   }
 
   std::vector<Prepared> data;

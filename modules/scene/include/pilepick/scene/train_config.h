@@ -21,6 +21,7 @@ struct TrainConfig {
   std::uint64_t seed = 0;
   std::string model;                ///< where the trained weights go
   std::string checkpoint;           ///< written every epoch, for --resume
+  std::string init;                 ///< model whose weights training starts from; empty: random
   int max_images = 0;               ///< 0: all
 };
 

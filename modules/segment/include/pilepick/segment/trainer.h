@@ -33,6 +33,9 @@ struct TrainSettings {
   int threads = 0;                 ///< 0: all cores
   std::string checkpoint;          ///< written after every epoch; read back by resume
   bool resume = false;
+  /// Model file whose weights the training starts from (fine-tuning); its shape must be
+  /// `shape`. Empty: random weights. A checkpoint read back by resume takes precedence.
+  std::string init;
 };
 
 /// \brief Progress of one logged step.
