@@ -253,3 +253,27 @@ TEST(Fusion, FullBoxFootprintIsNoLargerThanTheClass) {
   EXPECT_NEAR(b.center.x(), 0.02, 0.01);
   EXPECT_NEAR(b.center.y(), 0.01, 0.01);
 }
+
+// An overlap A seems to win, beside which B's own surface lies nearer the camera than A's:
+// B cannot lie under A. Less than `ambiguous_gap` nearer is depth noise, or a rim beside
+// what rests inside it (a cup in a bowl), and keeps the edge.
+TEST(Fusion, AnOccludeeSeenInFrontOfItsOccluderBesideTheOverlapIsNoOcclusion) {
+  auto edgesWith = [](double nearer) {
+    const int W = 40, H = 20;
+    Image<float> depth(W, H, 1, 1.0f);
+    Image<std::uint16_t> owners(W, H, 1, 0);
+    Instances inst(2);
+    for (auto& i : inst) i.full = Mask(W, H, 1, 0);
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        if (u < 24) inst[0].full.at(u, v) = 1;   // A: left, up to the overlap's end
+        if (u >= 16) inst[1].full.at(u, v) = 1;  // B: right, from the overlap's start
+        owners.at(u, v) = u < 24 ? 1 : 2;        // A's surface over the overlap
+        if (u >= 24) depth.at(u, v) = static_cast<float>(1.0 - nearer);
+      }
+    return buildOcclusionGraph(depth, inst, owners).edges.size();
+  };
+  EXPECT_EQ(edgesWith(0.007), 1u);
+  EXPECT_EQ(edgesWith(-0.03), 1u);  // B lower beside it: the usual occlusion
+  EXPECT_EQ(edgesWith(0.015), 0u);
+}
