@@ -34,16 +34,22 @@ TrainSample demoSample() {
   return t;
 }
 
-}  // namespace
-
-TEST(Net, FewTrainingStepsLowerTheLoss) {
-  TempDir dir;
+// Fifteen epochs of the tiny network on four copies of the demo frame.
+TrainSettings tinyTraining() {
   TrainSettings s;
   s.shape = tinyShape();
   s.epochs = 15;
   s.batch = 2;
   s.learning_rate = 5e-3;
   s.seed = 3;
+  return s;
+}
+
+}  // namespace
+
+TEST(Net, FewTrainingStepsLowerTheLoss) {
+  TempDir dir;
+  const TrainSettings s = tinyTraining();
   const std::vector<TrainSample> samples(4, demoSample());
   std::vector<double> losses;
   trainNet(samples, s, (dir.path() / "m.pt").string(), [&](const TrainStep& st) {
@@ -59,12 +65,7 @@ TEST(Net, FewTrainingStepsLowerTheLoss) {
 // bad input.
 TEST(Net, TrainingFromAModelStartsWhereItLeftOff) {
   TempDir dir;
-  TrainSettings s;
-  s.shape = tinyShape();
-  s.epochs = 15;
-  s.batch = 2;
-  s.learning_rate = 5e-3;
-  s.seed = 3;
+  TrainSettings s = tinyTraining();
   const std::vector<TrainSample> samples(4, demoSample());
   const std::string trained = (dir.path() / "trained.pt").string();
   std::vector<double> scratch;
