@@ -20,10 +20,13 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
   const std::string root = std::filesystem::path(job.ground_truth).parent_path().string();
   std::unique_ptr<NetSegmenter> net;
   if (job.segmenter == "net") {
-    NetDecode decode;
-    decode.score_threshold = job.score_threshold;
-    decode.mask_threshold = job.mask_threshold;
-    net = std::make_unique<NetSegmenter>(job.model, decode, job.threads);
+    // The net exactly as perception runs it: that is what the graph is scored for.
+    PerceiveJob perception;
+    perception.model = job.model;
+    perception.score_threshold = job.score_threshold;
+    perception.mask_threshold = job.mask_threshold;
+    perception.threads = job.threads;
+    net = perceptionNet(perception);
   } else if (job.segmenter != "oracle") {
     throw InputError("--segmenter", "", "unknown segmenter '" + job.segmenter + "' (oracle, net)");
   }

@@ -36,11 +36,9 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.threads = threads;
   s.checkpoint = c.checkpoint;
   s.resume = resume;
-  if (!c.init.empty()) {
-    const std::filesystem::path init = c.init;
-    s.init = init.is_absolute() || std::filesystem::exists(init) ? c.init : std::string(PILEPICK_DATA_DIR) + "/" + c.init;
-    if (!std::filesystem::exists(s.init)) throw InputError(config_path, "init", "model file '" + c.init + "' does not exist");
-  }
+  s.init = c.init;  // like the dataset and the model, relative to where training runs
+  if (!s.init.empty() && !std::filesystem::exists(s.init))
+    throw InputError(config_path, "init", "model file '" + c.init + "' does not exist");
 
   std::vector<TrainSample> samples;
   const std::size_t n = c.max_images > 0 ? std::min<std::size_t>(c.max_images, images.size()) : images.size();
