@@ -9,6 +9,7 @@ pilepick_module(fusion
   src/pcd_reader.cpp
   src/principal_box.cpp
   src/segment_builder.cpp
+  src/sized_parts.cpp
   src/surface_ownership.cpp
 )
 find_package(Threads REQUIRED)

@@ -24,6 +24,7 @@ struct Input {
   Instances instances;
   Image<float> depth;
   Image<std::uint16_t> owners;
+  std::map<int, Eigen::Vector3d> class_size;
 };
 
 const Input& input() {
@@ -38,6 +39,8 @@ const Input& input() {
       inst.full = r.frame.objects[i].full;
       r.instances.push_back(inst);
     }
+    for (const auto& c : catalog.classes())
+      if (!c.mesh.vertices.empty()) r.class_size[c.id] = bounds(c.mesh).sizes().cast<double>();
     r.depth = depthOfCloud(r.frame.cloud);
     r.owners = assignSurfaces(r.depth, r.instances);
     return r;
@@ -47,13 +50,23 @@ const Input& input() {
 
 void fusion(benchmark::State& state) {
   const Input& in = input();
-  for (auto _ : state) benchmark::DoNotOptimize(fuse(in.frame.cloud, in.frame.camera, in.instances, {}));
+  FusionConfig config;
+  config.segments.class_size = in.class_size;
+  for (auto _ : state) benchmark::DoNotOptimize(fuse(in.frame.cloud, in.frame.camera, in.instances, {}, config));
   state.counters["instances"] = static_cast<double>(in.instances.size());
 }
 
 void ownership(benchmark::State& state) {
   const Input& in = input();
   for (auto _ : state) benchmark::DoNotOptimize(assignSurfaces(in.depth, in.instances));
+}
+
+void parts(benchmark::State& state) {
+  const Input& in = input();
+  for (auto _ : state) {
+    Image<std::uint16_t> owners = in.owners;
+    benchmark::DoNotOptimize(dropOversizedParts(owners, in.frame.cloud, in.instances, in.class_size));
+  }
 }
 
 void segments(benchmark::State& state) {
@@ -94,6 +107,7 @@ void pclOutlierRemoval(benchmark::State& state) {
 
 BENCHMARK(fusion)->Name("fusion/all")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ownership)->Name("fusion/ownership")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(parts)->Name("fusion/parts")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(segments)->Name("fusion/segments")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(graph)->Name("fusion/graph")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pclOutlierRemoval)->Name("fusion/pcl_outlier_removal")->Unit(benchmark::kMillisecond)->UseRealTime();

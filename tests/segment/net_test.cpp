@@ -177,3 +177,25 @@ TEST(Net, MirrorAverageIsMirrorSymmetric) {
   three.views = 3;
   EXPECT_THROW(NetSegmenter(pilepick::testing::sourcePath("datasets/models/full.pt"), three), std::invalid_argument);
 }
+
+TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  NetDecode low;
+  low.mask_threshold = 0.2f;
+  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), low, 1);
+  const Instances a = net.segment({&f.rgb, &f.depth, 0});
+  ASSERT_GE(a.size(), 4u);
+  for (const Instance& i : a) {
+    ASSERT_EQ(i.sure.width, i.full.width);
+    ASSERT_EQ(i.sure.height, i.full.height);
+    std::size_t outside = 0;
+    for (std::size_t p = 0; p < i.full.pixels(); ++p) outside += i.sure.data[p] && !i.full.data[p];
+    EXPECT_EQ(outside, 0u);
+    EXPECT_LT(countPixels(i.sure), countPixels(i.full));
+    EXPECT_GT(countPixels(i.sure), countPixels(i.full) / 2);
+  }
+  // Cut at the sure threshold itself, the whole mask is sure: no separate part.
+  NetSegmenter plain(pilepick::testing::sourcePath("datasets/models/full.pt"), NetDecode{}, 1);
+  for (const Instance& i : plain.segment({&f.rgb, &f.depth, 0})) EXPECT_TRUE(i.sure.empty());
+}

@@ -19,6 +19,7 @@ Fusion fuse(const Image<float>& cloud, const CameraModel& camera, const Instance
   Fusion out;
   out.depth = depthOfCloud(cloud);
   out.owners = assignSurfaces(out.depth, instances, config.ownership);
+  dropOversizedParts(out.owners, cloud, instances, config.segments.class_size, config.parts);
   out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
   out.graph = buildOcclusionGraph(out.depth, instances, out.owners, config.occlusion);
   return out;

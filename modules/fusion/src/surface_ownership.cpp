@@ -37,7 +37,7 @@ private:
 /// kind of machine costs more than the whole flood; an online loop fuses frame after frame.
 struct Scratch {
   std::vector<std::uint64_t> candidates;
-  std::vector<std::uint8_t> count, visible_count, seen;
+  std::vector<std::uint8_t> count, visible_count, sure_count, seen;
   std::vector<std::uint16_t> visible_owner;
   std::vector<float> worst, sum;
 };
@@ -60,6 +60,8 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
   CandidateSets cand(N, instances.size(), scratch.candidates);
   std::vector<std::uint8_t>&count = scratch.count, &visible_count = scratch.visible_count;
   std::vector<std::uint16_t>& visible_owner = scratch.visible_owner;
+  std::vector<std::uint8_t>& sure_count = scratch.sure_count;
+  sure_count.assign(N, 0);
   count.assign(N, 0);
   visible_count.assign(N, 0);
   visible_owner.assign(N, 0);
@@ -67,6 +69,8 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
     checkSize(instances[i].full, depth, i, "full");
     const bool has_visible = !instances[i].visible.empty();
     if (has_visible) checkSize(instances[i].visible, depth, i, "visible");
+    const bool has_sure = !instances[i].sure.empty();
+    if (has_sure) checkSize(instances[i].sure, depth, i, "sure");
     // Only the mask's box: the masks are image-sized, the objects small.
     const PixelBox box = boundingBox(instances[i].full);
     for (int v = box.y; v < box.y + box.height; ++v)
@@ -74,6 +78,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
         if (instances[i].full.data[p]) {
           cand.add(p, i);
           if (count[p] < 255) ++count[p];
+          if ((!has_sure || instances[i].sure.data[p]) && sure_count[p] < 255) ++sure_count[p];
         }
     if (has_visible)
       for (std::size_t p = 0; p < N; ++p)
@@ -83,8 +88,12 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
         }
   }
   auto valid = [&](std::size_t p) { return std::isfinite(depth.data[p]); };
+  // A pixel only the unsure edge of one full mask covers: its surface is that object's only
+  // where it continues the object's surface smoothly, not across a crease onto a neighbour.
+  auto fringe = [&](std::size_t p) { return count[p] == 1 && sure_count[p] == 0 && visible_count[p] == 0; };
 
-  // Seeds: a visible mask claiming the pixel alone, else a full mask covering it alone.
+  // Seeds: a visible mask claiming the pixel alone, else a full mask covering it alone and
+  // sure of it.
   // The flood is a bottleneck (minimax) Dijkstra: a pixel goes to the label whose path has
   // the smallest worst step, the sum breaking ties. A step costs how far the depth departs
   // from the surface extrapolated from the two pixels behind it, so a flood runs freely
@@ -105,7 +114,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
     if (!valid(p) || count[p] == 0) continue;
     std::uint16_t label = 0;
     if (visible_count[p] == 1) label = visible_owner[p];
-    else if (count[p] == 1) cand.forEach(p, [&](std::size_t i) { label = static_cast<std::uint16_t>(i + 1); });
+    else if (count[p] == 1 && sure_count[p] == 1) cand.forEach(p, [&](std::size_t i) { label = static_cast<std::uint16_t>(i + 1); });
     if (label) {
       owner.data[p] = label;
       worst[p] = sum[p] = 0;
@@ -151,7 +160,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
       const int nu = u + du[k], nv = v + dv[k];
       if (nu < 0 || nv < 0 || nu >= W || nv >= H) continue;
       const std::size_t q = static_cast<std::size_t>(nv) * W + nu;
-      if (!owner.data[q] && count[q] > 1) {
+      if (!owner.data[q] && (count[q] > 1 || fringe(q))) {
         queue.push({0.f, 0.f, static_cast<std::uint32_t>(p), owner.data[p]});
         break;
       }
@@ -186,6 +195,7 @@ Image<std::uint16_t> assignSurfaces(const Image<float>& depth, const Instances& 
           const std::size_t b = static_cast<std::size_t>(bv) * W + bu;
           if (owner.data[b] == label && valid(b)) bend = std::abs(step - (depth.data[p] - depth.data[b]));
         }
+        if (fringe(q) && bend > config.fringe_bend) continue;
         const float nw = std::max(item.worst, static_cast<float>(bend)), ns = item.sum + static_cast<float>(bend);
         if (nw < worst[q] || (nw == worst[q] && ns < sum[q])) {
           worst[q] = nw;

@@ -132,6 +132,8 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     inst.class_id = s.class_ids[c.k];
     inst.score = c.score;
     inst.full = Mask(out_w, out_h);
+    const bool sure = d.sure_threshold > d.mask_threshold;
+    if (sure) inst.sure = Mask(out_w, out_h);
     // Paste: each image pixel inside the box samples the kRoi x kRoi map bilinearly.
     const float bw = c.box[2] - c.box[0], bh = c.box[3] - c.box[1];
     const int u0 = std::max(0, static_cast<int>(std::floor(c.box[0] * sx))), u1 = std::min(out_w, static_cast<int>(std::ceil(c.box[2] * sx)));
@@ -147,6 +149,7 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
         const float value = (1 - fy) * ((1 - fx) * p[y0 * net::kRoi + x0] + fx * p[y0 * net::kRoi + x1]) +
                             fy * ((1 - fx) * p[y1 * net::kRoi + x0] + fx * p[y1 * net::kRoi + x1]);
         inst.full.at(u, v) = value > d.mask_threshold;
+        if (sure) inst.sure.at(u, v) = value > d.sure_threshold;
       }
     }
     inst.box = boundingBox(inst.full);

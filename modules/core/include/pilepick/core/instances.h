@@ -16,6 +16,9 @@ struct Instance {
   PixelBox box;   ///< of the full mask
   Mask full;      ///< full (amodal) mask, image-sized
   Mask visible;   ///< visible mask when the segmenter gives one, else empty
+  /// The part of the full mask the segmenter is sure of, when it says (a learned mask cut
+  /// at a higher probability); empty: all of it.
+  Mask sure;
 };
 
 /// \brief The instances of one image.

@@ -13,6 +13,7 @@
 #include "pilepick/core/segments.h"
 #include "pilepick/fusion/occlusion_builder.h"
 #include "pilepick/fusion/segment_builder.h"
+#include "pilepick/fusion/sized_parts.h"
 #include "pilepick/fusion/surface_ownership.h"
 
 namespace pilepick {
@@ -20,6 +21,7 @@ namespace pilepick {
 /// \brief Every threshold of fusion.
 struct FusionConfig {
   OwnershipConfig ownership;
+  SizedPartsConfig parts;
   SegmentConfig segments;
   OcclusionConfig occlusion;
 };

@@ -2,7 +2,10 @@
 /// \file
 /// \brief Who owns the surface seen at each pixel when full (amodal) masks overlap.
 ///
-/// Where one full mask covers a pixel, its object owns the surface seen there. Where
+/// Where one full mask covers a pixel and is sure of it, its object owns the surface seen
+/// there; where only the unsure edge of a mask covers it (a learned mask cut low, to reach
+/// under occluders), only if a flood from the object's own surface gets there without a
+/// crease, so the edge that spills onto an undetected neighbour does not take its surface. Where
 /// several overlap, the surface belongs to the object it continues: ownership grows from
 /// each object's uncontested pixels through depth-continuous neighbours, a bottleneck
 /// Dijkstra flood whose step cost is how far the depth leaves the surface extrapolated
@@ -23,6 +26,9 @@ namespace pilepick {
 /// \brief Thresholds of the ownership flood.
 struct OwnershipConfig {
   double max_step = 0.010;  ///< metres between 4-neighbours on one continuous surface
+  /// Metres a step may bend away from the surface behind it into a pixel only the unsure
+  /// edge of one full mask covers (see Instance::sure).
+  double fringe_bend = 0.003;
 };
 
 /// \brief Owner map: instance index + 1 of the object whose surface is seen at each pixel,

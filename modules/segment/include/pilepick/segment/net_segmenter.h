@@ -29,6 +29,9 @@ struct NetDecode {
   float score_threshold = 0.3f;
   int max_instances = 50;
   float mask_threshold = 0.5f;
+  /// \brief Above mask_threshold, the probability above which a full mask is sure (see
+  /// Instance::sure); at or below it no sure mask is made.
+  float sure_threshold = 0.5f;
   /// \brief A detection whose full mask overlaps a stronger one's (any class) by more than
   /// this IoU is the same object seen twice and is dropped; 1 keeps all.
   float mask_nms_iou = 0.7f;
