@@ -39,8 +39,7 @@ const Input& input() {
       inst.full = r.frame.objects[i].full;
       r.instances.push_back(inst);
     }
-    for (const auto& c : catalog.classes())
-      if (!c.mesh.vertices.empty()) r.class_size[c.id] = bounds(c.mesh).sizes().cast<double>();
+    r.class_size = catalog.sizes();
     r.depth = depthOfCloud(r.frame.cloud);
     r.owners = assignSurfaces(r.depth, r.instances);
     return r;

@@ -8,10 +8,9 @@ using namespace pilepick::testing;
 
 TEST(ClusterSegmenter, FindsSeparateObjectsOnTheFloor) {
   // Two boxes 6 cm apart on a large floor plate.
-  const DepthCamera cam(overheadCamera(), {boxBody(1.0, 1.0, 0.02, {0, 0, -0.01}, 1),
-                                           boxBody(0.08, 0.06, 0.05, {-0.07, 0, 0.025}, 2),
-                                           boxBody(0.06, 0.06, 0.10, {0.05, 0.02, 0.05}, 3)});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(1.0, 1.0, 0.02, {0, 0, -0.01}, 1),
+                               boxBody(0.08, 0.06, 0.05, {-0.07, 0, 0.025}, 2),
+                               boxBody(0.06, 0.06, 0.10, {0.05, 0.02, 0.05}, 3)});
   const Instances found = clusterInstances(f.cloud, f.camera);
   ASSERT_EQ(found.size(), 2u);
   EXPECT_GE(countPixels(found[0].full), countPixels(found[1].full));  // largest first
@@ -34,10 +33,9 @@ TEST(ClusterSegmenter, FindsSeparateObjectsOnTheFloor) {
 }
 
 TEST(ClusterSegmenter, ARegionKeepsOnlyWhatIsInside) {
-  const DepthCamera cam(overheadCamera(), {boxBody(1.0, 1.0, 0.02, {0, 0, -0.01}, 1),
-                                           boxBody(0.08, 0.06, 0.05, {-0.07, 0, 0.025}, 2),
-                                           boxBody(0.06, 0.06, 0.10, {0.05, 0.02, 0.05}, 3)});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(1.0, 1.0, 0.02, {0, 0, -0.01}, 1),
+                               boxBody(0.08, 0.06, 0.05, {-0.07, 0, 0.025}, 2),
+                               boxBody(0.06, 0.06, 0.10, {0.05, 0.02, 0.05}, 3)});
   ClusterConfig cfg;
   OrientedBox region;
   region.center = {-0.1, 0, 0.1};

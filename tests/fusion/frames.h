@@ -1,6 +1,8 @@
 #pragma once
 // Frames rendered in code for the fusion tests: boxes at known poses, the default scene.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pilepick/core/frame.h"
 #include "pilepick/core/instances.h"
@@ -24,6 +26,9 @@ inline CameraModel overheadCamera() {
   c.pose = lookAt({0.03, -0.02, 0.6}, {0, 0, 0});
   return c;
 }
+
+/// What the overhead camera sees of `bodies`.
+inline Frame overheadFrame(std::vector<Body> bodies) { return DepthCamera(overheadCamera(), std::move(bodies)).render(); }
 
 /// Full masks of every object with at least one pixel, with no visible masks: fusion
 /// must find who owns the overlaps itself. `index_of[k]` is the frame object of instance k.

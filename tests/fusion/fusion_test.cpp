@@ -12,9 +12,8 @@ namespace {
 
 // A small box (0.10 x 0.08 x 0.04) lying on a large one (0.20 x 0.15 x 0.05) on the floor.
 Frame boxOnBox() {
-  const DepthCamera cam(overheadCamera(), {boxBody(0.20, 0.15, 0.05, {0, 0, 0.025}, 1),
-                                           boxBody(0.10, 0.08, 0.04, {0.02, 0.01, 0.07}, 2)});
-  return cam.render();
+  return overheadFrame({boxBody(0.20, 0.15, 0.05, {0, 0, 0.025}, 1),
+                      boxBody(0.10, 0.08, 0.04, {0.02, 0.01, 0.07}, 2)});
 }
 
 // Mean of the world points whose renderer-visible owner is object `i`.
@@ -91,9 +90,8 @@ TEST(Fusion, AnObjectInsideOthersSilhouettesOwnsItsSurface) {
                                     0.05 + 0.5 * length * std::sin(tilt) + 0.5 * thick * std::cos(tilt)) *
                Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY());
   plank.mesh = transformed(shapes::box(length, 0.04, thick), plank.pose);
-  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.15, 0.05, {-0.05, 0, 0.025}, 1),
-                                           boxBody(0.10, 0.15, 0.05, {0.05, 0, 0.025}, 2), plank});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(0.10, 0.15, 0.05, {-0.05, 0, 0.025}, 1),
+                               boxBody(0.10, 0.15, 0.05, {0.05, 0, 0.025}, 2), plank});
   const Instances inst = fullMasksOnly(f);
   ASSERT_EQ(inst.size(), 3u);
   std::size_t exclusive = 0;
@@ -173,9 +171,8 @@ TEST(Fusion, FlyingPixelsAreRemovedAsOutliers) {
 TEST(Fusion, AMaskSpillingOntoItsNeighbourIsNoOcclusionWithAMargin) {
   // Two boxes side by side, not touching; the left one's mask grows 2 px into the right
   // one, as a learned mask's edge does.
-  const DepthCamera cam(overheadCamera(), {boxBody(0.08, 0.08, 0.04, {-0.05, 0, 0.02}, 1),
-                                           boxBody(0.08, 0.08, 0.04, {0.05, 0, 0.02}, 2)});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(0.08, 0.08, 0.04, {-0.05, 0, 0.02}, 1),
+                               boxBody(0.08, 0.08, 0.04, {0.05, 0, 0.02}, 2)});
   Instances inst = fullMasksOnly(f);
   ASSERT_EQ(inst.size(), 2u);
   const Mask left = inst[0].full;
@@ -199,9 +196,8 @@ TEST(Fusion, AMaskSpillingOntoItsNeighbourIsNoOcclusionWithAMargin) {
 // hidden side cross the low box's top height over the tall box. With the class's least
 // height known, those rays drop out of the footprint, which then ends at the box's edge.
 TEST(Fusion, FullBoxFootprintEndsAtTheSideATallerNeighbourHides) {
-  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.08, 0.06, {0.15, 0, 0.03}, 1),
-                                           boxBody(0.06, 0.08, 0.16, {0.07, 0, 0.08}, 2)});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(0.10, 0.08, 0.06, {0.15, 0, 0.03}, 1),
+                               boxBody(0.06, 0.08, 0.16, {0.07, 0, 0.08}, 2)});
   Instances inst = fullMasksOnly(f);
   ASSERT_EQ(inst.size(), 2u);
   inst[0].class_id = 7;

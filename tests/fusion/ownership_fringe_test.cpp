@@ -11,9 +11,8 @@ namespace {
 // A flat box against the camera-facing side of a tall one: the flat box's top meets the
 // tall box's side in a crease, with no step in depth.
 Frame flatAgainstTall() {
-  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.08, 0.04, {0.02, 0, 0.02}, 1),
-                                           boxBody(0.06, 0.08, 0.10, {-0.06, 0, 0.05}, 2)});
-  return cam.render();
+  return overheadFrame({boxBody(0.10, 0.08, 0.04, {0.02, 0, 0.02}, 1),
+                      boxBody(0.06, 0.08, 0.10, {-0.06, 0, 0.05}, 2)});
 }
 
 struct Count {

@@ -24,9 +24,8 @@ struct Spill {
 
 Spill spill() {
   Spill s;
-  const DepthCamera cam(overheadCamera(), {boxBody(0.10, 0.08, 0.04, {-0.08, 0, 0.02}, 1),
-                                           boxBody(0.06, 0.06, 0.12, {0.10, 0, 0.06}, 2)});
-  s.frame = cam.render();
+  s.frame = overheadFrame({boxBody(0.10, 0.08, 0.04, {-0.08, 0, 0.02}, 1),
+                         boxBody(0.06, 0.06, 0.12, {0.10, 0, 0.06}, 2)});
   Instance inst;
   inst.class_id = 7;
   inst.full = s.frame.objects[0].full;
@@ -68,9 +67,8 @@ TEST(SizedParts, AnObjectLargeEnoughForBothPartsKeepsThem) {
 
 TEST(SizedParts, ABarAcrossABoxLeavesBothHalvesToTheBox) {
   // The bar splits the box's top into two parts no surface joins; both lie within its size.
-  const DepthCamera cam(overheadCamera(), {boxBody(0.16, 0.08, 0.04, {0, 0, 0.02}, 1),
-                                           boxBody(0.03, 0.20, 0.03, {0, 0, 0.055}, 2)});
-  const Frame f = cam.render();
+  const Frame f = overheadFrame({boxBody(0.16, 0.08, 0.04, {0, 0, 0.02}, 1),
+                               boxBody(0.03, 0.20, 0.03, {0, 0, 0.055}, 2)});
   Instances inst = fullMasksOnly(f);
   ASSERT_EQ(inst.size(), 2u);
   inst[0].class_id = 1;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -29,6 +30,18 @@ TEST(Catalog, BuiltInHasThirteenClosedClassesWithStableIds) {
   EXPECT_EQ(c.find("chips_can")->id, 1);
   EXPECT_EQ(c.findId(13)->name, "spray_bottle");
   EXPECT_EQ(c.find("cann"), nullptr);
+}
+
+TEST(Catalog, SizesAreTheMeshBoundsOfEveryClass) {
+  const Catalog c = Catalog::load(sourcePath("configs/catalog.yaml"));
+  const auto sizes = c.sizes();
+  ASSERT_EQ(sizes.size(), 13u);
+  // The soda can: a cylinder of radius 0.033 m and height 0.122 m.
+  Eigen::Vector3d can = sizes.at(c.find("soda_can")->id);
+  std::sort(can.data(), can.data() + 3);
+  EXPECT_NEAR(can.x(), 0.066, 1e-3);
+  EXPECT_NEAR(can.y(), 0.066, 1e-3);
+  EXPECT_NEAR(can.z(), 0.122, 1e-6);
 }
 
 TEST(Catalog, BowlMugAndCupAreReallyConcave) {

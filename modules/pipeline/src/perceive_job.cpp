@@ -220,10 +220,8 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
 
   std::map<int, std::string> names;
   FusionConfig fcfg;
-  for (const auto& c : catalog.classes()) {
-    names[c.id] = c.name;
-    if (!c.mesh.vertices.empty()) fcfg.segments.class_size[c.id] = bounds(c.mesh).sizes().cast<double>();
-  }
+  for (const auto& c : catalog.classes()) names[c.id] = c.name;
+  fcfg.segments.class_size = catalog.sizes();
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
   fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;
   try {

@@ -165,4 +165,11 @@ std::string Catalog::names() const {
   return s;
 }
 
+std::map<int, Eigen::Vector3d> Catalog::sizes() const {
+  std::map<int, Eigen::Vector3d> out;
+  for (const auto& c : classes_)
+    if (!c.mesh.vertices.empty()) out[c.id] = bounds(c.mesh).sizes().cast<double>();
+  return out;
+}
+
 }  // namespace pilepick

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// \brief The object catalog: every class pilepick knows, its shape and its look.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ public:
   const std::vector<ObjectClass>& classes() const { return classes_; }
   /// \brief Comma-separated class names, for messages.
   std::string names() const;
+  /// \brief Per class id, the size of its mesh's bounding box (metres, in the mesh's own
+  /// axes); classes without a mesh are left out.
+  std::map<int, Eigen::Vector3d> sizes() const;
 
 private:
   std::vector<ObjectClass> classes_;
