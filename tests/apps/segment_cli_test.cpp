@@ -91,3 +91,36 @@ TEST(SegmentCli, CommittedModelSegmentsTheDemoScene) {
   EXPECT_GE(pred.size(), 8u);  // most of the demo's 11 visible objects
   EXPECT_TRUE(fs::exists(dir.path() / "o" / "overlays" / "0.png"));
 }
+
+// A training config may list several COCO files: their images are trained on as one set.
+TEST(TrainCli, ListedDatasetsAreTrainedOnTogether) {
+  TempDir dir;
+  const std::string coco = (smoke() / "coco_train.json").string();
+  const std::string model = (dir.path() / "m.pt").string();
+  auto config = [&](const std::string& dataset) {
+    return dir.write("t.yaml", "name: t\ndataset: " + dataset +
+                                   "\ninput_size: [64, 48]\nwidth: 8\nepochs: 1\nbatch: 2\nseed: 1\nmodel: " + model + "\n");
+  };
+  auto images = [&] {
+    std::ifstream log(model + ".log");
+    std::string first;
+    std::getline(log, first);
+    const auto at = first.find(": ");
+    return at == std::string::npos ? -1 : std::stoi(first.substr(at + 2));
+  };
+  ASSERT_EQ(runPilepick("train --threads 1 --config " + config(coco), dir).exit_code, 0);
+  const int one = images();
+  ASSERT_GT(one, 0);
+  const CliResult two = runPilepick("train --threads 1 --config " + config("[" + coco + ", " + coco + "]"), dir);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(images(), 2 * one);
+
+  fs::remove(model);
+  const CliResult missing = runPilepick("train --config " + config("[" + coco + ", " + (dir.path() / "none.json").string() + "]"), dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("none.json"), std::string::npos) << missing.err;
+  const CliResult empty = runPilepick("train --config " + config("[]"), dir);
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("t.yaml: dataset: must name at least one COCO-amodal file"), std::string::npos) << empty.err;
+  EXPECT_FALSE(fs::exists(model));
+}

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "pilepick/core/error.h"
 #include "pilepick/core/resize.h"
@@ -17,9 +19,13 @@ namespace pilepick {
 
 double trainFromConfig(const std::string& config_path, bool resume, int threads) {
   const TrainConfig c = loadTrainConfig(config_path);
-  const std::vector<GtImage> images = readCocoAmodal(c.dataset);
-  if (images.empty()) throw InputError(c.dataset, "images", "no images to train on");
-  const std::string root = std::filesystem::path(c.dataset).parent_path().string();
+  std::vector<std::pair<GtImage, std::string>> images;  // with the folder its files are relative to
+  for (const std::string& file : c.datasets) {
+    std::vector<GtImage> some = readCocoAmodal(file);
+    if (some.empty()) throw InputError(file, "images", "no images to train on");
+    const std::string root = std::filesystem::path(file).parent_path().string();
+    for (GtImage& im : some) images.emplace_back(std::move(im), root);
+  }
   TrainSettings s;
   s.shape.input = c.input == "rgb" ? NetInput::Rgb : c.input == "depth" ? NetInput::Depth : NetInput::Rgbd;
   s.shape.input_width = c.input_width;
@@ -43,7 +49,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   std::vector<TrainSample> samples;
   const std::size_t n = c.max_images > 0 ? std::min<std::size_t>(c.max_images, images.size()) : images.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const GtImage& im = images[i];
+    const auto& [im, root] = images[i];
     TrainSample t;
     t.rgb = resizeRgb(loadRgb(im, root), c.input_width, c.input_height);
     const Image<float> depth = loadDepth(im, root);

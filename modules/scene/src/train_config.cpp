@@ -10,7 +10,14 @@ TrainConfig loadTrainConfig(const std::string& path) {
                        "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init"});
   TrainConfig c;
   c.name = root.require("name").asString();
-  c.dataset = root.require("dataset").asString();
+  // One COCO file, or a list of them trained on as one set.
+  const yaml::Field dataset = root.require("dataset");
+  if (dataset.isSequence()) {
+    if (dataset.size() == 0) dataset.fail("must name at least one COCO-amodal file");
+    for (std::size_t i = 0; i < dataset.size(); ++i) c.datasets.push_back(dataset[i].asString());
+  } else {
+    c.datasets.push_back(dataset.asString());
+  }
   c.annotation = root.getString("annotation", c.annotation);
   if (c.annotation != "full" && c.annotation != "visible") root["annotation"].fail("must be full or visible");
   c.input = root.getString("input", c.input);

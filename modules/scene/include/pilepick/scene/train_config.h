@@ -3,13 +3,14 @@
 /// \brief A training run of the full-shape segmenter (configs/train/*.yaml).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace pilepick {
 
 /// \brief What to train on and how. Paths are relative to the working directory.
 struct TrainConfig {
   std::string name;
-  std::string dataset;              ///< COCO-amodal file; images relative to its folder
+  std::vector<std::string> datasets; ///< COCO-amodal files, trained on together; images relative to each one's folder
   std::string annotation = "full";  ///< "full" (amodal) or "visible" masks to learn
   std::string input = "rgbd";       ///< "rgb", "depth" or "rgbd"
   int input_width = 320, input_height = 240;
