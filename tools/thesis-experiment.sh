@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The thesis experiment end to end: datasets, both models, their evaluation on
-# thesis-test. About two hours on two cores, most of it training; each step resumes.
+# thesis-test, then the model perception runs. About three hours on two cores, most of it
+# training; each step resumes.
 #   tools/thesis-experiment.sh            (after tools/run-demo.sh has built pilepick)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,3 +15,8 @@ for model in full visible; do
   $pilepick eval --pred data/eval-$model/predictions.json --gt data/thesis-test/coco_test.json \
     --annotation $model --out data/eval-$model
 done
+# The model perception runs: the full model tuned on thesis-train and crowded-train together.
+$pilepick dataset generate --config configs/datagen/crowded-train.yaml --out data/crowded-train --resume
+$pilepick train --config configs/train/pick.yaml --resume
+$pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
+$pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick

@@ -7,5 +7,5 @@ classes: all
 seed: 78
 hidden_target_share: 0.1
 segmenters: [oracle, net]
-model: datasets/models/full.pt
+model: datasets/models/pick.pt
 score: 0.3

@@ -17,7 +17,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
   c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);
   c.score_threshold = yaml::boundedDouble(root, "score", c.score_threshold, 0, 1);
   if (root.has("mask_threshold")) c.mask_threshold = yaml::boundedDouble(root, "mask_threshold", 0.5, 0.01, 0.99);
-  c.model = root.getString("model", "datasets/models/full.pt");
+  c.model = root.getString("model", "datasets/models/pick.pt");
   c.classes = readClassList(root, catalog);
   if (root.has("segmenters")) {
     const yaml::Field list = root["segmenters"];
