@@ -10,6 +10,9 @@ namespace pilepick::cli {
 /// The built-in catalog, configs/catalog.yaml of the source tree.
 std::string defaultCatalog();
 
+/// The model perception runs, datasets/models/pick.pt of the source tree.
+std::string defaultModel();
+
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);
 void addDataset(CLI::App& app);

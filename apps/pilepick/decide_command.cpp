@@ -10,7 +10,7 @@ namespace pilepick::cli {
 void addDecide(CLI::App& app) {
   auto job = std::make_shared<DecideJob>();
   job->perceive.catalog = defaultCatalog();
-  job->perceive.model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/pick.pt";
+  job->perceive.model = defaultModel();
   job->gripper = std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml";
   CLI::App* cmd = app.add_subcommand("decide", "The next action and the picking order that fetch a target class");
   cmd->add_option("scene", job->perceive.scene, "Scene YAML, perceived first (or checked against --perception)");

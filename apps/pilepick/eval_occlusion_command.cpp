@@ -16,7 +16,7 @@ void addEvalOcclusion(CLI::App& app) {
     std::string out;
   };
   auto args = std::make_shared<Args>();
-  args->job.model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/pick.pt";
+  args->job.model = defaultModel();
   CLI::App* cmd = app.add_subcommand("eval-occlusion", "Score predicted occlusion graphs against the renderer's truth");
   cmd->add_option("--gt", args->job.ground_truth, "COCO-amodal JSON of generated piles (with depth)")->required();
   cmd->add_option("--segmenter", args->segmenters, "oracle and/or net; several give a side-by-side table")

@@ -7,10 +7,19 @@
 
 namespace pilepick::cli {
 
-std::string defaultCatalog() {
-  if (const char* dir = std::getenv("PILEPICK_DATA_DIR")) return std::string(dir) + "/configs/catalog.yaml";
-  return PILEPICK_DATA_DIR "/configs/catalog.yaml";
+namespace {
+
+// A file of the source tree, or of PILEPICK_DATA_DIR when that is set.
+std::string dataFile(const char* relative) {
+  const char* dir = std::getenv("PILEPICK_DATA_DIR");
+  return std::string(dir ? dir : PILEPICK_DATA_DIR) + "/" + relative;
 }
+
+}  // namespace
+
+std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
+
+std::string defaultModel() { return dataFile("datasets/models/pick.pt"); }
 
 }  // namespace pilepick::cli
 

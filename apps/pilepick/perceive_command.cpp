@@ -10,7 +10,7 @@ namespace pilepick::cli {
 void addPerceive(CLI::App& app) {
   auto job = std::make_shared<PerceiveJob>();
   job->catalog = defaultCatalog();
-  job->model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/pick.pt";
+  job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("perceive", "3D segments, occlusion graph and occupancy of a scene or a recorded cloud");
   cmd->add_option("scene", job->scene, "Scene YAML (rendered by the synthetic camera)");
   cmd->add_option("--cloud", job->cloud, "Recorded organized cloud (PCD)");

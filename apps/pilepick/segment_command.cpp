@@ -14,7 +14,7 @@ namespace pilepick::cli {
 void addSegment(CLI::App& app) {
   auto job = std::make_shared<SegmentJob>();
   job->catalog = defaultCatalog();
-  job->model = std::string(PILEPICK_DATA_DIR) + "/datasets/models/pick.pt";
+  job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("segment", "Predict full (amodal) masks with the learned segmenter");
   cmd->add_option("input", job->input, "RGB PNG, scene YAML, COCO-amodal JSON or dataset folder")->required();
   cmd->add_option("--model", job->model, "Model file")->capture_default_str();
