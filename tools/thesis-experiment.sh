@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The thesis experiment end to end: datasets, both models, their evaluation on
-# thesis-test, then the model perception runs. About three hours on two cores, most of it
-# training; each step resumes.
+# thesis-test, the model perception runs, the learned blocking judges and the
+# decision-maker's accuracy. About three and a half hours on two cores, most of it
+# training; the dataset and training steps resume.
 #   tools/thesis-experiment.sh            (after tools/run-demo.sh has built pilepick)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,3 +21,11 @@ $pilepick dataset generate --config configs/datagen/crowded-train.yaml --out dat
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
+# The learned blocking judges: every candidate blocking pair of 600 simulated piles with
+# the truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
+$pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
+for segmenter in oracle net; do
+  $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv --segmenter $segmenter \
+    --out datasets/models/blocking-$segmenter.json
+done
+$pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test

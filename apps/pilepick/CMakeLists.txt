@@ -10,6 +10,7 @@ add_executable(pilepick
   pile_command.cpp
   render_command.cpp
   segment_command.cpp
+  train_blocking_command.cpp
   train_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)

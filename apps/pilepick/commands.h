@@ -13,10 +13,14 @@ std::string defaultCatalog();
 /// The model perception runs, datasets/models/pick.pt of the source tree.
 std::string defaultModel();
 
+/// The learned blocking judge of a segmenter, datasets/models/blocking-SEGMENTER.json.
+std::string defaultBlockingModel(const std::string& segmenter);
+
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);
 void addDataset(CLI::App& app);
 void addTrain(CLI::App& app);
+void addTrainBlocking(CLI::App& app);
 void addSegment(CLI::App& app);
 void addEval(CLI::App& app);
 void addPerceive(CLI::App& app);

@@ -22,6 +22,10 @@ void addDecide(CLI::App& app) {
   cmd->add_option("--mask-threshold", job->perceive.mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));
+  for (const char* s : {"oracle", "net"}) job->blocking_models[s] = defaultBlockingModel(s);
+  cmd->add_option("--blocking-model", job->blocking_model,
+                  "Learned blocking judge (train-blocking); default: the built-in one of the segmenter "
+                  "(datasets/models/blocking-SEGMENTER.json); \"none\": the thresholds");
   cmd->add_option("--gripper", job->gripper, "Gripper (YAML)")->capture_default_str();
   cmd->add_option("--catalog", job->perceive.catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", job->perceive.threads, "Threads (0: all cores)");

@@ -14,7 +14,7 @@ void addEvalDecisions(CLI::App& app) {
   struct Args {
     std::string config, out, catalog = defaultCatalog();
     int threads = 0;
-    bool scenes = false;
+    bool scenes = false, pairs = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval-decisions", "The Decision-maker Accuracy Tool on simulated piles");
@@ -23,9 +23,16 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
   cmd->add_flag("--scenes", args->scenes, "Also write every pile as piles/pile_NNN.yaml, to replay it with pilepick decide");
+  cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
   cmd->callback([args] {
-    std::vector<std::string> piles, scenes;
-    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads, &piles, args->scenes ? &scenes : nullptr);
+    std::vector<std::string> piles, scenes, pairs;
+    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads,
+                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr});
+    if (args->pairs) {
+      std::string csv = blockingPairsHeader() + "\n";
+      for (const auto& row : pairs) csv += row + "\n";
+      writeFileAtomically(std::filesystem::path(args->out) / "blocking_pairs.csv", csv);
+    }
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "pile_%03zu.yaml", i);

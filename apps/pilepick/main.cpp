@@ -21,6 +21,10 @@ std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
 std::string defaultModel() { return dataFile("datasets/models/pick.pt"); }
 
+std::string defaultBlockingModel(const std::string& segmenter) {
+  return dataFile(("datasets/models/blocking-" + segmenter + ".json").c_str());
+}
+
 }  // namespace pilepick::cli
 
 int main(int argc, char** argv) {
@@ -30,6 +34,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addPile(app);
   pilepick::cli::addDataset(app);
   pilepick::cli::addTrain(app);
+  pilepick::cli::addTrainBlocking(app);
   pilepick::cli::addSegment(app);
   pilepick::cli::addEval(app);
   pilepick::cli::addPerceive(app);

@@ -2,9 +2,11 @@
 # Core value types in, core value types out; no third-party library of its own.
 pilepick_module(decision
   src/blocking.cpp
+  src/blocking_model.cpp
   src/decision_maker.cpp
   src/footprint.cpp
   src/grasp_estimator.cpp
+  src/likely_picks.cpp
   src/picking_order.cpp
   src/sweep_estimator.cpp
 )

@@ -1,6 +1,8 @@
 // pilepick decide and eval-decisions as a user runs them.
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -132,5 +134,97 @@ TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.yaml: mask_threshold: must be in"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The learned blocking judge, end to end: pairs from simulated piles, a fit, a run with it.
+TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
+  const TempDir dir;
+  const fs::path piles = dir.path() / "piles";
+  ASSERT_EQ(runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --pairs --out " + piles.string(), dir)
+                .exit_code,
+            0);
+  std::ifstream table(piles / "blocking_pairs.csv");
+  std::string header, row;
+  ASSERT_TRUE(std::getline(table, header));
+  EXPECT_EQ(header.rfind("segmenter,pile,blocker,blocked,blocker_object,blocked_object,blocks,occlusion,", 0), 0u) << header;
+  int rows = 0, blocking = 0;
+  while (std::getline(table, row)) {
+    std::vector<std::string> cells(1);
+    for (const char c : row) {
+      if (c == ',') cells.emplace_back();
+      else cells.back().push_back(c);
+    }
+    ASSERT_EQ(cells[0], "oracle");
+    ++rows;
+    blocking += cells[6] == "1";
+  }
+  EXPECT_GT(blocking, 0);
+  EXPECT_LT(blocking, rows);
+  EXPECT_GT(rows, 20);
+
+  const fs::path model = dir.path() / "judge.json";
+  CliResult r = runPilepick("train-blocking --pairs " + (piles / "blocking_pairs.csv").string() +
+                                " --segmenter oracle --iterations 300 --out " + model.string(),
+                            dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("pairs"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(model));
+
+  // The same piles decided with the judge: every edge says it was learned.
+  const std::string config = dir.write("judged.yaml", "name: judged\npiles: 4\nobjects: 8\nseed: 5\nhidden_target_share: 0.25\n"
+                                                      "segmenters: [oracle]\nblocking_models: {oracle: " + model.string() + "}\n");
+  const fs::path judged = dir.path() / "judged";
+  r = runPilepick("eval-decisions --config " + config + " --out " + judged.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream lines(judged / "decisions_piles.jsonl");
+  int edges = 0;
+  for (std::string line; std::getline(lines, line);)
+    for (const auto& e : json::parse(line)["edges"]) {
+      ++edges;
+      EXPECT_NE(e["evidence"].get<std::string>().find("[learned: blocks with probability"), std::string::npos) << e["evidence"];
+    }
+  // decide takes the same judge.
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + model.string() + " --out " + (dir.path() / "d").string(), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
+  const TempDir dir;
+  const fs::path piles = dir.path() / "piles";
+  ASSERT_EQ(runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --pairs --out " + piles.string(), dir)
+                .exit_code,
+            0);
+  std::ifstream in(piles / "blocking_pairs.csv");
+  const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path model = dir.path() / "m.json";
+  auto train = [&](const std::string& table) {
+    return runPilepick("train-blocking --segmenter oracle --iterations 10 --pairs " + table + " --out " + model.string(), dir);
+  };
+  auto rejects = [&](const CliResult& r, const std::string& what) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(model));
+  };
+  // Truncated in the middle of its third row.
+  const std::size_t third = csv.find('\n', csv.find('\n', csv.find('\n') + 1) + 1);
+  rejects(train(dir.write("cut.csv", csv.substr(0, third + 20))), "cut.csv: line 4:");
+  rejects(train(dir.write("empty.csv", "")), "empty.csv: line 1: empty");
+  rejects(train(dir.write("other.csv", "a,b,c\n1,2,3\n")), "other.csv: line 1: another header");
+  // A NaN among the features.
+  const std::size_t row = csv.find('\n') + 1;
+  std::string nan = csv;
+  const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
+  nan.replace(last, end - last, "nan");
+  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: over_rise_beyond_thickness: 'nan' is not a finite number");
+  rejects(runPilepick("train-blocking --segmenter net --pairs " + (piles / "blocking_pairs.csv").string() + " --out " + model.string(), dir),
+          "no pair of segmenter 'net'");
+
+  // A model file that is not one.
+  const fs::path out = dir.path() / "d";
+  CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("bad.json", "{\"format\": 3}") + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.json: format"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }

@@ -1,4 +1,5 @@
 pilepick_test(decision_test
+  blocking_model_test.cpp
   blocking_test.cpp
   decision_maker_test.cpp
   grasp_estimator_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pilepick/decision/likely_picks.h"
 #include "pilepick/decision/picking_order.h"
 #include "text.h"
 
@@ -82,6 +83,11 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   d.order = pickingOrder(relation, segments, params_.height_tie);
   d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
 
+  if (params_.blocking.model) {
+    takeMostLikely(d, segments, graph, occupancy);
+    return d;
+  }
+
   if (d.blockers.empty()) {
     d.next_object = d.target;
     auto candidates = grasps_.estimate(segments[d.target], d.target, occupancy);
@@ -133,6 +139,53 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   d.action.reason = "the target is blocked and no unblocked blocker can be grasped: " +
                     (failures.empty() ? std::string("none is unblocked") : failures);
   return d;
+}
+
+void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph,
+                                   const OccupancyQuery* occupancy) const {
+  const std::vector<LikelyPick> picks = likelyPicks(d.target, segments, graph, params_.blocking);
+  std::string line = "most probably right to take next (P free x P target or blocking it):";
+  for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
+    line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +
+            text::num("%.2f", picks[k].useful) + (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
+  d.evidence.push_back(line);
+  d.next_object = picks.front().segment;
+  std::string failures;
+  for (std::size_t k = 0; k < picks.size(); ++k) {
+    const LikelyPick& c = picks[k];
+    auto candidates = grasps_.estimate(segments[c.segment], c.segment, occupancy);
+    const GraspCandidate* best = bestGrasp(candidates);
+    if (!best) {
+      const std::string why = text::segment(segments, c.segment) + " has no grasp: " + rejectionSummary(candidates);
+      d.evidence.push_back(why);
+      failures += (failures.empty() ? "" : "; ") + why;
+      // The target itself is what the robot came for: when it has no hold, nothing else
+      // taken instead clears the way to it.
+      if (c.segment == d.target && k == 0) break;
+      continue;
+    }
+    d.next_object = c.segment;
+    d.action.kind = ActionKind::Grasp;
+    d.action.grasp = {c.segment, best->pose, best->opening, {}};
+    d.action.reason = (c.segment == d.target ? "the target" : text::segment(segments, c.segment)) + " is free with probability " +
+                      text::num("%.2f", c.free) +
+                      (c.segment == d.target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
+                      (k == 0 ? ": the most probably right pick" : ": the more probable picks have no grasp") + "; grasp score " +
+                      text::num("%.2f", best->score);
+    d.action.grasp.candidates = std::move(candidates);
+    break;
+  }
+  if (d.action.kind != ActionKind::Grasp) d.action.reason = "no grasp for the most probable picks: " + failures;
+  // The picking order starts with what is taken next.
+  if (d.next_object == d.target) {
+    d.order.assign(1, d.target);
+    d.evidence.push_back("picking order: the target alone");
+    return;
+  }
+  auto at = std::find(d.order.begin(), d.order.end(), d.next_object);
+  if (at != d.order.end()) d.order.erase(at);
+  d.order.insert(d.order.begin(), d.next_object);
+  d.evidence.push_back("picking order, the next pick first: " + list(d.order));
 }
 
 }  // namespace pilepick

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
+#include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/perception_reader.h"
 #include "pilepick/scene/gripper_config.h"
 #include "pilepick/viz/decision_overlay.h"
@@ -120,6 +122,7 @@ Decision runDecideJob(const DecideJob& job) {
   const TargetSpec target = targetOf(catalog, job.target);
   const GripperModel gripper = loadGripperConfig(job.gripper);
 
+  std::string segmenter;  // what made the masks: it picks the blocking judge
   CameraModel camera;
   std::optional<Bin> bin;
   Segments segments;
@@ -133,6 +136,7 @@ Decision runDecideJob(const DecideJob& job) {
       checkSameCamera(scene.camera, folder.camera, (fs::path(job.perception) / "segments.json").string());
       if (!folder.bin) folder.bin = scene.bin;
     }
+    segmenter = folder.segmenter;
     camera = folder.camera;
     bin = folder.bin;
     segments = std::move(folder.segments);
@@ -142,6 +146,7 @@ Decision runDecideJob(const DecideJob& job) {
   } else {
     Perception p = perceive(job.perceive, catalog);
     occupancy = occupancyOf(p, job.perceive.resolution);
+    segmenter = p.segmenter;
     camera = p.camera;
     bin = p.bin;
     segments = std::move(p.fusion.segments);
@@ -151,7 +156,15 @@ Decision runDecideJob(const DecideJob& job) {
   const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
   if (segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
 
-  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{});
+  std::string judge_file = job.blocking_model;
+  if (judge_file.empty()) {
+    const auto known = job.blocking_models.find(segmenter);
+    if (known != job.blocking_models.end()) judge_file = known->second;
+  }
+  std::optional<BlockingModel> judge;
+  DecisionParams params;
+  if (!judge_file.empty() && judge_file != "none") params.blocking.model = &judge.emplace(loadBlockingModel(judge_file));
+  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{}, params);
   Decision d;
   try {
     d = maker.decide(target, segments, graph, occupancy ? &*occupancy : nullptr);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -12,6 +14,7 @@
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
+#include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/scene/decision_eval_config.h"
@@ -177,6 +180,11 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
   if (target >= 0) {
     truth = {{"target_object", target}, {"target_blockers", pile.blockers[target]},
              {"target_all_blockers", allBlockers(pile.blockers, target)}};
+    nlohmann::json classes = nlohmann::json::array();
+    for (const auto& o : pile.scene.objects) classes.push_back(o.class_name);
+    truth["object_classes"] = classes;
+    truth["object_blockers"] = pile.blockers;
+    truth["object_lift_blockers"] = pile.lift_blockers;
     const int named = objectOf(object_of, d.next_object);
     if (named >= 0) truth["named_blockers"] = pile.blockers[named];
   }
@@ -194,16 +202,42 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
                          {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", score.grasp_failures},
-                         {"segment_objects", object_of}})
+                         {"target_segment", d.target}, {"segment_objects", object_of}})
       .dump();
+}
+
+// Every candidate blocking pair of a frame, one CSV row each, labelled by the true shapes.
+void pairRows(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
+              const std::vector<int>& object_of, const BlockingParams& params, std::vector<std::string>& rows) {
+  const Segments& segments = p.fusion.segments;
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i)
+    for (const BlockingPair& c : blockingCandidatesInto(i, segments, p.fusion.graph, params)) {
+      const int a = objectOf(object_of, c.blocker), b = objectOf(object_of, c.blocked);
+      const bool real = a >= 0 && b >= 0 && std::binary_search(pile.blockers[b].begin(), pile.blockers[b].end(), a);
+      std::string row = segmenter + "," + std::to_string(index) + "," + std::to_string(c.blocker) + "," +
+                        std::to_string(c.blocked) + "," + std::to_string(a) + "," + std::to_string(b) + "," + (real ? "1" : "0");
+      for (const double f : c.features) {
+        char num[32];
+        std::snprintf(num, sizeof num, ",%.9g", f);
+        row += num;
+      }
+      rows.push_back(std::move(row));
+    }
 }
 
 }  // namespace
 
+std::string blockingPairsHeader() {
+  std::string h = "segmenter,pile,blocker,blocked,blocker_object,blocked_object,blocks";
+  for (const auto& f : blockingFeatureNames()) h += "," + f;
+  return h;
+}
+
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads,
-                                                                     std::vector<std::string>* piles,
-                                                                     std::vector<std::string>* scenes) {
+                                                                     const DecisionEvalRecords& records) {
+  std::vector<std::string>* piles = records.piles;
+  std::vector<std::string>* scenes = records.scenes;
   const Catalog catalog = Catalog::load(catalog_path);
   const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
@@ -219,13 +253,21 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
+  std::map<std::string, BlockingModel> judges;
+  for (const auto& [segmenter, file] : cfg.blocking_models) {
+    const std::filesystem::path path = file;
+    judges.emplace(segmenter, loadBlockingModel(path.is_absolute() ? file : std::string(PILEPICK_DATA_DIR) + "/" + file));
+  }
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
   for (int i = 0; i < cfg.piles; ++i) {
     const Pile pile = makePile(cfg, catalog, i);
     if (scenes) scenes->push_back(encodeScene(pile.scene));
     const TargetSpec target = targetOf(catalog, pile.target);
-    const DecisionMaker maker(gripper, binGeometry(pile.scene.bin));
     for (auto& [segmenter, tally] : runs) {
+      DecisionParams params;
+      const auto judge = judges.find(segmenter);
+      if (judge != judges.end()) params.blocking.model = &judge->second;
+      const DecisionMaker maker(gripper, binGeometry(pile.scene.bin), params);
       Perception p;
       p.source = cfg.name;
       p.segmenter = segmenter;
@@ -240,6 +282,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
       if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
+      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params.blocking, *records.pairs);
       tally += score.tally;
     }
     progress.tick();

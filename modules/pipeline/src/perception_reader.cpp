@@ -110,6 +110,7 @@ PerceptionFolder readFolder(const std::string& dir_name) {
   out.camera.pose = r.pose(cam, "world_T_camera", "camera.");
   if (out.camera.width <= 0 || out.camera.height <= 0 || out.camera.width > 8192 || out.camera.height > 8192)
     throw InputError(seg_path.string(), "camera.width", "image size must be in 1..8192");
+  if (s.contains("segmenter") && s["segmenter"].is_string()) out.segmenter = s["segmenter"].get<std::string>();
   if (s.contains("bin") && !s["bin"].is_null()) {
     const json& b = s["bin"];
     Bin bin;

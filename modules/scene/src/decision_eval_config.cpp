@@ -8,7 +8,7 @@ namespace pilepick {
 
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold"});
+  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold", "blocking_models"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
@@ -29,6 +29,12 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
       if (s != "oracle" && s != "net") list[i].fail("unknown segmenter '" + s + "' (oracle, net)");
       c.segmenters.push_back(s);
     }
+  }
+  if (root.has("blocking_models")) {
+    const yaml::Field models = root["blocking_models"];
+    models.requireMapWith({"oracle", "net"});
+    for (const char* s : {"oracle", "net"})
+      if (models.has(s)) c.blocking_models[s] = models[s].asString();
   }
   return c;
 }

@@ -11,6 +11,8 @@
 
 namespace pilepick {
 
+class BlockingModel;
+
 /// \brief Thresholds of the lift-corridor test.
 struct BlockingParams {
   /// \brief A point or box must rise this far above the blocked segment's top to intrude
@@ -30,7 +32,27 @@ struct BlockingParams {
   /// points lie over the occludee's full-box footprint grown by `over_margin` (m).
   int min_over_points = 5;
   double over_margin = 0.0;
+  /// \brief When set, a learned model decides which candidate pairs block instead of the
+  /// `min_*` thresholds above: a pair blocks when its probability reaches `min_probability`.
+  const BlockingModel* model = nullptr;
+  double min_probability = 0.5;
 };
+
+/// \brief One candidate "blocker must go before blocked" pair with the evidence a learned
+/// model weighs: every occlusion edge of the graph and every segment that reaches into the
+/// blocked segment's lift corridor by a point or by its full box, before any threshold.
+struct BlockingPair {
+  int blocker = -1;
+  int blocked = -1;
+  std::vector<double> features;  ///< in the order of blockingFeatureNames()
+};
+
+/// \brief The names of BlockingPair::features, in order.
+const std::vector<std::string>& blockingFeatureNames();
+
+/// \brief Every candidate pair into segment `i`. Throws std::invalid_argument on bad indices.
+std::vector<BlockingPair> blockingCandidatesInto(int i, const Segments& segments, const OcclusionGraph& graph,
+                                                 const BlockingParams& params = {});
 
 /// \brief The blocking sub-graph of one target: every segment that must go before it, each
 /// edge with its reason. Cycles are broken when it is built: the weakest edge of each cycle

@@ -61,6 +61,9 @@ public:
   const DecisionParams& params() const { return params_; }
 
 private:
+  // With a learned judge: the next object by likelyPicks, the first of them with a grasp.
+  void takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph, const OccupancyQuery* occupancy) const;
+
   GraspEstimator grasps_;
   SweepEstimator sweeps_;
   DecisionParams params_;

@@ -2,6 +2,7 @@
 /// \file
 /// \brief `pilepick decide`: the decision-maker's next action and picking order for a target
 /// class, on a scene (perceived first) or on a perception folder.
+#include <map>
 #include <string>
 
 #include "pilepick/core/action.h"
@@ -17,6 +18,11 @@ struct DecideJob {
   std::string perception;  ///< a folder perceive wrote; with a scene too, its camera must be the scene's
   std::string target;      ///< class name
   std::string gripper;     ///< gripper YAML
+  /// \brief Learned blocking judges (train-blocking) by the segmenter that made the masks;
+  /// a segmenter without one is judged by the thresholds.
+  std::map<std::string, std::string> blocking_models;
+  /// \brief A judge for whatever segmenter, in place of `blocking_models`; "none": the thresholds.
+  std::string blocking_model;
   std::string out;
 };
 

@@ -11,6 +11,20 @@
 
 namespace pilepick {
 
+/// \brief What evaluateDecisions records beside its tallies; each null is not recorded.
+struct DecisionEvalRecords {
+  std::vector<std::string>* piles = nullptr;   ///< one JSON line per pile and segmenter
+  std::vector<std::string>* scenes = nullptr;  ///< each pile as a scene file
+  /// \brief One CSV row per candidate blocking pair of every frame (blockingCandidatesInto,
+  /// every segment), under blockingPairsHeader(): the segmenter, the pile, the two segments,
+  /// the true objects they stand for, whether the first truly blocks the second, then the
+  /// pair's features. What `pilepick train-blocking` learns from.
+  std::vector<std::string>* pairs = nullptr;
+};
+
+/// \brief The header line of DecisionEvalRecords::pairs.
+std::string blockingPairsHeader();
+
 /// \brief Runs a config (configs/eval/*.yaml); one tally per segmenter, in config order.
 ///
 /// Pile i: classes drawn and dropped with seed (config seed, i), the reference top-down
@@ -24,15 +38,15 @@ namespace pilepick {
 /// exact when it removes exactly the true blockers of the chosen target, each liftable in
 /// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
 /// hits nothing (checkGrasp).
-/// `piles`, when given, receives one JSON line per pile and segmenter: the target, what
+/// `records.piles`, when given, receives one JSON line per pile and segmenter: the target, what
 /// the decision named and did, whether that was right, the decision's reason, the true
-/// blockers of the target and of the named object, each blocking edge with whether the
-/// true shapes agree, why the top grasps fail when none holds, and the true object each
-/// segment stands for (-1: none). `scenes`, when given, receives each pile as a scene file
+/// blockers of the target and of the named object, every object's class and true blockers
+/// (so other decision rules can be scored on the same piles), each blocking edge with
+/// whether the true shapes agree, why the top grasps fail when none holds, the target
+/// segment, and the true object each segment stands for (-1: none). `records.scenes`, when given, receives each pile as a scene file
 /// (encodeScene), so `pilepick decide` can replay and draw any pile.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
-                                                                     std::vector<std::string>* piles = nullptr,
-                                                                     std::vector<std::string>* scenes = nullptr);
+                                                                     const DecisionEvalRecords& records = {});
 
 }  // namespace pilepick

@@ -16,6 +16,7 @@ namespace pilepick {
 
 /// \brief What a perception folder holds.
 struct PerceptionFolder {
+  std::string segmenter;  ///< what made the masks (oracle, net, cluster); empty when not recorded
   CameraModel camera;
   std::optional<Bin> bin;
   Segments segments;

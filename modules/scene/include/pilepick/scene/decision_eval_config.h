@@ -3,6 +3,7 @@
 /// \brief Configuration of the Decision-maker Accuracy Tool: how many piles, of what, and
 /// which segmenters to compare.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct DecisionEvalConfig {
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.3;
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
+  /// \brief Learned blocking judges by segmenter (relative paths: to the source tree); a
+  /// segmenter without one is judged by the thresholds of BlockingParams.
+  std::map<std::string, std::string> blocking_models;
 };
 
 /// \brief Reads and validates a config. Throws InputError ("file: field: problem").

@@ -1,0 +1,38 @@
+// pilepick train-blocking --pairs TABLE.csv... --segmenter net --out MODEL.json
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "pilepick/pipeline/blocking_model_file.h"
+#include "pilepick/pipeline/blocking_training.h"
+
+namespace pilepick::cli {
+
+void addTrainBlocking(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> tables;
+    std::string segmenter = "net", out;
+    BlockingFit fit;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("train-blocking", "Train the learned blocking judge on pair tables of eval-decisions --pairs");
+  cmd->add_option("--pairs", args->tables, "blocking_pairs.csv written by eval-decisions --pairs (several: trained on together)")
+      ->required();
+  cmd->add_option("--segmenter", args->segmenter, "Learn from the pairs of this segmenter")
+      ->check(CLI::IsMember({"oracle", "net"}))
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Model file (JSON)")->required();
+  cmd->add_option("--hidden", args->fit.hidden, "Hidden tanh units (0: logistic regression)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_option("--iterations", args->fit.iterations, "Full-batch Adam steps")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--seed", args->fit.seed, "Initial weights")->capture_default_str();
+  cmd->callback([args] {
+    BlockingTrainingReport report;
+    const BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report);
+    saveBlockingModel(model, args->out);
+    std::cout << "trained on " << report.summary() << "\n";
+  });
+}
+
+}  // namespace pilepick::cli

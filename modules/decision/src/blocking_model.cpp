@@ -1,0 +1,114 @@
+#include "pilepick/decision/blocking_model.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+namespace pilepick {
+namespace {
+
+double sigmoid(double z) { return z >= 0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
+
+// Adam on one parameter block.
+struct Adam {
+  Eigen::ArrayXd m, v;
+  explicit Adam(Eigen::Index n) : m(Eigen::ArrayXd::Zero(n)), v(Eigen::ArrayXd::Zero(n)) {}
+  void step(Eigen::Map<Eigen::ArrayXd> p, const Eigen::ArrayXd& g, double lr, int t) {
+    constexpr double b1 = 0.9, b2 = 0.999, eps = 1e-8;
+    m = b1 * m + (1 - b1) * g;
+    v = b2 * v + (1 - b2) * g.square();
+    const double c1 = 1 - std::pow(b1, t), c2 = 1 - std::pow(b2, t);
+    p -= lr * (m / c1) / ((v / c2).sqrt() + eps);
+  }
+};
+
+}  // namespace
+
+BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                             Eigen::MatrixXd w1, Eigen::VectorXd b1, Eigen::VectorXd w2, double b2)
+    : features_(std::move(features)), mean_(std::move(mean)), scale_(std::move(scale)), w1_(std::move(w1)),
+      b1_(std::move(b1)), w2_(std::move(w2)), b2_(b2) {
+  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
+  const bool shapes = mean_.size() == n && scale_.size() == n &&
+                      (w1_.rows() == 0 ? w2_.size() == n : w1_.cols() == n && b1_.size() == w1_.rows() && w2_.size() == w1_.rows());
+  if (!shapes) throw std::invalid_argument("blocking model: weight shapes do not match its " + std::to_string(n) + " features");
+  if (!(scale_.array() > 0).all()) throw std::invalid_argument("blocking model: a feature scale is not positive");
+}
+
+double BlockingModel::logit(const Eigen::VectorXd& z) const {
+  if (w1_.rows() == 0) return w2_.dot(z) + b2_;
+  return w2_.dot((w1_ * z + b1_).array().tanh().matrix()) + b2_;
+}
+
+double BlockingModel::probability(const std::vector<double>& x) const {
+  if (x.size() != features_.size())
+    throw std::invalid_argument("blocking model: " + std::to_string(x.size()) + " features given, the model takes " +
+                                std::to_string(features_.size()));
+  const Eigen::VectorXd z = (Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())) - mean_)
+                                .cwiseQuotient(scale_);
+  return sigmoid(logit(z));
+}
+
+BlockingModel fitBlockingModel(const std::vector<std::string>& features, const Eigen::MatrixXd& x,
+                               const Eigen::VectorXd& y, const BlockingFit& fit) {
+  const Eigen::Index n = x.rows(), d = x.cols();
+  if (n == 0 || d == 0) throw std::invalid_argument("blocking model: no training pairs");
+  if (d != static_cast<Eigen::Index>(features.size()) || y.size() != n)
+    throw std::invalid_argument("blocking model: " + std::to_string(d) + " columns, " + std::to_string(features.size()) +
+                                " feature names and " + std::to_string(y.size()) + " labels for " + std::to_string(n) + " rows");
+  const double positives = y.sum();
+  if (positives <= 0 || positives >= n) throw std::invalid_argument("blocking model: the training pairs hold one label only");
+
+  const Eigen::VectorXd mean = x.colwise().mean().transpose();
+  Eigen::VectorXd scale = ((x.rowwise() - mean.transpose()).array().square().colwise().sum() / double(n)).sqrt().transpose();
+  for (Eigen::Index k = 0; k < d; ++k)
+    if (!(scale[k] > 1e-9)) scale[k] = 1;  // a constant column: left as it is
+  const Eigen::MatrixXd z = (x.rowwise() - mean.transpose()).array().rowwise() / scale.transpose().array();
+
+  const int h = std::max(0, fit.hidden);
+  std::mt19937 rng(fit.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto draw = [&](Eigen::Index rows, Eigen::Index cols, double sd) {
+    Eigen::MatrixXd m(rows, cols);
+    for (Eigen::Index c = 0; c < cols; ++c)  // a fixed order, so the seed fixes the weights
+      for (Eigen::Index r = 0; r < rows; ++r) m(r, c) = sd * normal(rng);
+    return m;
+  };
+  Eigen::MatrixXd w1 = h ? draw(h, d, 1.0 / std::sqrt(double(d))) : Eigen::MatrixXd(0, d);
+  Eigen::VectorXd b1 = Eigen::VectorXd::Zero(h);
+  Eigen::VectorXd w2 = h ? Eigen::VectorXd(draw(h, 1, 1.0 / std::sqrt(double(h)))) : Eigen::VectorXd::Zero(d);
+  double b2 = std::log(positives / (n - positives));
+  Adam a1(w1.size()), ab1(b1.size()), a2(w2.size()), ab2(1);
+
+  for (int t = 1; t <= fit.iterations; ++t) {
+    // Forward, then the mean log-loss gradient, backwards.
+    Eigen::MatrixXd act;  // n x h
+    Eigen::VectorXd logits;
+    if (h) {
+      act = ((z * w1.transpose()).rowwise() + b1.transpose()).array().tanh().matrix();
+      logits = (act * w2).array() + b2;
+    } else {
+      logits = (z * w2).array() + b2;
+    }
+    const Eigen::VectorXd err = logits.unaryExpr([](double v) { return sigmoid(v); }) - y;  // dLoss/dlogit
+    const double inv = 1.0 / double(n);
+    Eigen::VectorXd g2 = h ? Eigen::VectorXd(act.transpose() * err) : Eigen::VectorXd(z.transpose() * err);
+    g2 = g2 * inv + fit.weight_decay * w2;
+    Eigen::ArrayXd gb2(1);
+    gb2[0] = err.sum() * inv;
+    if (h) {
+      const Eigen::MatrixXd back = (err * w2.transpose()).array() * (1.0 - act.array().square());  // n x h
+      Eigen::MatrixXd g1 = back.transpose() * z * inv + fit.weight_decay * w1;
+      const Eigen::VectorXd gb1 = back.colwise().sum().transpose() * inv;
+      a1.step(Eigen::Map<Eigen::ArrayXd>(w1.data(), w1.size()), Eigen::Map<const Eigen::ArrayXd>(g1.data(), g1.size()),
+              fit.learning_rate, t);
+      ab1.step(Eigen::Map<Eigen::ArrayXd>(b1.data(), b1.size()), gb1.array(), fit.learning_rate, t);
+    }
+    a2.step(Eigen::Map<Eigen::ArrayXd>(w2.data(), w2.size()), g2.array(), fit.learning_rate, t);
+    ab2.step(Eigen::Map<Eigen::ArrayXd>(&b2, 1), gb2, fit.learning_rate, t);
+  }
+  return BlockingModel(features, mean, scale, w1, b1, w2, b2);
+}
+
+}  // namespace pilepick

@@ -1,0 +1,84 @@
+#include "pilepick/pipeline/blocking_training.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "pilepick/core/error.h"
+#include "pilepick/decision/blocking.h"
+#include "pilepick/pipeline/decision_eval_job.h"
+
+namespace pilepick {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (const char c : line) {
+    if (c == ',') out.emplace_back();
+    else if (c != '\r') out.back() += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string BlockingTrainingReport::summary() const {
+  auto pct = [](int a, int b) { return b ? std::to_string(static_cast<int>(std::lround(100.0 * a / b))) + " %" : std::string("-"); };
+  return std::to_string(pairs) + " pairs, " + std::to_string(positives) + " blocking; on them at 0.5: precision " +
+         pct(true_positives, true_positives + false_positives) + ", recall " + pct(true_positives, positives);
+}
+
+BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::string& segmenter, const BlockingFit& fit,
+                            BlockingTrainingReport* report) {
+  const std::vector<std::string>& names = blockingFeatureNames();
+  const std::size_t columns = 7 + names.size();
+  std::vector<double> values, labels;
+  for (const auto& path : tables) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "", "cannot open the pair table");
+    std::string line;
+    if (!std::getline(in, line)) throw InputError(path, "line 1", "empty; expected the header of eval-decisions --pairs");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line != blockingPairsHeader())
+      throw InputError(path, "line 1", "another header than eval-decisions --pairs writes (other features?)");
+    for (int number = 2; std::getline(in, line); ++number) {
+      if (line.empty() || line == "\r") continue;
+      const std::vector<std::string> cells = split(line);
+      const std::string where = "line " + std::to_string(number);
+      if (cells.size() != columns)
+        throw InputError(path, where, std::to_string(cells.size()) + " cells, expected " + std::to_string(columns));
+      if (cells[0] != segmenter) continue;
+      if (cells[6] != "0" && cells[6] != "1") throw InputError(path, where + ": blocks", "must be 0 or 1");
+      labels.push_back(cells[6] == "1" ? 1.0 : 0.0);
+      for (std::size_t k = 7; k < columns; ++k) {
+        char* end = nullptr;
+        const double v = std::strtod(cells[k].c_str(), &end);
+        if (cells[k].empty() || *end != '\0' || !std::isfinite(v))
+          throw InputError(path, where + ": " + names[k - 7], "'" + cells[k] + "' is not a finite number");
+        values.push_back(v);
+      }
+    }
+  }
+  const std::string all = tables.empty() ? std::string("(no table)") : tables.front();
+  if (labels.empty()) throw InputError(all, "segmenter", "no pair of segmenter '" + segmenter + "' in the tables");
+  const Eigen::Index n = static_cast<Eigen::Index>(labels.size()), d = static_cast<Eigen::Index>(names.size());
+  const Eigen::MatrixXd x = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), n, d);
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(labels.data(), n);
+  if (y.sum() == 0 || y.sum() == n) throw InputError(all, "blocks", "every pair of segmenter '" + segmenter + "' has the same label");
+  BlockingModel model = fitBlockingModel(names, x, y, fit);
+  if (report) {
+    *report = {};
+    report->pairs = static_cast<int>(n);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const std::vector<double> row(values.begin() + r * d, values.begin() + (r + 1) * d);
+      const bool said = model.probability(row) >= 0.5, real = y[r] > 0.5;
+      report->positives += real;
+      report->true_positives += said && real;
+      report->false_positives += said && !real;
+      report->false_negatives += !said && real;
+    }
+  }
+  return model;
+}
+
+}  // namespace pilepick

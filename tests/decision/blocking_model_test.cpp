@@ -1,0 +1,207 @@
+// The learned blocking judge: its arithmetic, its fit, and how the blocking relation obeys it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "pile_builder.h"
+#include "pilepick/decision/blocking.h"
+#include "pilepick/decision/blocking_model.h"
+#include "pilepick/decision/decision_maker.h"
+#include "pilepick/decision/likely_picks.h"
+
+using namespace pilepick;
+using namespace pilepick::testing;
+
+namespace {
+
+// Logistic regression over the pair features that answers `logit` for every pair: zero
+// weights, only the bias.
+BlockingModel constantJudge(double logit) {
+  const auto n = static_cast<Eigen::Index>(blockingFeatureNames().size());
+  return BlockingModel(blockingFeatureNames(), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n), Eigen::MatrixXd(0, n),
+                       Eigen::VectorXd(), Eigen::VectorXd::Zero(n), logit);
+}
+
+// A judge that believes occlusion edges only: P = 0.95 with an edge, 0.05 without.
+BlockingModel occlusionJudge() {
+  const auto n = static_cast<Eigen::Index>(blockingFeatureNames().size());
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  w[0] = 2 * std::log(19.0);  // feature 0: the occlusion edge
+  return BlockingModel(blockingFeatureNames(), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n), Eigen::MatrixXd(0, n),
+                       Eigen::VectorXd(), w, -std::log(19.0));
+}
+
+// tuna (2) on mint (1) on the sponge (0), the target.
+Segments chainOfThree() {
+  Segments segs{boxSegment(12, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03), boxSegment(8, "mint_box", {0.05, 0.0}, 0.08, 0.05, 0.03, 0.06),
+                boxSegment(4, "tuna_can", {0.10, 0.0}, 0.04, 0.04, 0.06, 0.09)};
+  hideUnder(segs[1], segs[2]);
+  hideUnder(segs[0], segs[1]);
+  return segs;
+}
+
+// Two features; the label is whether a noisy line through them is crossed, plus a
+// circle the line cannot draw (so a hidden layer has something to learn).
+void twoFeatureData(Eigen::MatrixXd& x, Eigen::VectorXd& y, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  x.resize(n, 2);
+  y.resize(n);
+  for (int i = 0; i < n; ++i) {
+    x(i, 0) = 5 + 3 * u(rng);
+    x(i, 1) = 0.01 * u(rng);
+    const double a = (x(i, 0) - 5) / 3, b = x(i, 1) / 0.01;
+    y[i] = a * a + b * b < 0.5 ? 1 : 0;
+  }
+}
+
+double accuracy(const BlockingModel& m, const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
+  int right = 0;
+  for (Eigen::Index i = 0; i < x.rows(); ++i) right += (m.probability({x(i, 0), x(i, 1)}) >= 0.5) == (y[i] > 0.5);
+  return double(right) / x.rows();
+}
+
+}  // namespace
+
+TEST(BlockingModel, LogisticRegressionIsTheSigmoidOfTheStandardisedDotProduct) {
+  Eigen::VectorXd mean(2), scale(2), w(2);
+  mean << 1, 10;
+  scale << 2, 5;
+  w << 0.5, -1;
+  const BlockingModel m({"a", "b"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0.25);
+  const double z = 0.5 * (3 - 1) / 2 - 1 * (20 - 10) / 5.0 + 0.25;
+  EXPECT_NEAR(m.probability({3, 20}), 1 / (1 + std::exp(-z)), 1e-12);
+  EXPECT_THROW(m.probability({3}), std::invalid_argument);
+  EXPECT_THROW(BlockingModel({"a"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0), std::invalid_argument);
+  scale[1] = 0;
+  EXPECT_THROW(BlockingModel({"a", "b"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0), std::invalid_argument);
+}
+
+TEST(BlockingModel, FitLearnsWhatALineCannotAndUnseenDataAgrees) {
+  Eigen::MatrixXd x, xt;
+  Eigen::VectorXd y, yt;
+  twoFeatureData(x, y, 800, 1);
+  twoFeatureData(xt, yt, 400, 2);
+  BlockingFit fit;
+  fit.hidden = 8;
+  fit.iterations = 1500;
+  fit.learning_rate = 0.05;
+  const BlockingModel mlp = fitBlockingModel({"a", "b"}, x, y, fit);
+  EXPECT_GT(accuracy(mlp, xt, yt), 0.93);
+  // A disc is not linearly separable: logistic regression does no better than the majority.
+  fit.hidden = 0;
+  const BlockingModel line = fitBlockingModel({"a", "b"}, x, y, fit);
+  const double majority = std::max(yt.mean(), 1 - yt.mean());
+  EXPECT_LT(accuracy(line, xt, yt), majority + 0.05);
+}
+
+TEST(BlockingModel, FitIsDeterministicForASeed) {
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  twoFeatureData(x, y, 200, 3);
+  BlockingFit fit;
+  fit.iterations = 200;
+  const BlockingModel a = fitBlockingModel({"a", "b"}, x, y, fit), b = fitBlockingModel({"a", "b"}, x, y, fit);
+  EXPECT_EQ(a.w1(), b.w1());
+  EXPECT_EQ(a.w2(), b.w2());
+  EXPECT_EQ(a.b2(), b.b2());
+  fit.seed = 2;
+  EXPECT_NE(fitBlockingModel({"a", "b"}, x, y, fit).w1(), a.w1());
+}
+
+TEST(BlockingModel, FitRejectsInputItCannotLearnFrom) {
+  Eigen::MatrixXd x(3, 2);
+  x << 1, 2, 3, 4, 5, 6;
+  EXPECT_THROW(fitBlockingModel({"a", "b"}, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), {}), std::invalid_argument);
+  EXPECT_THROW(fitBlockingModel({"a"}, x, Eigen::Vector3d(0, 1, 0), {}), std::invalid_argument);
+  EXPECT_THROW(fitBlockingModel({"a", "b"}, x, Eigen::Vector3d(1, 1, 1), {}), std::invalid_argument);
+}
+
+TEST(BlockingModel, EveryCandidatePairCarriesOneValuePerFeature) {
+  // The target under one box, beside a taller one that hides its side in the image.
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.02, 0}, 0.05, 0.03, 0.03, 0.06),
+                boxSegment(3, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12), boxSegment(4, "far", {0.3, 0.3}, 0.05, 0.04, 0, 0.12)};
+  const OcclusionGraph graph{4, {edge(1, 0), edge(2, 0)}};
+  const auto pairs = blockingCandidatesInto(0, segs, graph);
+  ASSERT_EQ(pairs.size(), 2u);  // the far box is no candidate
+  for (const auto& p : pairs) {
+    EXPECT_EQ(p.blocked, 0);
+    ASSERT_EQ(p.features.size(), blockingFeatureNames().size());
+    for (const double f : p.features) EXPECT_TRUE(std::isfinite(f));
+  }
+  EXPECT_EQ(pairs[0].blocker, 1);
+  EXPECT_EQ(pairs[1].blocker, 2);
+  // The box on top has its points over the target; the one beside has none.
+  const auto over = std::find(blockingFeatureNames().begin(), blockingFeatureNames().end(), "log_over_points") -
+                    blockingFeatureNames().begin();
+  EXPECT_GT(pairs[0].features[over], 0);
+  EXPECT_EQ(pairs[1].features[over], 0);
+}
+
+TEST(BlockingModel, TheRelationKeepsExactlyThePairsTheJudgeAccepts) {
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.02, 0}, 0.05, 0.03, 0.03, 0.06),
+                boxSegment(3, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12)};
+  const OcclusionGraph graph{3, {edge(1, 0), edge(2, 0)}};
+  // The thresholds drop the neighbour beside.
+  EXPECT_EQ(BlockingRelation(0, segs, graph).blockers(), std::vector<int>{1});
+  // A judge that accepts every pair keeps it, and says so in the evidence.
+  const BlockingModel yes = constantJudge(3), no = constantJudge(-3);
+  BlockingParams params;
+  params.model = &yes;
+  const BlockingRelation all(0, segs, graph, params);
+  EXPECT_EQ(all.blockers(), (std::vector<int>{1, 2}));
+  for (const auto& e : all.edges()) {
+    EXPECT_NE(e.evidence.find("learned: blocks with probability 0.95"), std::string::npos) << e.evidence;
+    EXPECT_NEAR(e.strength, 1 / (1 + std::exp(-3.0)), 1e-12);
+  }
+  // One that accepts none leaves the target free; a probability cut above it too.
+  params.model = &no;
+  EXPECT_TRUE(BlockingRelation(0, segs, graph, params).blockers().empty());
+  params.model = &yes;
+  params.min_probability = 0.99;
+  EXPECT_TRUE(BlockingRelation(0, segs, graph, params).blockers().empty());
+}
+
+TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
+  const Segments segs = chainOfThree();
+  const OcclusionGraph graph{3, {edge(2, 1), edge(1, 0)}};
+  const BlockingModel judge = occlusionJudge();
+  BlockingParams params;
+  params.model = &judge;
+  const auto picks = likelyPicks(0, segs, graph, params);
+  ASSERT_EQ(picks.size(), 3u);
+  EXPECT_EQ(picks[0].segment, 2);
+  // Free: nothing has an edge into the tuna; useful: two edges of 0.95 lead to the sponge.
+  EXPECT_GT(picks[0].free, 0.8);
+  EXPECT_NEAR(picks[0].useful, 0.95 * 0.95, 1e-9);
+  EXPECT_NEAR(picks[0].score, picks[0].free * picks[0].useful, 1e-12);
+  for (const auto& p : picks) {
+    if (p.segment == 0) {
+      EXPECT_EQ(p.useful, 1.0);
+    }
+    if (p.segment != 2) {
+      EXPECT_LT(p.score, picks[0].score);
+    }
+  }
+  // Without the edge into the sponge, the sponge itself is the pick.
+  EXPECT_EQ(likelyPicks(0, segs, OcclusionGraph{3, {edge(2, 1)}}, params).front().segment, 0);
+  EXPECT_THROW(likelyPicks(0, segs, graph, BlockingParams{}), std::invalid_argument);
+  EXPECT_THROW(likelyPicks(3, segs, graph, params), std::invalid_argument);
+}
+
+TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
+  const Segments segs = chainOfThree();
+  const OcclusionGraph graph{3, {edge(2, 1), edge(1, 0)}};
+  const BlockingModel judge = occlusionJudge();
+  DecisionParams params;
+  params.blocking.model = &judge;
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const Decision d = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  ASSERT_EQ(d.action.kind, ActionKind::Grasp) << d.action.reason;
+  EXPECT_EQ(d.action.grasp.segment, 2);
+  EXPECT_EQ(d.next_object, 2);
+  EXPECT_EQ(d.order, (std::vector<int>{2, 1, 0}));
+  EXPECT_NE(d.action.reason.find("the most probably right pick"), std::string::npos) << d.action.reason;
+}
