@@ -164,6 +164,12 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       if (c.segment == d.target && k == 0) break;
       continue;
     }
+    // Past the most probable pick, only one more likely right than wrong is worth the trip.
+    if (k > 0 && c.score < params_.min_fallback_probability) {
+      d.evidence.push_back(text::segment(segments, c.segment) + " has a grasp but is right with probability " +
+                           text::num("%.2f", c.score) + " only: no grasp chosen");
+      break;
+    }
     d.next_object = c.segment;
     d.action.kind = ActionKind::Grasp;
     d.action.grasp = {c.segment, best->pose, best->opening, {}};

@@ -33,6 +33,9 @@ struct TargetSpec {
 struct DecisionParams {
   double min_target_score = 0.0;  ///< segments of the class scored lower are not the target
   double height_tie = 0.01;       ///< blockers whose tops differ by less count as equally high
+  /// \brief With a learned blocking judge: when the most probable pick has no grasp, the
+  /// next ones are grasped only if they are right with at least this probability.
+  double min_fallback_probability = 0.5;
   BlockingParams blocking;
   GraspParams grasp;
   SweepParams sweep;
