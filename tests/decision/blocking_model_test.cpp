@@ -205,3 +205,24 @@ TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
   EXPECT_EQ(d.order, (std::vector<int>{2, 1, 0}));
   EXPECT_NE(d.action.reason.find("the most probably right pick"), std::string::npos) << d.action.reason;
 }
+
+TEST(LikelyPicks, AnUnlikelyPickIsNotGraspedWhenTheLikelyOneHasNoHold) {
+  // A cereal box too wide for the jaws lies on the sponge; the sponge's own grasp would be
+  // a pick that is wrong with probability 0.95.
+  Segments segs{boxSegment(12, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03), boxSegment(9, "cereal_box", {0.04, 0.0}, 0.13, 0.10, 0.03, 0.08)};
+  hideUnder(segs[0], segs[1]);
+  const OcclusionGraph graph{2, {edge(1, 0)}};
+  const BlockingModel judge = occlusionJudge();
+  DecisionParams params;
+  params.blocking.model = &judge;
+  const TargetSpec sponge{12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)};
+  const Decision d = DecisionMaker({}, {}, params).decide(sponge, segs, graph, nullptr);
+  EXPECT_EQ(d.action.kind, ActionKind::None) << d.action.reason;
+  EXPECT_EQ(d.next_object, 1);
+  EXPECT_NE(d.action.reason.find("too wide for the gripper"), std::string::npos) << d.action.reason;
+  // With the floor down to nothing, the sponge is grasped after all.
+  params.min_fallback_probability = 0;
+  const Decision any = DecisionMaker({}, {}, params).decide(sponge, segs, graph, nullptr);
+  ASSERT_EQ(any.action.kind, ActionKind::Grasp) << any.action.reason;
+  EXPECT_EQ(any.action.grasp.segment, 0);
+}
