@@ -22,6 +22,14 @@ json load(const fs::path& p) {
 
 const std::string kDemo = sourcePath("datasets/scenes/demo.yaml");
 
+// The candidate blocking pairs of the smoke piles, written by eval-decisions --pairs.
+fs::path smokePairs(const TempDir& dir) {
+  const fs::path piles = dir.path() / "piles";
+  const CliResult r = runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --pairs --out " + piles.string(), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return piles / "blocking_pairs.csv";
+}
+
 }  // namespace
 
 TEST(DecideCli, TheBowlUnderTheCupGivesAGraspOfTheCupFirst) {
@@ -140,11 +148,9 @@ TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {
 // The learned blocking judge, end to end: pairs from simulated piles, a fit, a run with it.
 TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
   const TempDir dir;
-  const fs::path piles = dir.path() / "piles";
-  ASSERT_EQ(runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --pairs --out " + piles.string(), dir)
-                .exit_code,
-            0);
-  std::ifstream table(piles / "blocking_pairs.csv");
+  const fs::path pairs = smokePairs(dir);
+  ASSERT_TRUE(fs::exists(pairs));
+  std::ifstream table(pairs);
   std::string header, row;
   ASSERT_TRUE(std::getline(table, header));
   EXPECT_EQ(header.rfind("segmenter,pile,blocker,blocked,blocker_object,blocked_object,blocks,occlusion,", 0), 0u) << header;
@@ -164,26 +170,32 @@ TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
   EXPECT_GT(rows, 20);
 
   const fs::path model = dir.path() / "judge.json";
-  CliResult r = runPilepick("train-blocking --pairs " + (piles / "blocking_pairs.csv").string() +
+  CliResult r = runPilepick("train-blocking --pairs " + pairs.string() +
                                 " --segmenter oracle --iterations 300 --out " + model.string(),
                             dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pairs"), std::string::npos) << r.out;
   ASSERT_TRUE(fs::exists(model));
 
-  // The same piles decided with the judge: every edge says it was learned.
+  // The same piles decided with the judge: each grasp says how probably it is right, and
+  // each edge that it was learned.
   const std::string config = dir.write("judged.yaml", "name: judged\npiles: 4\nobjects: 8\nseed: 5\nhidden_target_share: 0.25\n"
                                                       "segmenters: [oracle]\nblocking_models: {oracle: " + model.string() + "}\n");
   const fs::path judged = dir.path() / "judged";
   r = runPilepick("eval-decisions --config " + config + " --out " + judged.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream lines(judged / "decisions_piles.jsonl");
-  int edges = 0;
-  for (std::string line; std::getline(lines, line);)
-    for (const auto& e : json::parse(line)["edges"]) {
-      ++edges;
-      EXPECT_NE(e["evidence"].get<std::string>().find("[learned: blocks with probability"), std::string::npos) << e["evidence"];
+  int grasps = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const json pile = json::parse(line);
+    if (pile["action"] == "grasp") {
+      ++grasps;
+      EXPECT_NE(pile["reason"].get<std::string>().find("with probability"), std::string::npos) << pile["reason"];
     }
+    for (const auto& e : pile["edges"])
+      EXPECT_NE(e["evidence"].get<std::string>().find("[learned: blocks with probability"), std::string::npos) << e["evidence"];
+  }
+  EXPECT_GT(grasps, 0);
   // decide takes the same judge.
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + model.string() + " --out " + (dir.path() / "d").string(), dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -191,11 +203,9 @@ TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
 
 TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   const TempDir dir;
-  const fs::path piles = dir.path() / "piles";
-  ASSERT_EQ(runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --pairs --out " + piles.string(), dir)
-                .exit_code,
-            0);
-  std::ifstream in(piles / "blocking_pairs.csv");
+  const fs::path pairs = smokePairs(dir);
+  ASSERT_TRUE(fs::exists(pairs));
+  std::ifstream in(pairs);
   const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const fs::path model = dir.path() / "m.json";
   auto train = [&](const std::string& table) {
@@ -218,7 +228,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
   nan.replace(last, end - last, "nan");
   rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: over_rise_beyond_thickness: 'nan' is not a finite number");
-  rejects(runPilepick("train-blocking --segmenter net --pairs " + (piles / "blocking_pairs.csv").string() + " --out " + model.string(), dir),
+  rejects(runPilepick("train-blocking --segmenter net --pairs " + pairs.string() + " --out " + model.string(), dir),
           "no pair of segmenter 'net'");
 
   // A model file that is not one.
