@@ -39,8 +39,8 @@ struct BlockingParams {
 };
 
 /// \brief One candidate "blocker must go before blocked" pair with the evidence a learned
-/// model weighs: every occlusion edge of the graph and every segment that reaches into the
-/// blocked segment's lift corridor by a point or by its full box, before any threshold.
+/// model weighs: any pair with an occlusion edge either way, a seen point of the blocker in
+/// the blocked segment's lift corridor, or overlapping full-box footprints.
 struct BlockingPair {
   int blocker = -1;
   int blocked = -1;
@@ -94,8 +94,10 @@ private:
 /// \brief The edges into segment `i`: occlusion edges of the graph (ambiguous ones included:
 /// when unsure, removing one object too many is safer than lifting through one) and
 /// corridor intrusions by any other segment. The corridor starts at `i`'s top, or, when
-/// nothing of `i` is seen, at the bottom of its full box. Throws std::invalid_argument on
-/// bad indices.
+/// nothing of `i` is seen, at the bottom of its full box. With `params.model`: the candidate
+/// pairs the model accepts, as their occlusion edge, or as a corridor edge when the graph
+/// has none; each edge's strength is the probability. Throws std::invalid_argument on bad
+/// indices.
 std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, const OcclusionGraph& graph,
                                             const BlockingParams& params = {});
 

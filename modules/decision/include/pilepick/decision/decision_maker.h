@@ -47,7 +47,10 @@ struct DecisionParams {
 /// fraction), i.e. the most confident and most visible. Short-term: grasp the target when
 /// nothing blocks it; else grasp the preferred unblocked blocker (rankByPreference) that has
 /// a feasible grasp; when the class is not seen, sweep through its most probable hiding
-/// place. Long-term: pickingOrder of the target's blocking relation.
+/// place. Long-term: pickingOrder of the target's blocking relation. With a learned blocking
+/// judge (`params.blocking.model`), the short-term pick is the first of likelyPicks that has
+/// a grasp (past the first, only those right with `min_fallback_probability`), and the
+/// picking order starts with it.
 class DecisionMaker {
 public:
   /// \brief A decision-maker for this gripper and bin.
