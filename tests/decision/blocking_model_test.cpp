@@ -123,13 +123,15 @@ TEST(BlockingModel, EveryCandidatePairCarriesOneValuePerFeature) {
   Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.02, 0}, 0.05, 0.03, 0.03, 0.06),
                 boxSegment(3, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12), boxSegment(4, "far", {0.3, 0.3}, 0.05, 0.04, 0, 0.12)};
   const OcclusionGraph graph{4, {edge(1, 0), edge(2, 0)}};
-  const auto pairs = blockingCandidatesInto(0, segs, graph);
-  ASSERT_EQ(pairs.size(), 2u);  // the far box is no candidate
-  for (const auto& p : pairs) {
-    EXPECT_EQ(p.blocked, 0);
+  std::vector<BlockingPair> pairs;
+  for (const auto& p : blockingCandidates(segs, graph)) {
     ASSERT_EQ(p.features.size(), blockingFeatureNames().size());
     for (const double f : p.features) EXPECT_TRUE(std::isfinite(f));
+    EXPECT_NE(p.blocker, 3);  // the far box touches nothing
+    EXPECT_NE(p.blocked, 3);
+    if (p.blocked == 0) pairs.push_back(p);
   }
+  ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].blocker, 1);
   EXPECT_EQ(pairs[1].blocker, 2);
   // The box on top has its points over the target; the one beside has none.

@@ -81,12 +81,11 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   for (const auto& e : d.blocking) d.evidence.push_back(e.evidence);
   d.evidence.insert(d.evidence.end(), relation.cycleNotes().begin(), relation.cycleNotes().end());
   d.order = pickingOrder(relation, segments, params_.height_tie);
-  d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
-
   if (params_.blocking.model) {
     takeMostLikely(d, segments, graph, occupancy);
     return d;
   }
+  d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
 
   if (d.blockers.empty()) {
     d.next_object = d.target;
@@ -185,13 +184,13 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
   // The picking order starts with what is taken next.
   if (d.next_object == d.target) {
     d.order.assign(1, d.target);
-    d.evidence.push_back("picking order: the target alone");
+    d.evidence.push_back("picking order: " + list(d.order) + " (the target alone)");
     return;
   }
   auto at = std::find(d.order.begin(), d.order.end(), d.next_object);
   if (at != d.order.end()) d.order.erase(at);
   d.order.insert(d.order.begin(), d.next_object);
-  d.evidence.push_back("picking order, the next pick first: " + list(d.order));
+  d.evidence.push_back("picking order: " + list(d.order) + " (the next pick first, the target last)");
 }
 
 }  // namespace pilepick

@@ -18,9 +18,8 @@ std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const 
     double p;
   };
   std::vector<Pair> pairs;
-  for (int i = 0; i < n; ++i)
-    for (const BlockingPair& c : blockingCandidatesInto(i, segments, graph, params))
-      pairs.push_back({c.blocker, c.blocked, params.model->probability(c.features)});
+  for (const BlockingPair& c : blockingCandidates(segments, graph, params))
+    pairs.push_back({c.blocker, c.blocked, params.model->probability(c.features)});
 
   std::vector<LikelyPick> picks(n);
   for (int i = 0; i < n; ++i) picks[i].segment = i;

@@ -63,6 +63,13 @@ void checkIndices(const Segments& segments, const OcclusionGraph& graph) {
                                   " segments)");
 }
 
+std::vector<std::size_t> fullPixels(const Segments& segments) {
+  std::vector<std::size_t> out;
+  out.reserve(segments.size());
+  for (const auto& s : segments) out.push_back(countPixels(s.full));
+  return out;
+}
+
 void checkTarget(int i, const Segments& segments, const OcclusionGraph& graph) {
   if (i < 0 || i >= static_cast<int>(segments.size())) throw std::invalid_argument("segment " + std::to_string(i) + " does not exist");
   checkIndices(segments, graph);
@@ -112,7 +119,8 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
   return c;
 }
 
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t) {
+std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
+                               std::size_t t_full_px) {
   auto share = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
   const OcclusionEdge none;
   const OcclusionEdge& o = c.occlusion ? *c.occlusion : none;
@@ -151,8 +159,8 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
           b.score,
           std::log1p(1e4 * t_area),
           std::log1p(1e4 * b_area),
-          share(o.overlap_px, double(countPixels(t.full))),
-          share(o.overlap_px, double(countPixels(b.full))),
+          share(o.overlap_px, double(t_full_px)),
+          share(o.overlap_px, double(b_full_px)),
           seenShare(t),
           seenShare(b),
           t_sides[0], t_sides[1], t_sides[2],
@@ -176,16 +184,17 @@ const std::vector<std::string>& blockingFeatureNames() {
   return names;
 }
 
-std::vector<BlockingPair> blockingCandidatesInto(int i, const Segments& segments, const OcclusionGraph& graph,
-                                                 const BlockingParams& params) {
-  pair_check::checkTarget(i, segments, graph);
-  const pair_check::Corridor corridor = pair_check::corridorOf(segments[i], params);
+std::vector<BlockingPair> blockingCandidates(const Segments& segments, const OcclusionGraph& graph, const BlockingParams& params) {
+  pair_check::checkIndices(segments, graph);
+  const std::vector<std::size_t> full_px = pair_check::fullPixels(segments);
   std::vector<BlockingPair> out;
-  for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
-    if (j == i) continue;
-    const pair_check::PairCheck c = pair_check::checkPair(j, i, segments, graph, corridor, params);
-    if (!c.candidate()) continue;
-    out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i])});
+  for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
+    const pair_check::Corridor corridor = pair_check::corridorOf(segments[i], params);
+    for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
+      if (j == i) continue;
+      const pair_check::PairCheck c = pair_check::checkPair(j, i, segments, graph, corridor, params);
+      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], full_px[j], full_px[i])});
+    }
   }
   return out;
 }

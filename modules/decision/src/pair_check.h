@@ -1,6 +1,7 @@
 #pragma once
 // One candidate blocking pair, measured once: what the thresholds and a learned judge of
 // blocking.cpp both look at, and the features the judge takes.
+#include <cstddef>
 #include <vector>
 
 #include "footprint.h"
@@ -44,8 +45,13 @@ Corridor corridorOf(const Segment& t, const BlockingParams& params);
 PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph& graph, const Corridor& corridor,
                     const BlockingParams& params);
 
-// The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the blocked.
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t);
+// The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the
+// blocked, each with its full-mask pixel count (fullPixels).
+std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
+                               std::size_t t_full_px);
+
+// Each segment's full-mask pixel count, counted once for all its pairs.
+std::vector<std::size_t> fullPixels(const Segments& segments);
 
 // Throw std::invalid_argument when a graph edge, or segment i, names no segment.
 void checkIndices(const Segments& segments, const OcclusionGraph& graph);

@@ -1,8 +1,8 @@
 #include "pilepick/pipeline/decision_eval_job.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -206,23 +206,26 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
       .dump();
 }
 
+// A config's file path: relative ones are to the source tree.
+std::string inSourceTree(const std::string& path) {
+  return std::filesystem::path(path).is_absolute() ? path : std::string(PILEPICK_DATA_DIR) + "/" + path;
+}
+
 // Every candidate blocking pair of a frame, one CSV row each, labelled by the true shapes.
 void pairRows(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
               const std::vector<int>& object_of, const BlockingParams& params, std::vector<std::string>& rows) {
-  const Segments& segments = p.fusion.segments;
-  for (int i = 0; i < static_cast<int>(segments.size()); ++i)
-    for (const BlockingPair& c : blockingCandidatesInto(i, segments, p.fusion.graph, params)) {
-      const int a = objectOf(object_of, c.blocker), b = objectOf(object_of, c.blocked);
-      const bool real = a >= 0 && b >= 0 && std::binary_search(pile.blockers[b].begin(), pile.blockers[b].end(), a);
-      std::string row = segmenter + "," + std::to_string(index) + "," + std::to_string(c.blocker) + "," +
-                        std::to_string(c.blocked) + "," + std::to_string(a) + "," + std::to_string(b) + "," + (real ? "1" : "0");
-      for (const double f : c.features) {
-        char num[32];
-        std::snprintf(num, sizeof num, ",%.9g", f);
-        row += num;
-      }
-      rows.push_back(std::move(row));
+  for (const BlockingPair& c : blockingCandidates(p.fusion.segments, p.fusion.graph, params)) {
+    const int a = objectOf(object_of, c.blocker), b = objectOf(object_of, c.blocked);
+    const bool real = a >= 0 && b >= 0 && std::binary_search(pile.blockers[b].begin(), pile.blockers[b].end(), a);
+    std::string row = segmenter + "," + std::to_string(index) + "," + std::to_string(c.blocker) + "," +
+                      std::to_string(c.blocked) + "," + std::to_string(a) + "," + std::to_string(b) + "," + (real ? "1" : "0");
+    for (const double f : c.features) {
+      char num[32];
+      std::snprintf(num, sizeof num, ",%.9g", f);
+      row += num;
     }
+    rows.push_back(std::move(row));
+  }
 }
 
 }  // namespace
@@ -236,8 +239,6 @@ std::string blockingPairsHeader() {
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads,
                                                                      const DecisionEvalRecords& records) {
-  std::vector<std::string>* piles = records.piles;
-  std::vector<std::string>* scenes = records.scenes;
   const Catalog catalog = Catalog::load(catalog_path);
   const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
@@ -247,21 +248,17 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   job.threads = threads;
   if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
-    const std::filesystem::path model = cfg.model;
-    job.model = model.is_absolute() ? model.string() : std::string(PILEPICK_DATA_DIR) + "/" + cfg.model;
+    job.model = inSourceTree(cfg.model);
     net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
   std::map<std::string, BlockingModel> judges;
-  for (const auto& [segmenter, file] : cfg.blocking_models) {
-    const std::filesystem::path path = file;
-    judges.emplace(segmenter, loadBlockingModel(path.is_absolute() ? file : std::string(PILEPICK_DATA_DIR) + "/" + file));
-  }
+  for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
   for (int i = 0; i < cfg.piles; ++i) {
     const Pile pile = makePile(cfg, catalog, i);
-    if (scenes) scenes->push_back(encodeScene(pile.scene));
+    if (records.scenes) records.scenes->push_back(encodeScene(pile.scene));
     const TargetSpec target = targetOf(catalog, pile.target);
     for (auto& [segmenter, tally] : runs) {
       DecisionParams params;
@@ -281,7 +278,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
-      if (piles) piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
+      if (records.piles) records.piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
       if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params.blocking, *records.pairs);
       tally += score.tally;
     }

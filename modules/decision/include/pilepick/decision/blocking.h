@@ -50,9 +50,10 @@ struct BlockingPair {
 /// \brief The names of BlockingPair::features, in order.
 const std::vector<std::string>& blockingFeatureNames();
 
-/// \brief Every candidate pair into segment `i`. Throws std::invalid_argument on bad indices.
-std::vector<BlockingPair> blockingCandidatesInto(int i, const Segments& segments, const OcclusionGraph& graph,
-                                                 const BlockingParams& params = {});
+/// \brief Every candidate pair of the frame, by blocked segment, then blocker. Throws
+/// std::invalid_argument when a graph edge names no segment.
+std::vector<BlockingPair> blockingCandidates(const Segments& segments, const OcclusionGraph& graph,
+                                             const BlockingParams& params = {});
 
 /// \brief The blocking sub-graph of one target: every segment that must go before it, each
 /// edge with its reason. Cycles are broken when it is built: the weakest edge of each cycle

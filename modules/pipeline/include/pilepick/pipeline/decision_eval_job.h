@@ -15,10 +15,10 @@ namespace pilepick {
 struct DecisionEvalRecords {
   std::vector<std::string>* piles = nullptr;   ///< one JSON line per pile and segmenter
   std::vector<std::string>* scenes = nullptr;  ///< each pile as a scene file
-  /// \brief One CSV row per candidate blocking pair of every frame (blockingCandidatesInto,
-  /// every segment), under blockingPairsHeader(): the segmenter, the pile, the two segments,
-  /// the true objects they stand for, whether the first truly blocks the second, then the
-  /// pair's features. What `pilepick train-blocking` learns from.
+  /// \brief One CSV row per candidate blocking pair of every frame (blockingCandidates),
+  /// under blockingPairsHeader(): the segmenter, the pile, the two segments, the true objects
+  /// they stand for, whether the first truly blocks the second, then the pair's features.
+  /// What `pilepick train-blocking` learns from.
   std::vector<std::string>* pairs = nullptr;
 };
 
