@@ -21,7 +21,7 @@ $pilepick dataset generate --config configs/datagen/crowded-train.yaml --out dat
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
-# The learned blocking judges: every candidate blocking pair of 600 simulated piles with
+# The learned blocking judges: every candidate blocking pair of 1800 simulated piles with
 # the truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
 $pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
 for segmenter in oracle net; do

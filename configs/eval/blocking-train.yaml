@@ -1,7 +1,9 @@
 # The piles the learned blocking judges learn from (`eval-decisions --pairs`, then
 # `train-blocking`): another seed than the tuning piles (decisions-val*) and thesis-test.
+# About an hour on two cores; `first_pile` splits it into runs (train-blocking takes their
+# tables together).
 name: blocking-train
-piles: 600
+piles: 1800
 objects: 12
 classes: all
 seed: 4040

@@ -1,4 +1,5 @@
 // pilepick decide and eval-decisions as a user runs them.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -117,7 +118,9 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
     const json pile = json::parse(line);
     EXPECT_FALSE(pile["target"].get<std::string>().empty());
     EXPECT_TRUE(pile["edges"].is_array());
-    if (pile["found"].get<bool>()) EXPECT_TRUE(pile["truth"]["target_blockers"].is_array());
+    if (pile["found"].get<bool>()) {
+      EXPECT_TRUE(pile["truth"]["target_blockers"].is_array());
+    }
     correct += pile["correct"].get<bool>();
     if (n == 0) first = pile;
   }
@@ -132,6 +135,33 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
             0);
   const json d = load(replay / "decision.json");
   EXPECT_EQ(d["next_object"], first["next_object"].is_null() ? json(-1) : first["next_object"]["segment"]);
+}
+
+// A long run split at first_pile gives the piles, lines and pairs of the whole run.
+TEST(EvalDecisionsCli, ARunInPartsDecidesEachPileAsTheWholeRunDoes) {
+  const TempDir dir;
+  const std::string common = "objects: 8\nseed: 5\nhidden_target_share: 0.25\nsegmenters: [oracle]\n";
+  const std::string whole = dir.write("whole.yaml", "name: split\npiles: 3\n" + common);
+  const std::string part = dir.write("part.yaml", "name: split\npiles: 2\nfirst_pile: 1\n" + common);
+  auto linesOf = [&](const std::string& config, const std::string& name) {
+    const fs::path out = dir.path() / name;
+    const CliResult r = runPilepick("eval-decisions --config " + config + " --pairs --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> lines;
+    for (const char* file : {"decisions_piles.jsonl", "blocking_pairs.csv"}) {
+      std::ifstream in(out / file);
+      for (std::string line; std::getline(in, line);) lines.push_back(line);
+    }
+    return lines;
+  };
+  const std::vector<std::string> all = linesOf(whole, "whole"), tail = linesOf(part, "part");
+  std::vector<std::string> expected;
+  for (const std::string& line : all) {
+    const bool first_pile_line = line.rfind("{", 0) == 0 ? json::parse(line)["pile"] == 0 : line.rfind("oracle,0,", 0) == 0;
+    if (!first_pile_line) expected.push_back(line);
+  }
+  ASSERT_LT(expected.size(), all.size());  // pile 0 had lines to leave out
+  EXPECT_EQ(tail, expected);
 }
 
 TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {
@@ -227,7 +257,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   std::string nan = csv;
   const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
   nan.replace(last, end - last, "nan");
-  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: over_rise_beyond_thickness: 'nan' is not a finite number");
+  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: class_sides_known: 'nan' is not a finite number");
   rejects(runPilepick("train-blocking --segmenter net --pairs " + pairs.string() + " --out " + model.string(), dir),
           "no pair of segmenter 'net'");
 

@@ -141,6 +141,47 @@ TEST(BlockingModel, EveryCandidatePairCarriesOneValuePerFeature) {
   EXPECT_EQ(pairs[1].features[over], 0);
 }
 
+TEST(BlockingModel, PairFeaturesTellWhatEachObjectIsAndHowHighItsSurfaceLies) {
+  // A box resting on the target, and a taller one standing beside it.
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.02, 0}, 0.05, 0.03, 0.03, 0.06),
+                boxSegment(3, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12)};
+  const OcclusionGraph graph{3, {edge(1, 0), edge(2, 0)}};
+  BlockingParams params;
+  params.class_size = {{1, {0.10, 0.03, 0.04}}, {2, {0.06, 0.05, 0.03}}};
+  const auto& names = blockingFeatureNames();
+  auto into = [&](int blocker, const BlockingParams& p) {
+    for (const auto& pair : blockingCandidates(segs, graph, p))
+      if (pair.blocker == blocker && pair.blocked == 0) return pair.features;
+    ADD_FAILURE() << "no pair " << blocker << " -> 0";
+    return std::vector<double>(names.size(), 0.0);
+  };
+  auto at = [&](const std::vector<double>& f, const std::string& name) {
+    const auto k = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(k, names.end()) << name;
+    return k == names.end() ? 0.0 : f[k - names.begin()];
+  };
+  const std::vector<double> on = into(1, params), beside = into(2, params);
+  // The classes' sizes, shortest first; the third class is not listed.
+  EXPECT_DOUBLE_EQ(at(on, "blocked_class_side_0"), 0.03);
+  EXPECT_DOUBLE_EQ(at(on, "blocked_class_side_1"), 0.04);
+  EXPECT_DOUBLE_EQ(at(on, "blocked_class_side_2"), 0.10);
+  EXPECT_DOUBLE_EQ(at(on, "blocker_class_side_0"), 0.03);
+  EXPECT_DOUBLE_EQ(at(on, "blocker_class_side_2"), 0.06);
+  EXPECT_EQ(at(on, "class_sides_known"), 1.0);
+  EXPECT_EQ(at(beside, "blocker_class_side_2"), 0.0);
+  EXPECT_EQ(at(beside, "class_sides_known"), 0.0);
+  EXPECT_EQ(at(into(1, BlockingParams{}), "blocked_class_side_2"), 0.0);
+  // The box on top is seen no lower than the target's top; the one beside stands on the floor.
+  EXPECT_NEAR(at(on, "blocker_lowest_above_blocked_top"), 0.03, 1e-6);
+  EXPECT_NEAR(at(beside, "blocker_lowest_above_blocked_top"), 0.09, 1e-6);
+  EXPECT_NEAR(at(on, "blocker_standing"), 0.03, 1e-6);
+  EXPECT_NEAR(at(beside, "blocker_standing"), 0.12, 1e-6);
+  EXPECT_NEAR(at(on, "blocked_standing"), 0.03, 1e-6);
+  // Its points over the target all rise by its thickness.
+  EXPECT_NEAR(at(on, "over_rise_low"), 0.03, 1e-6);
+  EXPECT_NEAR(at(on, "over_rise_high"), 0.03, 1e-6);
+}
+
 TEST(BlockingModel, TheRelationKeepsExactlyThePairsTheJudgeAccepts) {
   Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.02, 0}, 0.05, 0.03, 0.03, 0.06),
                 boxSegment(3, "beside", {0, 0.045}, 0.05, 0.04, 0, 0.12)};
@@ -178,6 +219,12 @@ TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
   EXPECT_GT(picks[0].free, 0.8);
   EXPECT_NEAR(picks[0].useful, 0.95 * 0.95, 1e-9);
   EXPECT_NEAR(picks[0].score, picks[0].free * picks[0].useful, 1e-12);
+  // Ranked with the chain's probability under a root; with the exponent at 1, by the score.
+  EXPECT_NEAR(picks[0].rank, picks[0].free * std::pow(picks[0].useful, params.useful_exponent), 1e-12);
+  EXPECT_GT(picks[0].rank, picks[0].score);
+  params.useful_exponent = 1;
+  for (const auto& p : likelyPicks(0, segs, graph, params)) EXPECT_DOUBLE_EQ(p.rank, p.score);
+  params.useful_exponent = 0.5;
   for (const auto& p : picks) {
     if (p.segment == 0) {
       EXPECT_EQ(p.useful, 1.0);
@@ -205,7 +252,7 @@ TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
   EXPECT_EQ(d.action.grasp.segment, 2);
   EXPECT_EQ(d.next_object, 2);
   EXPECT_EQ(d.order, (std::vector<int>{2, 1, 0}));
-  EXPECT_NE(d.action.reason.find("the most probably right pick"), std::string::npos) << d.action.reason;
+  EXPECT_NE(d.action.reason.find("the most likely pick"), std::string::npos) << d.action.reason;
 }
 
 TEST(LikelyPicks, AnUnlikelyPickIsNotGraspedWhenTheLikelyOneHasNoHold) {

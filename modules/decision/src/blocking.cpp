@@ -80,7 +80,7 @@ std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, con
     if (j == i) continue;
     checks[j] = checkPair(j, i, segments, graph, corridor, params);
     if (params.model && checks[j].candidate())
-      probability[j] = params.model->probability(featuresOf(checks[j], segments[j], segments[i], full_px[j], full_px[i]));
+      probability[j] = params.model->probability(featuresOf(checks[j], segments[j], segments[i], full_px[j], full_px[i], params));
   }
   auto learned = [&](BlockingEdge e) {
     e.strength = probability[e.blocker];

@@ -81,24 +81,29 @@ BlockingModel fitBlockingModel(const std::vector<std::string>& features, const E
   double b2 = std::log(positives / (n - positives));
   Adam a1(w1.size()), ab1(b1.size()), a2(w2.size()), ab2(1);
 
+  // Per-row buffers, allocated once: each is as large as the training set.
+  Eigen::MatrixXd act(n, h), back(n, h);  // n x h
+  Eigen::VectorXd logits(n), err(n);
   for (int t = 1; t <= fit.iterations; ++t) {
     // Forward, then the mean log-loss gradient, backwards.
-    Eigen::MatrixXd act;  // n x h
-    Eigen::VectorXd logits;
     if (h) {
-      act = ((z * w1.transpose()).rowwise() + b1.transpose()).array().tanh().matrix();
-      logits = (act * w2).array() + b2;
+      act.noalias() = z * w1.transpose();
+      act.rowwise() += b1.transpose();
+      act = act.array().tanh();
+      logits.noalias() = act * w2;
     } else {
-      logits = (z * w2).array() + b2;
+      logits.noalias() = z * w2;
     }
-    const Eigen::VectorXd err = logits.unaryExpr([](double v) { return sigmoid(v); }) - y;  // dLoss/dlogit
+    logits.array() += b2;
+    err = logits.unaryExpr([](double v) { return sigmoid(v); }) - y;  // dLoss/dlogit
     const double inv = 1.0 / double(n);
     Eigen::VectorXd g2 = h ? Eigen::VectorXd(act.transpose() * err) : Eigen::VectorXd(z.transpose() * err);
     g2 = g2 * inv + fit.weight_decay * w2;
     Eigen::ArrayXd gb2(1);
     gb2[0] = err.sum() * inv;
     if (h) {
-      const Eigen::MatrixXd back = (err * w2.transpose()).array() * (1.0 - act.array().square());  // n x h
+      back.noalias() = err * w2.transpose();
+      back.array() *= 1.0 - act.array().square();
       Eigen::MatrixXd g1 = back.transpose() * z * inv + fit.weight_decay * w1;
       const Eigen::VectorXd gb1 = back.colwise().sum().transpose() * inv;
       a1.step(Eigen::Map<Eigen::ArrayXd>(w1.data(), w1.size()), Eigen::Map<const Eigen::ArrayXd>(g1.data(), g1.size()),

@@ -143,15 +143,21 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
 void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph,
                                    const OccupancyQuery* occupancy) const {
   const std::vector<LikelyPick> picks = likelyPicks(d.target, segments, graph, params_.blocking);
-  std::string line = "most probably right to take next (P free x P target or blocking it):";
+  std::string line = "most likely to take next (P free x P target or blocking it):";
   for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +
             text::num("%.2f", picks[k].useful) + (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
   d.evidence.push_back(line);
   d.next_object = picks.front().segment;
   std::string failures;
+  int unlikely = 0;
   for (std::size_t k = 0; k < picks.size(); ++k) {
     const LikelyPick& c = picks[k];
+    // Past the first pick, only one more likely right than wrong is worth the trip.
+    if (k > 0 && c.score < params_.min_fallback_probability) {
+      ++unlikely;
+      continue;
+    }
     auto candidates = grasps_.estimate(segments[c.segment], c.segment, occupancy);
     const GraspCandidate* best = bestGrasp(candidates);
     if (!best) {
@@ -163,24 +169,21 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       if (c.segment == d.target && k == 0) break;
       continue;
     }
-    // Past the most probable pick, only one more likely right than wrong is worth the trip.
-    if (k > 0 && c.score < params_.min_fallback_probability) {
-      d.evidence.push_back(text::segment(segments, c.segment) + " has a grasp but is right with probability " +
-                           text::num("%.2f", c.score) + " only: no grasp chosen");
-      break;
-    }
     d.next_object = c.segment;
     d.action.kind = ActionKind::Grasp;
     d.action.grasp = {c.segment, best->pose, best->opening, {}};
     d.action.reason = (c.segment == d.target ? "the target" : text::segment(segments, c.segment)) + " is free with probability " +
                       text::num("%.2f", c.free) +
                       (c.segment == d.target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
-                      (k == 0 ? ": the most probably right pick" : ": the more probable picks have no grasp") + "; grasp score " +
+                      (k == 0 ? ": the most likely pick" : ": the more likely picks have no grasp") + "; grasp score " +
                       text::num("%.2f", best->score);
     d.action.grasp.candidates = std::move(candidates);
     break;
   }
-  if (d.action.kind != ActionKind::Grasp) d.action.reason = "no grasp for the most probable picks: " + failures;
+  if (unlikely > 0 && d.action.kind != ActionKind::Grasp)
+    d.evidence.push_back(std::to_string(unlikely) + " more picks are right with a probability below " +
+                         text::num("%.2f", params_.min_fallback_probability) + ": not tried");
+  if (d.action.kind != ActionKind::Grasp) d.action.reason = "no grasp for the likely picks: " + failures;
   // The picking order starts with what is taken next.
   if (d.next_object == d.target) {
     d.order.assign(1, d.target);

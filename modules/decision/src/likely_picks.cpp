@@ -1,6 +1,7 @@
 #include "pilepick/decision/likely_picks.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -42,10 +43,11 @@ std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const 
   for (auto& c : picks)
     if (c.useful > 0) {
       c.score = c.free * c.useful;
+      c.rank = c.free * std::pow(c.useful, params.useful_exponent);
       out.push_back(c);
     }
   std::stable_sort(out.begin(), out.end(), [&](const LikelyPick& a, const LikelyPick& b) {
-    if (a.score != b.score) return a.score > b.score;
+    if (a.rank != b.rank) return a.rank > b.rank;
     return a.segment == target && b.segment != target;
   });
   return out;

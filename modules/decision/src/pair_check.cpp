@@ -52,6 +52,31 @@ std::array<double, 3> sides(const Segment& s) {
   return d;
 }
 
+// The class's size, shortest first; zeros when the class is not listed.
+std::array<double, 3> classSides(const Segment& s, const BlockingParams& params) {
+  const auto it = params.class_size.find(s.class_id);
+  if (it == params.class_size.end() || !it->second.allFinite()) return {0, 0, 0};
+  std::array<double, 3> d{std::abs(it->second.x()), std::abs(it->second.y()), std::abs(it->second.z())};
+  for (double& v : d) v = std::min(v, 1.0);
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+// The lowest seen point of `s` (world z), or `fallback` when nothing of it is seen.
+double lowestSeen(const Segment& s, double fallback) {
+  double low = std::numeric_limits<double>::infinity();
+  for (const auto& p : s.points)
+    if (p.allFinite()) low = std::min(low, double(p.z()));
+  return std::isfinite(low) ? low : fallback;
+}
+
+// How high the segment's top stands over the bottom of its full box: about its own height
+// on the floor, more when it rests on others.
+double standing(const Segment& s) {
+  if (!footprint::valid(s.full_box)) return 0;
+  return std::clamp(finiteOr(topHeight(s) - footprint::bottom(s.full_box), 0.0), 0.0, 0.5);
+}
+
 }  // namespace
 
 void checkIndices(const Segments& segments, const OcclusionGraph& graph) {
@@ -99,8 +124,10 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
       if (p.allFinite() && footprint::contains(area, p.head<2>().cast<double>())) rise.push_back(p.z() - top);
     c.over_points = static_cast<int>(rise.size());
     if (!rise.empty()) {
-      std::nth_element(rise.begin(), rise.begin() + rise.size() / 2, rise.end());
+      std::sort(rise.begin(), rise.end());
       c.over_rise = rise[rise.size() / 2];
+      c.over_rise_low = rise[rise.size() / 10];
+      c.over_rise_high = rise[rise.size() * 9 / 10];
     }
   }
   if (corridor.area_m2 <= 0) return c;
@@ -120,7 +147,7 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
 }
 
 std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
-                               std::size_t t_full_px) {
+                               std::size_t t_full_px, const BlockingParams& params) {
   auto share = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
   const OcclusionEdge none;
   const OcclusionEdge& o = c.occlusion ? *c.occlusion : none;
@@ -132,6 +159,12 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
   // What lies on the blocked object shows its top about its own thickness above the blocked
   // top; a taller neighbour standing beside it rises far more.
   const double rise = std::clamp(c.over_rise, -0.3, 0.3);
+  const auto t_class = classSides(t, params), b_class = classSides(b, params);
+  // Something resting on the blocked object is seen no lower than about its top; a
+  // neighbour standing beside it shows its side further down.
+  const double t_top = topHeight(t);
+  const double low_above = b.hidden() ? 0.0 : std::clamp(finiteOr(lowestSeen(b, t_top) - t_top, 0.0), -0.3, 0.3);
+  const bool over = c.over_points > 0;
   return {c.occlusion ? 1.0 : 0.0,
           o.ambiguous ? 1.0 : 0.0,
           std::log1p(o.overlap_px),
@@ -166,7 +199,15 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
           t_sides[0], t_sides[1], t_sides[2],
           b_sides[0], b_sides[1], b_sides[2],
           rise,
-          c.over_points > 0 ? rise - b_sides[0] : 0.0};
+          c.over_points > 0 ? rise - b_sides[0] : 0.0,
+          over ? std::clamp(c.over_rise_low, -0.3, 0.3) : 0.0,
+          over ? std::clamp(c.over_rise_high, -0.3, 0.3) : 0.0,
+          low_above,
+          standing(t),
+          standing(b),
+          t_class[0], t_class[1], t_class[2],
+          b_class[0], b_class[1], b_class[2],
+          t_class[2] > 0 && b_class[2] > 0 ? 1.0 : 0.0};
 }
 
 }  // namespace pair_check
@@ -180,7 +221,10 @@ const std::vector<std::string>& blockingFeatureNames() {
       "blocker_hidden_fraction", "blocked_hidden", "blocker_hidden",   "blocked_score",       "blocker_score",
       "log_blocked_area", "log_blocker_area", "overlap_share_of_blocked", "overlap_share_of_blocker",
       "blocked_seen_share", "blocker_seen_share", "blocked_side_0", "blocked_side_1", "blocked_side_2",
-      "blocker_side_0",   "blocker_side_1",   "blocker_side_2",   "over_rise",          "over_rise_beyond_thickness"};
+      "blocker_side_0",   "blocker_side_1",   "blocker_side_2",   "over_rise",          "over_rise_beyond_thickness",
+      "over_rise_low",    "over_rise_high",   "blocker_lowest_above_blocked_top", "blocked_standing", "blocker_standing",
+      "blocked_class_side_0", "blocked_class_side_1", "blocked_class_side_2",
+      "blocker_class_side_0", "blocker_class_side_1", "blocker_class_side_2", "class_sides_known"};
   return names;
 }
 
@@ -193,7 +237,7 @@ std::vector<BlockingPair> blockingCandidates(const Segments& segments, const Occ
     for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
       if (j == i) continue;
       const pair_check::PairCheck c = pair_check::checkPair(j, i, segments, graph, corridor, params);
-      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], full_px[j], full_px[i])});
+      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], full_px[j], full_px[i], params)});
     }
   }
   return out;

@@ -19,6 +19,7 @@ struct PairCheck {
   // image (a taller neighbour, seen at a slant), and lifting i does not move it. -1: unknown.
   int over_points = -1;
   double over_rise = 0;      // median height of those points above i's top (m)
+  double over_rise_low = 0, over_rise_high = 0;  // their 10th and 90th percentiles (m)
   int corridor_points = 0;   // seen points of j above i's top inside its corridor
   double box_overlap = 0;    // j's full-box footprint over i's corridor, of the smaller one
   double box_rise = 0;       // how far j's full box rises above the corridor floor (m)
@@ -48,7 +49,7 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
 // The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the
 // blocked, each with its full-mask pixel count (fullPixels).
 std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
-                               std::size_t t_full_px);
+                               std::size_t t_full_px, const BlockingParams& params);
 
 // Each segment's full-mask pixel count, counted once for all its pairs.
 std::vector<std::size_t> fullPixels(const Segments& segments);

@@ -163,6 +163,7 @@ Decision runDecideJob(const DecideJob& job) {
   }
   std::optional<BlockingModel> judge;
   DecisionParams params;
+  params.blocking.class_size = catalog.sizes();
   if (!judge_file.empty() && judge_file != "none") params.blocking.model = &judge.emplace(loadBlockingModel(judge_file));
   const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{}, params);
   Decision d;

@@ -255,13 +255,15 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
   std::map<std::string, BlockingModel> judges;
   for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
+  const std::map<int, Eigen::Vector3d> class_size = catalog.sizes();
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
-  for (int i = 0; i < cfg.piles; ++i) {
+  for (int i = cfg.first_pile; i < cfg.first_pile + cfg.piles; ++i) {
     const Pile pile = makePile(cfg, catalog, i);
     if (records.scenes) records.scenes->push_back(encodeScene(pile.scene));
     const TargetSpec target = targetOf(catalog, pile.target);
     for (auto& [segmenter, tally] : runs) {
       DecisionParams params;
+      params.blocking.class_size = class_size;
       const auto judge = judges.find(segmenter);
       if (judge != judges.end()) params.blocking.model = &judge->second;
       const DecisionMaker maker(gripper, binGeometry(pile.scene.bin), params);

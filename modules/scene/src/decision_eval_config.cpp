@@ -8,10 +8,11 @@ namespace pilepick {
 
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold", "blocking_models"});
+  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold", "blocking_models"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
+  c.first_pile = static_cast<int>(yaml::boundedInt(root, "first_pile", c.first_pile, 0, 100000));
   c.objects = static_cast<int>(yaml::boundedInt(root, "objects", c.objects, 1, 100));
   c.seed = static_cast<std::uint64_t>(yaml::boundedInt(root, "seed", 0, 0, 1L << 62));
   c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);

@@ -2,8 +2,11 @@
 /// \file
 /// \brief Which segments must be removed before a target can be lifted straight up: those
 /// covering it (occlusion graph, transitively) and those intruding into its lift corridor.
+#include <map>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "pilepick/core/action.h"
 #include "pilepick/core/occlusion_graph.h"
@@ -36,6 +39,14 @@ struct BlockingParams {
   /// `min_*` thresholds above: a pair blocks when its probability reaches `min_probability`.
   const BlockingModel* model = nullptr;
   double min_probability = 0.5;
+  /// \brief The next pick is the one most free of blockers and most surely useful, ranked
+  /// by P(free) x P(useful) ^ this. A chain's probability multiplies its pairs as if they were
+  /// independent, and pairs seen in the same overlaps are not: a root keeps a long chain
+  /// from losing to a shorter, less sure one (1: rank by the joint probability).
+  double useful_exponent = 0.5;
+  /// \brief Per class id, the size of its objects (any order), for the judge: what can reach
+  /// over an object depends on what each of the two is. A class not listed gives zeros.
+  std::map<int, Eigen::Vector3d> class_size;
 };
 
 /// \brief One candidate "blocker must go before blocked" pair with the evidence a learned

@@ -17,11 +17,12 @@ struct LikelyPick {
   int segment = -1;
   double free = 1;    ///< P(nothing lies on it): the product of 1 - P(j blocks it) over the other segments
   double useful = 0;  ///< P(it is the target or blocks it): 1 for the target, else the most probable chain of blocking pairs to it
-  double score = 0;   ///< free x useful
+  double score = 0;   ///< free x useful: the probability that taking it is right
+  double rank = 0;    ///< free x useful ^ BlockingParams::useful_exponent: what the picks are ordered by
 };
 
-/// \brief The target and every segment with a chain of candidate pairs into it, most
-/// probably right first (ties: the target, then the lower index). Requires `params.model`;
+/// \brief The target and every segment with a chain of candidate pairs into it, by rank,
+/// highest first (ties: the target, then the lower index). Requires `params.model`;
 /// throws std::invalid_argument without it or on bad indices.
 std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const OcclusionGraph& graph,
                                     const BlockingParams& params);

@@ -16,6 +16,7 @@ class Catalog;
 struct DecisionEvalConfig {
   std::string name;
   int piles = 100;
+  int first_pile = 0;                     ///< the index of the first pile: a long run can go in parts
   int objects = 12;                       ///< per pile
   std::vector<std::string> classes;       ///< drawn from uniformly
   std::uint64_t seed = 0;                 ///< pile i draws everything from (seed, i)
