@@ -28,7 +28,6 @@ void addDecide(CLI::App& app) {
                   "(datasets/models/blocking-SEGMENTER.json); \"none\": the thresholds");
   cmd->add_option("--gripper", job->gripper, "Gripper (YAML)")->capture_default_str();
   cmd->add_option("--catalog", job->perceive.catalog, "Object catalog (YAML)")->capture_default_str();
-  cmd->add_option("--threads", job->perceive.threads, "Threads (0: all cores)");
   cmd->add_option("--out", job->out, "Output folder: decision.json, decision.png")->required();
   cmd->callback([job] {
     if (job->perceive.scene.empty() && job->perception.empty())

@@ -21,7 +21,7 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--config", args->config, "Evaluation config (configs/eval/*.yaml)")->required();
   cmd->add_option("--out", args->out, "Folder for decisions_eval.json, decisions_eval.md and decisions_piles.jsonl (one line per pile)")->required();
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
+  cmd->add_option("--threads", args->threads, "Piles simulated and decided at once (0: one per core)");
   cmd->add_flag("--scenes", args->scenes, "Also write every pile as piles/pile_NNN.yaml, to replay it with pilepick decide");
   cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
   cmd->callback([args] {

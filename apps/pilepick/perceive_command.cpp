@@ -29,7 +29,6 @@ void addPerceive(CLI::App& app) {
                   "Pixels shaved off full masks before the occlusion vote (default: 3 for net, 0 otherwise)")
       ->check(CLI::Range(0, 50));
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
-  cmd->add_option("--threads", job->threads, "Threads (0: all cores)");
   cmd->add_option("--out", job->out, "Output folder")->required();
   cmd->callback([job] {
     const int n = runPerceiveJob(*job);

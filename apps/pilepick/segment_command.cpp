@@ -22,7 +22,6 @@ void addSegment(CLI::App& app) {
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
   cmd->add_option("--views", job->views, "Mirror views averaged: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}))->capture_default_str();
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
-  cmd->add_option("--threads", job->threads, "Threads (0: all cores)");
   cmd->callback([job] {
     const int n = runSegmentJob(*job);
     std::cout << "segmented " << n << " images -> " << (std::filesystem::path(job->out) / "predictions.json").string() << "\n";

@@ -1,6 +1,6 @@
 # The piles the learned blocking judges learn from (`eval-decisions --pairs`, then
 # `train-blocking`): another seed than the tuning piles (decisions-val*) and thesis-test.
-# About an hour on two cores; `first_pile` splits it into runs (train-blocking takes their
+# About 25 min on two cores; `first_pile` splits it into runs (train-blocking takes their
 # tables together).
 name: blocking-train
 piles: 1800

@@ -7,6 +7,7 @@ pilepick_module(core
   src/camera_fit.cpp
   src/mask.cpp
   src/mesh.cpp
+  src/parallel.cpp
   src/pcd_writer.cpp
   src/progress.cpp
   src/rle.cpp

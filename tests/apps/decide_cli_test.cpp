@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -162,6 +163,27 @@ TEST(EvalDecisionsCli, ARunInPartsDecidesEachPileAsTheWholeRunDoes) {
   }
   ASSERT_LT(expected.size(), all.size());  // pile 0 had lines to leave out
   EXPECT_EQ(tail, expected);
+}
+
+// Piles decided in parallel, the learned masks among them, give the bytes of one at a time.
+TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
+  const TempDir dir;
+  const std::string config = dir.write("both.yaml", "name: both\npiles: 3\nobjects: 8\nseed: 5\nsegmenters: [net, oracle]\n");
+  auto run = [&](int threads) {
+    const fs::path out = dir.path() / ("t" + std::to_string(threads));
+    const CliResult r = runPilepick("eval-decisions --threads " + std::to_string(threads) + " --config " + config +
+                                        " --pairs --out " + out.string(),
+                                    dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  };
+  const fs::path one = run(1), two = run(2);
+  for (const char* file : {"decisions_piles.jsonl", "blocking_pairs.csv", "decisions_eval.json"}) {
+    std::ifstream a(one / file), b(two / file);
+    const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(sa.empty()) << file;
+    EXPECT_EQ(sa, sb) << file;
+  }
 }
 
 TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {

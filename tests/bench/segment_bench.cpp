@@ -29,7 +29,7 @@ const Frame& frame() {
 
 void forwardOnly(benchmark::State& state) {
   net::CenterMaskNet model = net::loadModel(kModel);
-  torch::set_num_threads(2);
+  torch::set_num_threads(2);  // as NetSegmenter runs it
   const Image<std::uint8_t> rgb = resizeRgb(frame().rgb, model->shape.input_width, model->shape.input_height);
   const Image<float> depth = resizeDepth(frame().depth, model->shape.input_width, model->shape.input_height);
   torch::NoGradGuard no_grad;
@@ -41,7 +41,7 @@ void forwardOnly(benchmark::State& state) {
 void segmentFrame(benchmark::State& state, int views) {
   NetDecode decode;
   decode.views = views;
-  NetSegmenter net(kModel, decode, 2);
+  NetSegmenter net(kModel, decode);
   std::size_t found = net.segment({&frame().rgb, &frame().depth, 0}).size();  // warm-up
   for (auto _ : state) found = net.segment({&frame().rgb, &frame().depth, 0}).size();
   state.counters["instances"] = static_cast<double>(found);

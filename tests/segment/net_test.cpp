@@ -99,12 +99,15 @@ TEST(Net, SaveThenLoadGivesIdenticalOutputs) {
   EXPECT_TRUE(torch::equal(a.heatmap, b.heatmap));
   EXPECT_TRUE(torch::equal(a.boxes, b.boxes));
   EXPECT_EQ(back->shape.class_ids, model->shape.class_ids);
-  // And through the public segmenter: the same file twice gives the same instances.
+  // And through the public segmenter: the same file twice gives the same instances, even
+  // when something else in the process has set libtorch's thread count meanwhile.
   NetDecode d;
   d.score_threshold = 0.0f;
   d.max_instances = 5;
-  NetSegmenter one(path, d, 1), two(path, d, 1);
-  const Instances i1 = one.segment({&s.rgb, &s.depth, 0}), i2 = two.segment({&s.rgb, &s.depth, 0});
+  NetSegmenter one(path, d), two(path, d);
+  const Instances i1 = one.segment({&s.rgb, &s.depth, 0});
+  torch::set_num_threads(1);
+  const Instances i2 = two.segment({&s.rgb, &s.depth, 0});
   ASSERT_EQ(i1.size(), i2.size());
   for (std::size_t k = 0; k < i1.size(); ++k) {
     EXPECT_EQ(i1[k].full.data, i2[k].full.data);
@@ -160,7 +163,7 @@ TEST(Net, MirrorAverageIsMirrorSymmetric) {
     NetDecode d;
     d.score_threshold = 0.1f;
     d.views = views;
-    NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), d, 1);
+    NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), d);
     // At the network's input size, so that no resampling breaks the symmetry.
     const Image<std::uint8_t> rgb = resizeRgb(f.rgb, net.shape().input_width, net.shape().input_height), rgb_m = mirrored(rgb);
     const Image<float> depth = resizeDepth(f.depth, net.shape().input_width, net.shape().input_height), depth_m = mirrored(depth);
@@ -183,7 +186,7 @@ TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
   const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
   NetDecode low;
   low.mask_threshold = 0.2f;
-  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), low, 1);
+  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), low);
   const Instances a = net.segment({&f.rgb, &f.depth, 0});
   ASSERT_GE(a.size(), 4u);
   for (const Instance& i : a) {
@@ -196,6 +199,6 @@ TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
     EXPECT_GT(countPixels(i.sure), countPixels(i.full) / 2);
   }
   // Cut at the sure threshold itself, the whole mask is sure: no separate part.
-  NetSegmenter plain(pilepick::testing::sourcePath("datasets/models/full.pt"), NetDecode{}, 1);
+  NetSegmenter plain(pilepick::testing::sourcePath("datasets/models/full.pt"), NetDecode{});
   for (const Instance& i : plain.segment({&f.rgb, &f.depth, 0})) EXPECT_TRUE(i.sure.empty());
 }

@@ -3,18 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/file_names.h"
 #include "pilepick/core/error.h"
+#include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
 #include "pilepick/dataset/bop_writer.h"
@@ -162,27 +160,10 @@ GenerateReport generateDataset(const GenerateOptions& o) {
   }
   Stage stage;
   Progress progress("scenes", todo.size(), o.quiet);
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const int threads = std::max(1, std::min<int>(o.threads > 0 ? o.threads : std::thread::hardware_concurrency(),
-                                                static_cast<int>(todo.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (std::size_t k; (k = next++) < todo.size();) {
-        try {
-          makeScene(c, catalog, root, todo[k], stage);
-          progress.tick();
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-          next = todo.size();
-        }
-      }
-    });
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  forEachIndex(todo.size(), o.threads, [&](std::size_t k) {
+    makeScene(c, catalog, root, todo[k], stage);
+    progress.tick();
+  });
   if (!todo.empty()) progress.finish();
   report.made = static_cast<int>(todo.size());
 

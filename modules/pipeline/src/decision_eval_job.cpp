@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
@@ -246,7 +247,6 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   PerceiveJob job;
   job.score_threshold = static_cast<float>(cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
-  job.threads = threads;
   if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
     job.model = inSourceTree(cfg.model);
     net = perceptionNet(job);
@@ -256,12 +256,22 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   std::map<std::string, BlockingModel> judges;
   for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
   const std::map<int, Eigen::Vector3d> class_size = catalog.sizes();
+  // Piles run in parallel; what each records is put in pile order afterwards.
+  struct PileRecords {
+    std::vector<DecisionTally> tallies;
+    std::vector<std::string> lines, pairs;
+    std::string scene;
+  };
+  std::vector<PileRecords> done(static_cast<std::size_t>(cfg.piles));
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
-  for (int i = cfg.first_pile; i < cfg.first_pile + cfg.piles; ++i) {
+  forEachIndex(done.size(), threads, [&](std::size_t k) {
+    const int i = cfg.first_pile + static_cast<int>(k);
+    PileRecords& out = done[k];
     const Pile pile = makePile(cfg, catalog, i);
-    if (records.scenes) records.scenes->push_back(encodeScene(pile.scene));
+    if (records.scenes) out.scene = encodeScene(pile.scene);
     const TargetSpec target = targetOf(catalog, pile.target);
-    for (auto& [segmenter, tally] : runs) {
+    for (const auto& run : runs) {
+      const std::string& segmenter = run.first;
       DecisionParams params;
       params.blocking.class_size = class_size;
       const auto judge = judges.find(segmenter);
@@ -280,11 +290,17 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
-      if (records.piles) records.piles->push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
-      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params.blocking, *records.pairs);
-      tally += score.tally;
+      if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
+      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params.blocking, out.pairs);
+      out.tallies.push_back(score.tally);
     }
     progress.tick();
+  });
+  for (PileRecords& pile : done) {
+    for (std::size_t r = 0; r < runs.size(); ++r) runs[r].second += pile.tallies[r];
+    if (records.scenes) records.scenes->push_back(std::move(pile.scene));
+    if (records.piles) records.piles->insert(records.piles->end(), pile.lines.begin(), pile.lines.end());
+    if (records.pairs) records.pairs->insert(records.pairs->end(), pile.pairs.begin(), pile.pairs.end());
   }
   progress.finish();
   return runs;

@@ -25,7 +25,6 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
     perception.model = job.model;
     perception.score_threshold = job.score_threshold;
     perception.mask_threshold = job.mask_threshold;
-    perception.threads = job.threads;
     net = perceptionNet(perception);
   } else if (job.segmenter != "oracle") {
     throw InputError("--segmenter", "", "unknown segmenter '" + job.segmenter + "' (oracle, net)");

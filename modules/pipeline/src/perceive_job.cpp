@@ -173,7 +173,7 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
   NetDecode decode;
   decode.score_threshold = job.score_threshold;
   decode.mask_threshold = job.mask_threshold;
-  return std::make_unique<NetSegmenter>(job.model, decode, job.threads);
+  return std::make_unique<NetSegmenter>(job.model, decode);
 }
 
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net_in) {

@@ -47,7 +47,7 @@ int runSegmentJob(const SegmentJob& job) {
   NetDecode decode;
   decode.score_threshold = job.score_threshold;
   decode.views = job.views;
-  NetSegmenter net(job.model, decode, job.threads);
+  NetSegmenter net(job.model, decode);
 
   // Gather the images lazily: a dataset can hold more than memory likes.
   std::vector<GtImage> dataset;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "center_mask_net.h"
 #include "pilepick/core/error.h"
@@ -13,14 +12,17 @@ namespace pilepick {
 
 namespace F = torch::nn::functional;
 
+namespace {
+constexpr int kInferenceThreads = 2;
+}  // namespace
+
 struct NetSegmenter::Impl {
   net::CenterMaskNet model{nullptr};
   NetDecode decode;
 };
 
-NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decode, int threads)
-    : impl_(std::make_unique<Impl>()) {
-  torch::set_num_threads(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decode) : impl_(std::make_unique<Impl>()) {
+  torch::set_num_threads(kInferenceThreads);  // here, before any thread segments with it
   impl_->model = net::loadModel(model_path);
   impl_->decode = decode;
   if (decode.views != 1 && decode.views != 2 && decode.views != 4)
@@ -55,6 +57,8 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   const Image<float> small_depth = depth ? resizeDepth(*depth, s.input_width, s.input_height) : Image<float>();
 
   torch::NoGradGuard no_grad;
+  // OpenMP keeps the count per calling thread, and others may have changed it: see the header.
+  if (torch::get_num_threads() != kInferenceThreads) torch::set_num_threads(kInferenceThreads);
   const torch::Tensor x = net::inputTensor(s, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
   // View v mirrors the image left-right when bit 0 is set, top-bottom when bit 1 is.
   const int views = d.views;

@@ -44,7 +44,9 @@ std::string blockingPairsHeader();
 /// (so other decision rules can be scored on the same piles), each blocking edge with
 /// whether the true shapes agree, why the top grasps fail when none holds, the target
 /// segment, and the true object each segment stands for (-1: none). `records.scenes`, when given, receives each pile as a scene file
-/// (encodeScene), so `pilepick decide` can replay and draw any pile.
+/// (encodeScene), so `pilepick decide` can replay and draw any pile. `threads` piles are
+/// simulated and decided at once (0: one per core); every record comes out the same whatever
+/// their number.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
                                                                      const DecisionEvalRecords& records = {});

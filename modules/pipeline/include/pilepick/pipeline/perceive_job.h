@@ -30,7 +30,6 @@ struct PerceiveJob {
   float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
   double resolution = 0.005;  ///< occupancy voxel edge, metres
   int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
-  int threads = 0;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.
@@ -58,7 +57,7 @@ class NetSegmenter;
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net = nullptr);
 
 /// \brief The net segmenter of `job.model` as perception runs it: `job`'s score and mask
-/// thresholds and threads.
+/// thresholds.
 std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job);
 
 /// \brief The occupancy of a perceived view over its bounds.

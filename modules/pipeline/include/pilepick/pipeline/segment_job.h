@@ -17,7 +17,6 @@ struct SegmentJob {
   /// accuracy and recall): all four mirror views, and the lower score that their average allows.
   float score_threshold = 0.2f;
   int views = 4;          ///< NetDecode::views
-  int threads = 0;
   bool overlays = true;
 };
 

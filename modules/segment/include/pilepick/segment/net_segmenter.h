@@ -44,7 +44,10 @@ struct NetDecode {
 class NetSegmenter : public Segmenter {
 public:
   /// \brief Loads a model written by trainNet(). Throws InputError when the file is not one.
-  explicit NetSegmenter(const std::string& model_path, const NetDecode& decode = {}, int threads = 0);
+  /// Inference always runs on two libtorch threads, whatever the machine and the callers'
+  /// threads: its CPU kernels split their sums by the thread count, so the masks would
+  /// differ in their last bits from one count to the next.
+  explicit NetSegmenter(const std::string& model_path, const NetDecode& decode = {});
   ~NetSegmenter() override;
   Instances segment(const SegmentInput& input) override;
   std::string name() const override { return "net"; }
