@@ -53,6 +53,13 @@ BinGeometry binGeometry(const Bin& bin) {
   return g;
 }
 
+DecisionParams decisionParams(const Catalog& catalog, const BlockingModel* judge) {
+  DecisionParams params;
+  params.blocking.model = judge;
+  params.blocking.class_size = catalog.sizes();
+  return params;
+}
+
 TargetSpec targetOf(const Catalog& catalog, const std::string& class_name) {
   const ObjectClass* c = catalog.find(class_name);
   if (!c) throw InputError("--target", "", "unknown class '" + class_name + "' (known: " + catalog.names() + ")");
@@ -162,10 +169,8 @@ Decision runDecideJob(const DecideJob& job) {
     if (known != job.blocking_models.end()) judge_file = known->second;
   }
   std::optional<BlockingModel> judge;
-  DecisionParams params;
-  params.blocking.class_size = catalog.sizes();
-  if (!judge_file.empty() && judge_file != "none") params.blocking.model = &judge.emplace(loadBlockingModel(judge_file));
-  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{}, params);
+  if (!judge_file.empty() && judge_file != "none") judge.emplace(loadBlockingModel(judge_file));
+  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{}, decisionParams(catalog, judge ? &*judge : nullptr));
   Decision d;
   try {
     d = maker.decide(target, segments, graph, occupancy ? &*occupancy : nullptr);

@@ -255,7 +255,11 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
   std::map<std::string, BlockingModel> judges;
   for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
-  const std::map<int, Eigen::Vector3d> class_size = catalog.sizes();
+  std::vector<DecisionParams> params;  // by run
+  for (const auto& run : runs) {
+    const auto judge = judges.find(run.first);
+    params.push_back(decisionParams(catalog, judge != judges.end() ? &judge->second : nullptr));
+  }
   // Piles run in parallel; what each records is put in pile order afterwards.
   struct PileRecords {
     std::vector<DecisionTally> tallies;
@@ -270,13 +274,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     const Pile pile = makePile(cfg, catalog, i);
     if (records.scenes) out.scene = encodeScene(pile.scene);
     const TargetSpec target = targetOf(catalog, pile.target);
-    for (const auto& run : runs) {
-      const std::string& segmenter = run.first;
-      DecisionParams params;
-      params.blocking.class_size = class_size;
-      const auto judge = judges.find(segmenter);
-      if (judge != judges.end()) params.blocking.model = &judge->second;
-      const DecisionMaker maker(gripper, binGeometry(pile.scene.bin), params);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const std::string& segmenter = runs[r].first;
+      const DecisionMaker maker(gripper, binGeometry(pile.scene.bin), params[r]);
       Perception p;
       p.source = cfg.name;
       p.segmenter = segmenter;
@@ -291,7 +291,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
-      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params.blocking, out.pairs);
+      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params[r].blocking, out.pairs);
       out.tallies.push_back(score.tally);
     }
     progress.tick();

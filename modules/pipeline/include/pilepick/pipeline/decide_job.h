@@ -33,6 +33,10 @@ BinGeometry binGeometry(const Bin& bin);
 /// catalog. Throws InputError naming `--target` for an unknown class.
 TargetSpec targetOf(const Catalog& catalog, const std::string& class_name);
 
+/// \brief The decision-maker's defaults with `judge` (null: the thresholds) and the catalog's
+/// class sizes, which a judge's pair features need: every caller with a judge starts here.
+DecisionParams decisionParams(const Catalog& catalog, const BlockingModel* judge);
+
 /// \brief decision.json: target, next action (grasp with its candidates and rejections, or
 /// sweep), picking order, blocking edges, hiding places and the reasoning.
 std::string encodeDecisionJson(const Decision& decision, const Segments& segments);
