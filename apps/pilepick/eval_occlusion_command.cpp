@@ -27,6 +27,7 @@ void addEvalOcclusion(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));
   cmd->add_option("--limit", args->job.limit, "Images scored (0: all)");
+  cmd->add_option("--threads", args->job.threads, "Images scored at once (0: one per core)")->capture_default_str()->check(CLI::Range(0, 256));
   cmd->add_option("--out", args->out, "Folder for occlusion_eval.json and occlusion_eval.md")->required();
   cmd->callback([args] {
     std::vector<std::pair<std::string, OcclusionTally>> runs;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -123,4 +124,61 @@ TEST(TrainCli, ListedDatasetsAreTrainedOnTogether) {
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_NE(empty.err.find("t.yaml: dataset: must name at least one COCO-amodal file"), std::string::npos) << empty.err;
   EXPECT_FALSE(fs::exists(model));
+}
+
+// The true full masks give back the true occlusion graph; the learned model is scored
+// against the same truth; parallel images change no count.
+TEST(EvalOcclusionCli, TrueMasksGiveTheTrueGraphWhateverTheThreads) {
+  TempDir dir;
+  const std::string gt = (smoke() / "coco_train.json").string();
+  auto run = [&](const std::string& threads) {
+    const fs::path out = dir.path() / ("t" + threads);
+    const CliResult r = runPilepick("eval-occlusion --gt " + gt + " --segmenter oracle --segmenter net --threads " + threads +
+                                        " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("| edge precision"), std::string::npos) << r.out;
+    std::ifstream in(out / "occlusion_eval.json");
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string one = run("1");
+  ASSERT_FALSE(one.empty());
+  const json report = json::parse(one);
+  ASSERT_EQ(report.size(), 2u);
+  const json& oracle = report[0];
+  const json& net = report[1];
+  EXPECT_EQ(oracle["run"], "oracle");
+  EXPECT_EQ(oracle["images"], 3);
+  EXPECT_GE(oracle["true_edges"].get<int>(), 3);  // piles of six objects overlap
+  EXPECT_GE(oracle["edge_precision"].get<double>(), 0.95);
+  EXPECT_GE(oracle["edge_recall"].get<double>(), 0.95);
+  EXPECT_GE(oracle["overlap_ownership"].get<double>(), 0.95);
+  // The truth does not depend on the segmenter; what the model finds is a share of it.
+  EXPECT_EQ(net["true_edges"], oracle["true_edges"]);
+  EXPECT_LE(net["recalled_edges"].get<int>(), net["true_edges"].get<int>());
+  EXPECT_GT(net["recalled_edges"].get<int>(), 0);
+  EXPECT_EQ(run("2"), one);
+}
+
+TEST(EvalOcclusionCli, BadGroundTruthIsRejectedWithOneLineAndNothingWritten) {
+  TempDir dir;
+  const fs::path out = dir.path() / "o";
+  auto run = [&](const std::string& file) { return runPilepick("eval-occlusion --gt " + file + " --out " + out.string(), dir); };
+  CliResult r = run((dir.path() / "none.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("none.json"), std::string::npos) << r.err;
+
+  std::ifstream in(smoke() / "coco_train.json");
+  json gt = json::parse(in);
+  const std::string text = gt.dump();
+  r = run(dir.write("cut.json", text.substr(0, text.size() / 2)));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cut.json: byte"), std::string::npos) << r.err;
+
+  // Without depth there is nothing to tell in front from behind.
+  gt["images"][1].erase("depth_file_name");
+  r = run(dir.write("flat.json", gt.dump()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("flat.json: images[1].depth_file_name: missing: depth is needed"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -1,2 +1,2 @@
-pilepick_test(evaluate_test segmentation_eval_test.cpp true_shapes_test.cpp)
+pilepick_test(evaluate_test segmentation_eval_test.cpp true_shapes_test.cpp occlusion_eval_test.cpp)
 target_link_libraries(evaluate_test PRIVATE pilepick::evaluate)

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "pilepick/core/error.h"
+#include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/dataset/coco_amodal_reader.h"
 #include "pilepick/fusion/occlusion_builder.h"
@@ -18,6 +19,10 @@ namespace pilepick {
 OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
   const std::vector<GtImage> images = readCocoAmodal(job.ground_truth);
   const std::string root = std::filesystem::path(job.ground_truth).parent_path().string();
+  const int count = job.limit > 0 ? std::min<int>(job.limit, static_cast<int>(images.size())) : static_cast<int>(images.size());
+  for (int n = 0; n < count; ++n)
+    if (images[n].depth_file_name.empty())
+      throw InputError(job.ground_truth, "images[" + std::to_string(n) + "].depth_file_name", "missing: depth is needed");
   std::unique_ptr<NetSegmenter> net;
   if (job.segmenter == "net") {
     // The net exactly as perception runs it: that is what the graph is scored for.
@@ -29,13 +34,12 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
   } else if (job.segmenter != "oracle") {
     throw InputError("--segmenter", "", "unknown segmenter '" + job.segmenter + "' (oracle, net)");
   }
-  const int count = job.limit > 0 ? std::min<int>(job.limit, static_cast<int>(images.size())) : static_cast<int>(images.size());
-  OcclusionTally total;
-  Progress progress("images", count, count < 10);
-  for (int n = 0; n < count; ++n) {
+  // Images run in parallel; their tallies are summed in image order afterwards.
+  std::vector<OcclusionTally> tallies(static_cast<std::size_t>(count));
+  Progress progress("images", tallies.size(), count < 10);
+  forEachIndex(tallies.size(), job.threads, [&](std::size_t n) {
     const GtImage& image = images[n];
     const Image<float> depth = loadDepth(image, root);
-    if (depth.empty()) throw InputError(job.ground_truth, "images[" + std::to_string(n) + "].depth_file_name", "missing: depth is needed");
     Instances truth;
     Image<std::uint16_t> true_owner(depth.width, depth.height, 1, 0);
     for (const GtObject& o : image.objects) {
@@ -79,10 +83,12 @@ OcclusionTally evaluateOcclusion(const OcclusionEvalJob& job) {
         ++t.overlap_pixels;
         t.owned_correctly += owners.data[p] == true_owner.data[p];
       }
-    total += t;
+    tallies[n] = t;
     progress.tick();
-  }
+  });
   progress.finish();
+  OcclusionTally total;
+  for (const OcclusionTally& t : tallies) total += t;
   return total;
 }
 

@@ -17,6 +17,7 @@ struct OcclusionEvalJob {
   float score_threshold = 0.3f;
   float mask_threshold = kPerceptionMaskThreshold;  ///< for net: where its full masks end, as perception cuts them
   int limit = 0;                 ///< images scored; 0 = all
+  int threads = 0;               ///< images scored at once (0: one per core); the tally does not depend on it
 };
 
 /// \brief Scores every image. The true graph comes from the true full masks and the
