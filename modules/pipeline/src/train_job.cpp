@@ -72,7 +72,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
       << c.input << " " << c.input_width << "x" << c.input_height << ", width " << c.width << ", " << c.epochs
       << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed
       << (c.init.empty() ? "" : ", from " + c.init) << "\n";
-  const double loss = trainNet(samples, s, c.model, [&](const TrainStep& st) {
+  const double loss = trainNet(std::move(samples), s, c.model, [&](const TrainStep& st) {
     char line[256];
     std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f  %.1f img/s", st.epoch,
                   c.epochs, st.step, st.steps_per_epoch, st.heatmap_loss, st.box_loss, st.mask_loss, st.images_per_second);

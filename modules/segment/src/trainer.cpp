@@ -21,7 +21,7 @@ namespace {
 struct Target {
   int k;                       // output channel
   std::array<float, 4> box;    // x0, y0, x1, y1 in input pixels of the mask's bounding box
-  torch::Tensor mask;          // [H, W] float
+  torch::Tensor mask;          // [H, W] uint8: a quarter of float's memory, made float per batch
 };
 
 struct Prepared {
@@ -41,7 +41,7 @@ Prepared prepare(const TrainSample& s, const NetShape& shape) {
     t.k = static_cast<int>(it - shape.class_ids.begin());
     t.box = {float(b.x), float(b.y), float(b.x + b.width), float(b.y + b.height)};
     t.mask = torch::from_blob(const_cast<std::uint8_t*>(o.mask.data.data()), {o.mask.height, o.mask.width}, torch::kUInt8)
-                 .to(torch::kFloat32);
+                 .clone();
     p.targets.push_back(std::move(t));
   }
   return p;
@@ -58,7 +58,7 @@ torch::Tensor focalLoss(const torch::Tensor& logits, const torch::Tensor& target
 
 }  // namespace
 
-double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cfg, const std::string& model_path,
+double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, const std::string& model_path,
                 const std::function<void(const TrainStep&)>& log) {
   if (samples.empty()) throw std::invalid_argument("trainNet: no samples");
   torch::set_num_threads(cfg.threads > 0 ? cfg.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
@@ -90,7 +90,11 @@ double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cf
 
   std::vector<Prepared> data;
   data.reserve(samples.size());
-  for (const auto& s : samples) data.push_back(prepare(s, shape));
+  // Each sample goes once prepared: the whole set must fit in memory only once.
+  for (auto& s : samples) {
+    data.push_back(prepare(s, shape));
+    s = TrainSample{};
+  }
   const int K = static_cast<int>(shape.class_ids.size());
   const int H = shape.input_height, W = shape.input_width, h = H / net::kStride, w = W / net::kStride;
   const int steps_per_epoch = static_cast<int>((data.size() + cfg.batch - 1) / cfg.batch);
@@ -163,7 +167,7 @@ double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& cf
                                  bx[2] + jw * float(rng.uniform(-1, 1)), bx[3] + jh * float(rng.uniform(-1, 1))});
           roi_batch.push_back(b);
           roi_class.push_back(t.k);
-          torch::Tensor m = t.mask;
+          torch::Tensor m = t.mask.to(torch::kFloat32);
           if (flip_x) m = m.flip({1});
           if (flip_y) m = m.flip({0});
           roi_masks.push_back(m);

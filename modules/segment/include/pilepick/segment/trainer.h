@@ -46,8 +46,9 @@ struct TrainStep {
 };
 
 /// \brief Trains and writes the model to `model_path`; `log` is called every few steps.
-/// Returns the mean loss of the last epoch.
-double trainNet(const std::vector<TrainSample>& samples, const TrainSettings& settings, const std::string& model_path,
+/// Returns the mean loss of the last epoch. Move the samples in: each is freed once it is
+/// turned into tensors, so the set is held in memory once.
+double trainNet(std::vector<TrainSample> samples, const TrainSettings& settings, const std::string& model_path,
                 const std::function<void(const TrainStep&)>& log = {});
 
 }  // namespace pilepick
