@@ -63,6 +63,19 @@ TEST(DecideCli, AHiddenTargetGivesASweepInsideTheBin) {
   }
 }
 
+// The demo pile holds no spray bottle: before it sweeps, the robot looks again for spray
+// bottles alone, at a lower score, and says what it found.
+TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainBeforeASweep) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick("decide " + kDemo + " --segmenter net --target spray_bottle --out " + out.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = load(out / "decision.json");
+  EXPECT_EQ(d["next_action"]["kind"], "sweep");
+  ASSERT_FALSE(d["evidence"].empty());
+  EXPECT_EQ(d["evidence"][0], "no spray_bottle detected at score >= 0.30, nor when looked for alone down to 0.15");
+}
+
 TEST(DecideCli, APerceptionFolderGivesTheSameDecisionAsTheScene) {
   const TempDir dir;
   const fs::path perception = dir.path() / "perception", a = dir.path() / "a", b = dir.path() / "b";

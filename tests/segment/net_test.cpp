@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "center_mask_net.h"
@@ -201,4 +203,45 @@ TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
   // Cut at the sure threshold itself, the whole mask is sure: no separate part.
   NetSegmenter plain(pilepick::testing::sourcePath("datasets/models/full.pt"), NetDecode{});
   for (const Instance& i : plain.segment({&f.rgb, &f.depth, 0})) EXPECT_TRUE(i.sure.empty());
+}
+
+// A wanted class is kept down to its own lower score, and nothing else changes: the same
+// detections with the same scores and masks, and only the wanted class's fainter ones more.
+TEST(Net, AWantedClassIsKeptDownToItsOwnScoreAndNothingElseChanges) {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  NetDecode d;
+  d.score_threshold = 0.6f;
+  d.wanted_score = 0.2f;
+  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
+  const Instances strong = net.segment({&f.rgb, &f.depth, 0});
+  // A class the strong detections lack but a 0.2 threshold finds.
+  NetDecode all = d;
+  all.score_threshold = 0.2f;
+  const Instances faint = NetSegmenter(pilepick::testing::sourcePath("datasets/models/pick.pt"), all).segment({&f.rgb, &f.depth, 0});
+  auto has = [](const Instances& v, int c) { return std::any_of(v.begin(), v.end(), [&](const Instance& i) { return i.class_id == c; }); };
+  int wanted = 0;
+  for (const Instance& i : faint)
+    if (!has(strong, i.class_id)) wanted = i.class_id;
+  ASSERT_GT(wanted, 0) << "the demo scene should have a class seen only faintly";
+
+  SegmentInput in{&f.rgb, &f.depth, 0};
+  in.wanted_class = wanted;
+  const Instances looked = net.segment(in);
+  std::size_t k = 0, added = 0;
+  for (const Instance& i : looked) {
+    if (i.score < d.score_threshold) {
+      EXPECT_EQ(i.class_id, wanted);
+      EXPECT_GE(i.score, d.wanted_score);
+      ++added;
+      continue;
+    }
+    ASSERT_LT(k, strong.size());
+    EXPECT_EQ(i.class_id, strong[k].class_id);
+    EXPECT_EQ(i.score, strong[k].score);
+    EXPECT_EQ(i.full.data, strong[k].full.data);
+    ++k;
+  }
+  EXPECT_EQ(k, strong.size());
+  EXPECT_GE(added, 1u);
 }

@@ -136,6 +136,7 @@ Decision runDecideJob(const DecideJob& job) {
   OcclusionGraph graph;
   Image<std::uint8_t> rgb;
   std::optional<OccupancyMap> occupancy;
+  std::string second_look;
   if (!job.perception.empty()) {
     PerceptionFolder folder = readPerceptionFolder(job.perception);
     if (!job.perceive.scene.empty()) {
@@ -151,7 +152,10 @@ Decision runDecideJob(const DecideJob& job) {
     rgb = std::move(folder.rgb);
     occupancy = std::move(folder.occupancy);
   } else {
-    Perception p = perceive(job.perceive, catalog);
+    PerceiveJob looking = job.perceive;
+    looking.wanted_class = target.class_id;
+    Perception p = perceive(looking, catalog);
+    second_look = p.second_look;
     occupancy = occupancyOf(p, job.perceive.resolution);
     segmenter = p.segmenter;
     camera = p.camera;
@@ -177,6 +181,7 @@ Decision runDecideJob(const DecideJob& job) {
   } catch (const std::invalid_argument& e) {
     throw InputError(source, "", e.what());
   }
+  if (!second_look.empty()) d.evidence.insert(d.evidence.begin(), second_look);
 
   const fs::path out = job.out;
   std::vector<OverlayInstance> overlay;

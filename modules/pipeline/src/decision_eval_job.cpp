@@ -247,6 +247,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   PerceiveJob job;
   job.score_threshold = static_cast<float>(cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
+  if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
     job.model = inSourceTree(cfg.model);
     net = perceptionNet(job);
@@ -285,7 +286,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       p.cloud = pile.frame.cloud;
       p.rgb = pile.frame.rgb;
       p.bin = pile.scene.bin;
-      segmentAndFuse(p, job, catalog, net.get());
+      PerceiveJob looking = job;
+      looking.wanted_class = target.class_id;
+      segmentAndFuse(p, looking, catalog, net.get());
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -173,6 +174,7 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
   NetDecode decode;
   decode.score_threshold = job.score_threshold;
   decode.mask_threshold = job.mask_threshold;
+  decode.wanted_score = job.wanted_score;
   return std::make_unique<NetSegmenter>(job.model, decode);
 }
 
@@ -205,6 +207,25 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
     in.depth = &depth;
     p.instances = net.segment(in);
+    const auto wanted = [&](const Instance& i) { return i.class_id == job.wanted_class; };
+    if (job.wanted_class > 0 && std::none_of(p.instances.begin(), p.instances.end(), wanted)) {
+      // What scored above the threshold comes back as before; only the wanted class's
+      // fainter detections join it.
+      in.wanted_class = job.wanted_class;
+      Instances again = net.segment(in);
+      const auto found = std::find_if(again.begin(), again.end(), wanted);
+      const ObjectClass* c = catalog.findId(job.wanted_class);
+      const std::string what = c ? c->name : "class " + std::to_string(job.wanted_class);
+      char line[200];
+      if (found == again.end())
+        std::snprintf(line, sizeof line, "no %s detected at score >= %.2f, nor when looked for alone down to %.2f",
+                      what.c_str(), job.score_threshold, job.wanted_score);
+      else
+        std::snprintf(line, sizeof line, "no %s detected at score >= %.2f; looked for alone, one shows at %.2f", what.c_str(),
+                      job.score_threshold, found->score);
+      p.second_look = line;
+      if (found != again.end()) p.instances = std::move(again);
+    }
   } else {
     ClusterConfig cfg;
     if (p.bin) {

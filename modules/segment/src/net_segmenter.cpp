@@ -92,11 +92,13 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     std::array<float, 4> box;  // input pixels
   };
   std::vector<Candidate> kept;
+  const float lowest = in.wanted_class > 0 ? std::min(d.score_threshold, d.wanted_score) : d.score_threshold;
   for (int64_t i = 0; i < k && static_cast<int>(kept.size()) < d.max_instances; ++i) {
     const float score = scores[i].item<float>();
-    if (score < d.score_threshold) break;
+    if (score < lowest) break;
     const int64_t idx = flat[i].item<int64_t>();
     const int cls = static_cast<int>(idx / hw);
+    if (score < d.score_threshold && s.class_ids[cls] != in.wanted_class) continue;
     const int64_t y = (idx % hw) / w, xx = idx % w;
     const torch::Tensor ltrb = torch::exp(boxes.index({torch::indexing::Slice(), y, xx})) * net::kBoxUnit;
     const float cx = (xx + 0.5f) * net::kStride, cy = (y + 0.5f) * net::kStride;

@@ -30,6 +30,10 @@ struct PerceiveJob {
   float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
   double resolution = 0.005;  ///< occupancy voxel edge, metres
   int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
+  /// The class the robot came for (0: none). When the net finds none of it, it looks once
+  /// more for that class alone, down to `wanted_score`.
+  int wanted_class = 0;
+  float wanted_score = 0.15f;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.
@@ -43,6 +47,7 @@ struct Perception {
   std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
   Instances instances;
   std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
+  std::string second_look;        ///< what looking again for the wanted class found; empty when it did not look
   Fusion fusion;
   Bounds3 bounds;          ///< the occupancy's region
 };

@@ -25,6 +25,7 @@ struct DecisionEvalConfig {
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.3;
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
+  std::optional<double> wanted_score;     ///< the net's second look for a target it missed; unset: perception's default
   /// \brief Learned blocking judges by segmenter (relative paths: to the source tree); a
   /// segmenter without one is judged by the thresholds of BlockingParams.
   std::map<std::string, std::string> blocking_models;

@@ -17,6 +17,9 @@ struct SegmentInput {
   const Image<std::uint8_t>* rgb = nullptr;
   const Image<float>* depth = nullptr;  ///< metres, NaN = no return
   long image_id = -1;
+  /// A class the caller is looking for (0: none): a backend that scores its detections may
+  /// keep this class's down to a lower score than the others (NetDecode::wanted_score).
+  int wanted_class = 0;
 };
 
 /// \brief The interface every backend implements.
