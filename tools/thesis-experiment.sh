@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The thesis experiment end to end: datasets, both models, their evaluation on
 # thesis-test, the model perception runs, the learned blocking judges and the
-# decision-maker's accuracy. About three and a half hours on two cores, most of it
+# decision-maker's accuracy. About four hours on two cores, most of it
 # training; the dataset and training steps resume.
 #   tools/thesis-experiment.sh            (after tools/run-demo.sh has built pilepick)
 set -euo pipefail
@@ -16,8 +16,11 @@ for model in full visible; do
   $pilepick eval --pred data/eval-$model/predictions.json --gt data/thesis-test/coco_test.json \
     --annotation $model --out data/eval-$model
 done
-# The model perception runs: the full model tuned on thesis-train and crowded-train together.
+# The model perception runs: the full model tuned on thesis-train and crowded-train together,
+# then on 3000 crowded piles.
 $pilepick dataset generate --config configs/datagen/crowded-train.yaml --out data/crowded-train --resume
+$pilepick train --config configs/train/pick-1.yaml --resume
+$pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out data/crowded-train-2 --resume
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
