@@ -199,15 +199,17 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
   }
 }
 
-TEST(EvalDecisionsCli, AMaskThresholdOutOfRangeIsRejectedWithOneLine) {
+TEST(EvalDecisionsCli, AThresholdOutOfRangeIsRejectedWithOneLine) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: [net]\nmask_threshold: 1.5\n");
-  const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml: mask_threshold: must be in"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  for (const std::string key : {"mask_threshold: 1.5", "wanted_score: -0.1"}) {
+    const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: [net]\n" + key + "\n");
+    const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 2) << key;
+    EXPECT_NE(r.err.find("bad.yaml: " + key.substr(0, key.find(':')) + ": must be in"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << key;
+  }
 }
 
 // The learned blocking judge, end to end: pairs from simulated piles, a fit, a run with it.
