@@ -75,12 +75,12 @@ std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, con
   const Corridor corridor = corridorOf(segments[i], params);
   std::vector<PairCheck> checks(n);
   std::vector<double> probability(n, 1.0);
-  const std::vector<std::size_t> full_px = params.model ? fullPixels(segments) : std::vector<std::size_t>();
+  const std::vector<Alone> alone = params.model ? measureAlone(segments, params) : std::vector<Alone>();
   for (int j = 0; j < n; ++j) {
     if (j == i) continue;
     checks[j] = checkPair(j, i, segments, graph, corridor, params);
     if (params.model && checks[j].candidate())
-      probability[j] = params.model->probability(featuresOf(checks[j], segments[j], segments[i], full_px[j], full_px[i], params));
+      probability[j] = params.model->probability(featuresOf(checks[j], segments[j], segments[i], alone[j], alone[i]));
   }
   auto learned = [&](BlockingEdge e) {
     e.strength = probability[e.blocker];

@@ -52,7 +52,6 @@ std::array<double, 3> sides(const Segment& s) {
   return d;
 }
 
-// The class's size, shortest first; zeros when the class is not listed.
 std::array<double, 3> classSides(const Segment& s, const BlockingParams& params) {
   const auto it = params.class_size.find(s.class_id);
   if (it == params.class_size.end() || !it->second.allFinite()) return {0, 0, 0};
@@ -62,12 +61,11 @@ std::array<double, 3> classSides(const Segment& s, const BlockingParams& params)
   return d;
 }
 
-// The lowest seen point of `s` (world z), or `fallback` when nothing of it is seen.
-double lowestSeen(const Segment& s, double fallback) {
+double lowestSeen(const Segment& s) {
   double low = std::numeric_limits<double>::infinity();
   for (const auto& p : s.points)
     if (p.allFinite()) low = std::min(low, double(p.z()));
-  return std::isfinite(low) ? low : fallback;
+  return low;
 }
 
 // How high the segment's top stands over the bottom of its full box: about its own height
@@ -88,10 +86,10 @@ void checkIndices(const Segments& segments, const OcclusionGraph& graph) {
                                   " segments)");
 }
 
-std::vector<std::size_t> fullPixels(const Segments& segments) {
-  std::vector<std::size_t> out;
+std::vector<Alone> measureAlone(const Segments& segments, const BlockingParams& params) {
+  std::vector<Alone> out;
   out.reserve(segments.size());
-  for (const auto& s : segments) out.push_back(countPixels(s.full));
+  for (const auto& s : segments) out.push_back({countPixels(s.full), lowestSeen(s), standing(s), classSides(s, params)});
   return out;
 }
 
@@ -146,8 +144,8 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
   return c;
 }
 
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
-                               std::size_t t_full_px, const BlockingParams& params) {
+std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, const Alone& b_alone,
+                               const Alone& t_alone) {
   auto share = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
   const OcclusionEdge none;
   const OcclusionEdge& o = c.occlusion ? *c.occlusion : none;
@@ -159,11 +157,13 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
   // What lies on the blocked object shows its top about its own thickness above the blocked
   // top; a taller neighbour standing beside it rises far more.
   const double rise = std::clamp(c.over_rise, -0.3, 0.3);
-  const auto t_class = classSides(t, params), b_class = classSides(b, params);
+  const auto& t_class = t_alone.class_sides;
+  const auto& b_class = b_alone.class_sides;
   // Something resting on the blocked object is seen no lower than about its top; a
   // neighbour standing beside it shows its side further down.
   const double t_top = topHeight(t);
-  const double low_above = b.hidden() ? 0.0 : std::clamp(finiteOr(lowestSeen(b, t_top) - t_top, 0.0), -0.3, 0.3);
+  const double b_low = std::isfinite(b_alone.lowest_seen) ? b_alone.lowest_seen : t_top;
+  const double low_above = b.hidden() ? 0.0 : std::clamp(finiteOr(b_low - t_top, 0.0), -0.3, 0.3);
   const bool over = c.over_points > 0;
   return {c.occlusion ? 1.0 : 0.0,
           o.ambiguous ? 1.0 : 0.0,
@@ -192,8 +192,8 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
           b.score,
           std::log1p(1e4 * t_area),
           std::log1p(1e4 * b_area),
-          share(o.overlap_px, double(t_full_px)),
-          share(o.overlap_px, double(b_full_px)),
+          share(o.overlap_px, double(t_alone.full_px)),
+          share(o.overlap_px, double(b_alone.full_px)),
           seenShare(t),
           seenShare(b),
           t_sides[0], t_sides[1], t_sides[2],
@@ -203,8 +203,8 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
           over ? std::clamp(c.over_rise_low, -0.3, 0.3) : 0.0,
           over ? std::clamp(c.over_rise_high, -0.3, 0.3) : 0.0,
           low_above,
-          standing(t),
-          standing(b),
+          t_alone.standing,
+          b_alone.standing,
           t_class[0], t_class[1], t_class[2],
           b_class[0], b_class[1], b_class[2],
           t_class[2] > 0 && b_class[2] > 0 ? 1.0 : 0.0};
@@ -230,14 +230,14 @@ const std::vector<std::string>& blockingFeatureNames() {
 
 std::vector<BlockingPair> blockingCandidates(const Segments& segments, const OcclusionGraph& graph, const BlockingParams& params) {
   pair_check::checkIndices(segments, graph);
-  const std::vector<std::size_t> full_px = pair_check::fullPixels(segments);
+  const std::vector<pair_check::Alone> alone = pair_check::measureAlone(segments, params);
   std::vector<BlockingPair> out;
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) {
     const pair_check::Corridor corridor = pair_check::corridorOf(segments[i], params);
     for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
       if (j == i) continue;
       const pair_check::PairCheck c = pair_check::checkPair(j, i, segments, graph, corridor, params);
-      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], full_px[j], full_px[i], params)});
+      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], alone[j], alone[i])});
     }
   }
   return out;

@@ -1,6 +1,7 @@
 #pragma once
 // One candidate blocking pair, measured once: what the thresholds and a learned judge of
 // blocking.cpp both look at, and the features the judge takes.
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -46,13 +47,19 @@ Corridor corridorOf(const Segment& t, const BlockingParams& params);
 PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph& graph, const Corridor& corridor,
                     const BlockingParams& params);
 
-// The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the
-// blocked, each with its full-mask pixel count (fullPixels).
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, std::size_t b_full_px,
-                               std::size_t t_full_px, const BlockingParams& params);
+// What the judge measures of one segment alone, measured once for all its pairs.
+struct Alone {
+  std::size_t full_px = 0;               // full-mask pixels
+  double lowest_seen = 0;                // world z of its lowest seen point; +inf when nothing is seen
+  double standing = 0;                   // how high its top stands over the bottom of its full box
+  std::array<double, 3> class_sides{};   // its class's size, shortest first; zeros when not listed
+};
+std::vector<Alone> measureAlone(const Segments& segments, const BlockingParams& params);
 
-// Each segment's full-mask pixel count, counted once for all its pairs.
-std::vector<std::size_t> fullPixels(const Segments& segments);
+// The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the
+// blocked, each with what measureAlone() found of it.
+std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, const Alone& b_alone,
+                               const Alone& t_alone);
 
 // Throw std::invalid_argument when a graph edge, or segment i, names no segment.
 void checkIndices(const Segments& segments, const OcclusionGraph& graph);
