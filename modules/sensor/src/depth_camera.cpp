@@ -47,42 +47,37 @@ struct AllHitsContext {
   float ng[kLanes][3];
 };
 
-template <unsigned N>
-void recordLanes(const RTCFilterFunctionNArguments* args, AllHitsContext* ctx) {
+// Records the hit and rejects it, so traversal goes on to every surface on the ray.
+// Ties in distance go to the lower (geometry, primitive), whatever the BVH's order.
+void collectAllHits(const RTCFilterFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<AllHitsContext*>(args->context);
   // Embree calls once per triangle hit with a mask of the lanes that hit it, often
-  // one: scan the mask as bits instead of testing every lane.
-  unsigned lanes = 0;
-  for (unsigned i = 0; i < N; ++i) lanes |= static_cast<unsigned>(args->valid[i] != 0) << i;
+  // one: scan the mask as bits instead of testing every lane. The call's width is that
+  // of the CPU's SIMD (16 with AVX-512, 8 with AVX2, ...), not always the packet's.
+  const unsigned N = std::min(args->N, 32u);
+  std::uint32_t lanes = 0;
+  for (unsigned i = 0; i < N; ++i) lanes |= static_cast<std::uint32_t>(args->valid[i] != 0) << i;
   for (; lanes; lanes &= lanes - 1) {
     const unsigned i = static_cast<unsigned>(__builtin_ctz(lanes));
+    args->valid[i] = 0;
+    // Without 16-wide SIMD Embree splits a packet into narrower ones, so lane i of the
+    // call is not lane i of the packet: the ray's id says which it is.
+    const unsigned l = RTCRayN_id(args->ray, N, i);
+    if (l >= static_cast<unsigned>(kLanes)) continue;
     const unsigned g = RTCHitN_geomID(args->hit, N, i);
     const unsigned p = RTCHitN_primID(args->hit, N, i);
     const float t = RTCRayN_tfar(args->ray, N, i);
     const std::uint16_t inst = ctx->instance_of_geometry[g];
-    if (inst) ctx->objects[i * ctx->words + ((inst - 1) >> 6)] |= std::uint64_t{1} << ((inst - 1) & 63);
-    if (t < ctx->t[i] || (t == ctx->t[i] && (g < ctx->geom[i] || (g == ctx->geom[i] && p < ctx->prim[i])))) {
-      ctx->t[i] = t;
-      ctx->geom[i] = g;
-      ctx->prim[i] = p;
-      ctx->ng[i][0] = RTCHitN_Ng_x(args->hit, N, i);
-      ctx->ng[i][1] = RTCHitN_Ng_y(args->hit, N, i);
-      ctx->ng[i][2] = RTCHitN_Ng_z(args->hit, N, i);
+    if (inst) ctx->objects[l * ctx->words + ((inst - 1) >> 6)] |= std::uint64_t{1} << ((inst - 1) & 63);
+    if (t < ctx->t[l] || (t == ctx->t[l] && (g < ctx->geom[l] || (g == ctx->geom[l] && p < ctx->prim[l])))) {
+      ctx->t[l] = t;
+      ctx->geom[l] = g;
+      ctx->prim[l] = p;
+      ctx->ng[l][0] = RTCHitN_Ng_x(args->hit, N, i);
+      ctx->ng[l][1] = RTCHitN_Ng_y(args->hit, N, i);
+      ctx->ng[l][2] = RTCHitN_Ng_z(args->hit, N, i);
     }
-    args->valid[i] = 0;
   }
-}
-
-// Records the hit and rejects it, so traversal goes on to every surface on the ray.
-// Ties in distance go to the lower (geometry, primitive), whatever the BVH's order.
-// In a packet call, lane i of the hit is lane i of the packet.
-void collectAllHits(const RTCFilterFunctionNArguments* args) {
-  auto* ctx = reinterpret_cast<AllHitsContext*>(args->context);
-  if (args->N == kLanes)
-    recordLanes<kLanes>(args, ctx);
-  else if (args->N == 1)
-    recordLanes<1>(args, ctx);
-  else
-    throw std::logic_error("collectAllHits: unexpected packet size");
 }
 
 // Resizes to w x h x c and fills, reusing the storage already there.
