@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -129,6 +130,39 @@ TEST(DepthCamera, SameFrameWhateverTheThreadCount) {
   EXPECT_EQ(a.rgb.data, b.rgb.data);
   EXPECT_EQ(a.visible.data, b.visible.data);
   for (std::size_t i = 0; i < a.objects.size(); ++i) EXPECT_EQ(a.objects[i].full.data, b.objects[i].full.data);
+}
+
+// Embree casts a 16-ray packet as narrower ones when the CPU has no AVX-512 (8 wide with
+// AVX2, 4 with SSE): the all-hits filter must put each hit in its own pixel whatever the
+// width. The CPU's own width stays the reference for bytes: the datasets' determinism
+// holds on one machine kind.
+TEST(DepthCamera, SameFrameWhateverTheSimdWidth) {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Scene scene = loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog);
+  const Frame wide = DepthCamera(scene.camera, bodiesOf(scene, catalog)).render();
+  std::size_t seen = 0;
+  for (const auto& o : wide.objects) seen += std::count(o.full.data.begin(), o.full.data.end(), 1) > 0;
+  EXPECT_EQ(seen, wide.objects.size());
+  for (const char* isa : {"max_isa=avx2", "max_isa=sse4.2"}) {
+    SCOPED_TRACE(isa);
+    const Frame narrow = DepthCamera(scene.camera, bodiesOf(scene, catalog), isa).render();
+    // Narrower SIMD rounds the hit distance differently (no FMA) in the last bits.
+    std::size_t off = 0;
+    float worst = 0;
+    for (std::size_t p = 0; p < wide.depth.data.size(); ++p) {
+      const float a = wide.depth.data[p], b = narrow.depth.data[p];
+      if (std::isnan(a) || std::isnan(b)) {
+        off += std::isnan(a) != std::isnan(b);
+        continue;
+      }
+      worst = std::max(worst, std::abs(a - b));
+    }
+    EXPECT_EQ(off, 0u);
+    EXPECT_LT(worst, 1e-5f);
+    EXPECT_EQ(wide.visible.data, narrow.visible.data);
+    ASSERT_EQ(wide.objects.size(), narrow.objects.size());
+    for (std::size_t i = 0; i < wide.objects.size(); ++i) EXPECT_EQ(wide.objects[i].full.data, narrow.objects[i].full.data);
+  }
 }
 
 TEST(DepthCamera, DepthOnlyAgreesWithTheFullPass) {

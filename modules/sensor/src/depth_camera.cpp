@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -16,13 +18,16 @@
 namespace pilepick {
 namespace {
 
-// One Embree device for the process: creating one costs milliseconds.
-RTCDevice device() {
-  static RTCDevice dev = [] {
-    RTCDevice d = rtcNewDevice(nullptr);
-    if (!d) throw std::runtime_error("Embree: cannot create device");
-    return d;
-  }();
+// One Embree device per configuration for the process: creating one costs milliseconds.
+RTCDevice device(const std::string& config) {
+  static std::mutex mutex;
+  static std::map<std::string, RTCDevice> devices;
+  const std::lock_guard<std::mutex> lock(mutex);
+  RTCDevice& dev = devices[config];
+  if (!dev) {
+    dev = rtcNewDevice(config.empty() ? nullptr : config.c_str());
+    if (!dev) throw std::runtime_error("Embree: cannot create a device with config '" + config + "'");
+  }
   return dev;
 }
 
@@ -112,8 +117,8 @@ void backProjectRow(Frame& frame, int v) {
   }
 }
 
-void attachMesh(RTCScene scene, const TriangleMesh& mesh, unsigned id) {
-  RTCGeometry geom = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+void attachMesh(RTCDevice dev, RTCScene scene, const TriangleMesh& mesh, unsigned id) {
+  RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                         3 * sizeof(float), mesh.vertices.size()));
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
@@ -188,7 +193,7 @@ struct DepthCamera::Impl {
   }
 };
 
-DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies)
+DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies, const std::string& embree_config)
     : camera_(camera), impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.bodies = std::move(bodies);
@@ -208,14 +213,15 @@ DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies)
   // Three structures over the same geometry ids: everything (first hits, the bare
   // reference), the backdrop alone (where each ray ends), and all else (the all-hits
   // walk, cut at the backdrop so it never visits the floor's underside or the table).
-  m.scene = rtcNewScene(device());
-  m.backdrop_scene = rtcNewScene(device());
-  m.foreground_scene = rtcNewScene(device());
+  const RTCDevice dev = device(embree_config);
+  m.scene = rtcNewScene(dev);
+  m.backdrop_scene = rtcNewScene(dev);
+  m.foreground_scene = rtcNewScene(dev);
   rtcSetSceneFlags(m.foreground_scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   for (std::size_t g = 0; g < m.bodies.size(); ++g) {
     const Body& b = m.bodies[g];
-    attachMesh(m.scene, b.mesh, static_cast<unsigned>(g));
-    attachMesh(b.backdrop ? m.backdrop_scene : m.foreground_scene, b.mesh, static_cast<unsigned>(g));
+    attachMesh(dev, m.scene, b.mesh, static_cast<unsigned>(g));
+    attachMesh(dev, b.backdrop ? m.backdrop_scene : m.foreground_scene, b.mesh, static_cast<unsigned>(g));
     m.instance_of.push_back(b.instance);
     m.local_of.push_back(b.pose.inverse().cast<float>());
   }

@@ -9,6 +9,7 @@
 /// visible object. No object is rendered alone.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "pilepick/core/camera.h"
@@ -52,7 +53,9 @@ struct RenderOptions {
 class DepthCamera {
 public:
   /// \brief Builds the ray-casting structure. Instances must be 1..N, each used once.
-  DepthCamera(const CameraModel& camera, std::vector<Body> bodies);
+  /// `embree_config` goes to rtcNewDevice, e.g. "max_isa=sse4.2" to cast with narrower
+  /// SIMD than the CPU has; the frame is the same whatever the width.
+  DepthCamera(const CameraModel& camera, std::vector<Body> bodies, const std::string& embree_config = {});
   ~DepthCamera();
   DepthCamera(const DepthCamera&) = delete;
   DepthCamera& operator=(const DepthCamera&) = delete;
