@@ -7,6 +7,7 @@ pilepick_module(decision
   src/decision_maker.cpp
   src/footprint.cpp
   src/grasp_estimator.cpp
+  src/grasp_ways.cpp
   src/likely_picks.cpp
   src/picking_order.cpp
   src/sweep_estimator.cpp

@@ -78,14 +78,21 @@ TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainBeforeASweep) {
 
 TEST(DecideCli, APerceptionFolderGivesTheSameDecisionAsTheScene) {
   const TempDir dir;
-  const fs::path perception = dir.path() / "perception", a = dir.path() / "a", b = dir.path() / "b";
+  const fs::path perception = dir.path() / "perception";
   ASSERT_EQ(runPilepick("perceive " + kDemo + " --out " + perception.string(), dir).exit_code, 0);
-  ASSERT_EQ(runPilepick("decide " + kDemo + " --target bowl --out " + a.string(), dir).exit_code, 0);
-  const CliResult r = runPilepick("decide --perception " + perception.string() + " --target bowl --out " + b.string(), dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(load(a / "decision.json")["picking_order"], load(b / "decision.json")["picking_order"]);
-  EXPECT_EQ(load(a / "decision.json")["next_action"]["grasp"]["segment"],
-            load(b / "decision.json")["next_action"]["grasp"]["segment"]);
+  // The judge weighs who is in the way of whose grasps, and a grasp ignores its own
+  // object's voxels: the folder's occupancy gets its segment labels back from the cloud and
+  // the visible masks, so it weighs the same (without them the mug's evidence differs).
+  for (const std::string target : {"bowl", "mug"}) {
+    SCOPED_TRACE(target);
+    const fs::path a = dir.path() / ("a-" + target), b = dir.path() / ("b-" + target);
+    ASSERT_EQ(runPilepick("decide " + kDemo + " --target " + target + " --out " + a.string(), dir).exit_code, 0);
+    const CliResult r = runPilepick("decide --perception " + perception.string() + " --target " + target + " --out " + b.string(), dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(load(a / "decision.json")["picking_order"], load(b / "decision.json")["picking_order"]);
+    EXPECT_EQ(load(a / "decision.json")["next_object"], load(b / "decision.json")["next_object"]);
+    EXPECT_EQ(load(a / "decision.json")["evidence"], load(b / "decision.json")["evidence"]);
+  }
 }
 
 TEST(DecideCli, BadInputIsRejectedWithOneLine) {
@@ -294,7 +301,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   std::string nan = csv;
   const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
   nan.replace(last, end - last, "nan");
-  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: class_sides_known: 'nan' is not a finite number");
+  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: blocker_graspable: 'nan' is not a finite number");
   rejects(runPilepick("train-blocking --segmenter net --pairs " + pairs.string() + " --out " + model.string(), dir),
           "no pair of segmenter 'net'");
 

@@ -8,6 +8,8 @@
 #include "pilepick/decision/blocking.h"
 #include "pilepick/decision/blocking_model.h"
 #include "pilepick/decision/decision_maker.h"
+#include "pilepick/decision/grasp_estimator.h"
+#include "pilepick/decision/grasp_ways.h"
 #include "pilepick/decision/likely_picks.h"
 
 using namespace pilepick;
@@ -180,6 +182,42 @@ TEST(BlockingModel, PairFeaturesTellWhatEachObjectIsAndHowHighItsSurfaceLies) {
   // Its points over the target all rise by its thickness.
   EXPECT_NEAR(at(on, "over_rise_low"), 0.03, 1e-6);
   EXPECT_NEAR(at(on, "over_rise_high"), 0.03, 1e-6);
+}
+
+TEST(BlockingModel, PairFeaturesTellWhoIsInTheWayOfWhoseGrasps) {
+  // A box resting across the target's middle stops the target's fingers; the box on top
+  // is free to take. A far box is in nobody's way.
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.0, 0}, 0.03, 0.08, 0.03, 0.06),
+                boxSegment(3, "far", {0.3, 0.3}, 0.05, 0.04, 0, 0.05)};
+  const OcclusionGraph graph{3, {edge(1, 0)}};
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const GraspWays ways = graspWays(segs, GraspEstimator(), occ);
+  ASSERT_EQ(ways.graspable.size(), 3u);
+  EXPECT_GT(ways.in_way[0][1], 0.0);
+  EXPECT_LE(ways.in_way[0][1], 1.0);
+  EXPECT_EQ(ways.in_way[0][2], 0.0);
+  EXPECT_EQ(ways.in_way[2][0] + ways.in_way[2][1], 0.0);
+  EXPECT_TRUE(ways.graspable[1]);
+  const auto& names = blockingFeatureNames();
+  auto at = [&](const BlockingParams& p, const std::string& name) {
+    const auto k = std::find(names.begin(), names.end(), name) - names.begin();
+    EXPECT_LT(k, static_cast<long>(names.size())) << name;
+    for (const auto& pair : blockingCandidates(segs, graph, p))
+      if (pair.blocker == 1 && pair.blocked == 0) return pair.features[k];
+    ADD_FAILURE() << "no pair 1 -> 0";
+    return -1.0;
+  };
+  BlockingParams with;
+  with.grasp_ways = &ways;
+  EXPECT_EQ(at(with, "grasp_ways_known"), 1.0);
+  EXPECT_DOUBLE_EQ(at(with, "blocker_in_way_of_blocked_grasps"), ways.in_way[0][1]);
+  EXPECT_DOUBLE_EQ(at(with, "blocked_in_way_of_blocker_grasps"), ways.in_way[1][0]);
+  EXPECT_EQ(at(with, "blocked_graspable"), ways.graspable[0] ? 1.0 : 0.0);
+  EXPECT_EQ(at(with, "blocker_graspable"), 1.0);
+  // Without them every such feature is zero, and says it is not known.
+  for (const char* name : {"grasp_ways_known", "blocker_in_way_of_blocked_grasps", "blocker_graspable"})
+    EXPECT_EQ(at(BlockingParams{}, name), 0.0) << name;
 }
 
 TEST(BlockingModel, TheRelationKeepsExactlyThePairsTheJudgeAccepts) {

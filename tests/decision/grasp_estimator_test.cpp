@@ -76,6 +76,7 @@ TEST(GraspEstimator, FingerBlockedByANeighbourPicksAnotherCandidate) {
   ASSERT_NE(centre, candidates.end());
   EXPECT_FALSE(centre->feasible);
   EXPECT_TRUE(startsWith(centre->rejection, "finger blocked: the finger on the ")) << centre->rejection;
+  EXPECT_EQ(centre->colliders, std::vector<int>{1});  // the post is what is in the way
   const GraspCandidate* best = bestGrasp(candidates);
   ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
   EXPECT_GT(best->pose.translation().head<2>().norm(), 0.01);
@@ -125,6 +126,9 @@ TEST(GraspEstimator, OwnVoxelsAreIgnoredOthersAreNot) {
   EXPECT_NE(bestGrasp(as_itself), nullptr);
   const auto as_other = GraspEstimator().estimate(s, 1, &occ);
   EXPECT_EQ(bestGrasp(as_other), nullptr);
+  for (const auto& c : as_itself) EXPECT_TRUE(c.colliders.empty());
+  for (const auto& c : as_other)
+    if (startsWith(c.rejection, "finger blocked")) EXPECT_EQ(c.colliders, std::vector<int>{0});
   EXPECT_NE(rejectionSummary(as_other).find("finger blocked"), std::string::npos);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Hand-built piles for the decision tests: box-shaped segments whose visible top face is
 // sampled on a grid, and an occupancy made of boxes (each owned by a segment or by nobody).
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -111,6 +112,14 @@ public:
     for (const auto& o : boxes_)
       if ((ignore_segment < 0 || o.segment != ignore_segment) && intersects(o.box, box)) return true;
     return false;
+  }
+  std::vector<int> occupants(const OrientedBox& box, int ignore_segment = -1) const override {
+    std::vector<int> out;
+    for (const auto& o : boxes_)
+      if (o.segment >= 0 && o.segment != ignore_segment && intersects(o.box, box)) out.push_back(o.segment);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
   int queries() const { return queries_; }
 

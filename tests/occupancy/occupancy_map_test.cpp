@@ -123,6 +123,15 @@ TEST(OccupancyMap, SpaceBehindTheTopIsUnknownAndHiddenByTheBox) {
   EXPECT_EQ(m.state({0.005, 0.005, 0.005}), VoxelState::Unknown);
 }
 
+TEST(OccupancyMap, OccupantsNameTheSegmentInTheWayUnlessItIsIgnored) {
+  const OccupancyMap m = projective();
+  const OrientedBox around = boxAt({0, 0, 0.035}, {0.12, 0.10, 0.07});
+  EXPECT_EQ(m.occupants(around), std::vector<int>{0});
+  EXPECT_EQ(m.occupants(around, 3), std::vector<int>{0});
+  EXPECT_TRUE(m.occupants(around, 0).empty());
+  EXPECT_TRUE(m.occupants(boxAt({0.12, 0.08, 0.17}, {0.04, 0.04, 0.04})).empty());  // free air
+}
+
 TEST(OccupancyMap, BlockedByTheObjectUnlessItIsIgnored) {
   const OccupancyMap m = projective();
   const OrientedBox around = boxAt({0, 0, 0.035}, {0.12, 0.10, 0.07});

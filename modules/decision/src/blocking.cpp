@@ -80,7 +80,7 @@ std::vector<BlockingEdge> blockingEdgesInto(int i, const Segments& segments, con
     if (j == i) continue;
     checks[j] = checkPair(j, i, segments, graph, corridor, params);
     if (params.model && checks[j].candidate())
-      probability[j] = params.model->probability(featuresOf(checks[j], segments[j], segments[i], alone[j], alone[i]));
+      probability[j] = params.model->probability(featuresOf(checks[j], j, i, segments, alone, params));
   }
   auto learned = [&](BlockingEdge e) {
     e.strength = probability[e.blocker];

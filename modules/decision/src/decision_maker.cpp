@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pilepick/decision/grasp_ways.h"
 #include "pilepick/decision/likely_picks.h"
 #include "pilepick/decision/picking_order.h"
 #include "text.h"
@@ -75,14 +76,21 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
            std::to_string(d.instances[1].segment) + ")";
   d.evidence.push_back(why);
 
-  const BlockingRelation relation(d.target, segments, graph, params_.blocking);
+  // The learned judge also weighs what stands in the way of each segment's grasps.
+  BlockingParams blocking = params_.blocking;
+  GraspWays ways;
+  if (blocking.model && occupancy) {
+    ways = graspWays(segments, grasps_, *occupancy);
+    blocking.grasp_ways = &ways;
+  }
+  const BlockingRelation relation(d.target, segments, graph, blocking);
   d.blockers = relation.blockers();
   d.blocking = relation.edges();
   for (const auto& e : d.blocking) d.evidence.push_back(e.evidence);
   d.evidence.insert(d.evidence.end(), relation.cycleNotes().begin(), relation.cycleNotes().end());
   d.order = pickingOrder(relation, segments, params_.height_tie);
   if (params_.blocking.model) {
-    takeMostLikely(d, segments, graph, occupancy);
+    takeMostLikely(d, segments, graph, blocking, occupancy);
     return d;
   }
   d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
@@ -141,8 +149,8 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
 }
 
 void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph,
-                                   const OccupancyQuery* occupancy) const {
-  const std::vector<LikelyPick> picks = likelyPicks(d.target, segments, graph, params_.blocking);
+                                   const BlockingParams& blocking, const OccupancyQuery* occupancy) const {
+  const std::vector<LikelyPick> picks = likelyPicks(d.target, segments, graph, blocking);
   std::string line = "most likely to take next (P free x P target or blocking it):";
   for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +

@@ -216,6 +216,12 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
         const std::array<Part, 4> parts = partsAt(c.opening);
         const std::string collision = c.opening > needed ? std::string() : collisionOf(parts);
         if (!collision.empty()) {
+          // Who is in the way, so the decision can take them out of it.
+          if (occupancy)
+            for (const Part& part : parts)
+              for (const int k : occupancy->occupants(part.box, index)) c.colliders.push_back(k);
+          std::sort(c.colliders.begin(), c.colliders.end());
+          c.colliders.erase(std::unique(c.colliders.begin(), c.colliders.end()), c.colliders.end());
           reject(collision);
           continue;
         }

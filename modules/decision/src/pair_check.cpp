@@ -1,5 +1,7 @@
 #include "pair_check.h"
 
+#include "pilepick/decision/grasp_ways.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -144,8 +146,15 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
   return c;
 }
 
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, const Alone& b_alone,
-                               const Alone& t_alone) {
+std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments& segments, const std::vector<Alone>& alone,
+                               const BlockingParams& params) {
+  const Segment& b = segments[j];
+  const Segment& t = segments[i];
+  const Alone& b_alone = alone[j];
+  const Alone& t_alone = alone[i];
+  // Who is in the way of whose grasps: what lies on the blocked object stops its fingers.
+  const GraspWays* ways = params.grasp_ways;
+  const bool ways_known = ways && static_cast<int>(ways->graspable.size()) == static_cast<int>(segments.size());
   auto share = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
   const OcclusionEdge none;
   const OcclusionEdge& o = c.occlusion ? *c.occlusion : none;
@@ -207,7 +216,12 @@ std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segme
           b_alone.standing,
           t_class[0], t_class[1], t_class[2],
           b_class[0], b_class[1], b_class[2],
-          t_class[2] > 0 && b_class[2] > 0 ? 1.0 : 0.0};
+          t_class[2] > 0 && b_class[2] > 0 ? 1.0 : 0.0,
+          ways_known ? 1.0 : 0.0,
+          ways_known ? ways->in_way[i][j] : 0.0,
+          ways_known ? ways->in_way[j][i] : 0.0,
+          ways_known && ways->graspable[i] ? 1.0 : 0.0,
+          ways_known && ways->graspable[j] ? 1.0 : 0.0};
 }
 
 }  // namespace pair_check
@@ -224,7 +238,9 @@ const std::vector<std::string>& blockingFeatureNames() {
       "blocker_side_0",   "blocker_side_1",   "blocker_side_2",   "over_rise",          "over_rise_beyond_thickness",
       "over_rise_low",    "over_rise_high",   "blocker_lowest_above_blocked_top", "blocked_standing", "blocker_standing",
       "blocked_class_side_0", "blocked_class_side_1", "blocked_class_side_2",
-      "blocker_class_side_0", "blocker_class_side_1", "blocker_class_side_2", "class_sides_known"};
+      "blocker_class_side_0", "blocker_class_side_1", "blocker_class_side_2", "class_sides_known",
+      "grasp_ways_known", "blocker_in_way_of_blocked_grasps", "blocked_in_way_of_blocker_grasps", "blocked_graspable",
+      "blocker_graspable"};
   return names;
 }
 
@@ -237,7 +253,7 @@ std::vector<BlockingPair> blockingCandidates(const Segments& segments, const Occ
     for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
       if (j == i) continue;
       const pair_check::PairCheck c = pair_check::checkPair(j, i, segments, graph, corridor, params);
-      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, segments[j], segments[i], alone[j], alone[i])});
+      if (c.candidate()) out.push_back({j, i, pair_check::featuresOf(c, j, i, segments, alone, params)});
     }
   }
   return out;

@@ -56,10 +56,10 @@ struct Alone {
 };
 std::vector<Alone> measureAlone(const Segments& segments, const BlockingParams& params);
 
-// The judge's inputs, in the order of blockingFeatureNames(); b is the blocker, t the
-// blocked, each with what measureAlone() found of it.
-std::vector<double> featuresOf(const PairCheck& c, const Segment& b, const Segment& t, const Alone& b_alone,
-                               const Alone& t_alone);
+// The judge's inputs, in the order of blockingFeatureNames(), for blocker j and blocked i;
+// `alone` is what measureAlone() found of each segment.
+std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments& segments, const std::vector<Alone>& alone,
+                               const BlockingParams& params);
 
 // Throw std::invalid_argument when a graph edge, or segment i, names no segment.
 void checkIndices(const Segments& segments, const OcclusionGraph& graph);

@@ -1,6 +1,7 @@
 #include "pilepick/occupancy/occupancy_map.h"
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 
@@ -65,8 +66,12 @@ int OccupancyMap::label(const Eigen::Vector3d& p) const {
   return static_cast<int>(impl_->grid.label[i]) - 1;
 }
 
-bool OccupancyMap::blocked(const OrientedBox& box, int ignore_segment) const {
-  const VoxelGrid& g = impl_->grid;
+namespace {
+
+// Calls f(voxel index) for every voxel not free and not labelled `ignore_segment` whose
+// centre lies in `box`, until f returns false.
+template <class F>
+void forEachObstacle(const VoxelGrid& g, const OrientedBox& box, int ignore_segment, F&& f) {
   const Eigen::Matrix3d r = box.rotation.normalized().toRotationMatrix();
   const Eigen::Vector3d half = 0.5 * box.size;
   const Eigen::Vector3d reach = r.cwiseAbs() * half;  // half extent of the box's world AABB
@@ -77,7 +82,7 @@ bool OccupancyMap::blocked(const OrientedBox& box, int ignore_segment) const {
     const double hi = (box.center[a] + reach[a]) / g.resolution - 0.5 + occupancy_detail::kKeyOrigin - g.lo[a];
     first[a] = static_cast<int>(std::max(0.0, std::ceil(lo - 1e-9)));
     last[a] = static_cast<int>(std::min<double>(g.n[a] - 1, std::floor(hi + 1e-9)));
-    if (first[a] > last[a]) return false;
+    if (first[a] > last[a]) return;
   }
   // Labels are stored + 1; a negative ignore_segment matches no stored label.
   const int ignored = ignore_segment >= 0 ? ignore_segment + 1 : -1;
@@ -89,9 +94,30 @@ bool OccupancyMap::blocked(const OrientedBox& box, int ignore_segment) const {
         if (g.state[i] == VoxelState::Free || g.label[i] == ignored) continue;
         const Eigen::Vector3d c(g.centre(0, ix), g.centre(1, iy), g.centre(2, iz));
         const Eigen::Vector3d local = rt * (c - box.center);
-        if ((local.cwiseAbs() - half).maxCoeff() <= 1e-12) return true;  // OrientedBox::contains
+        if ((local.cwiseAbs() - half).maxCoeff() <= 1e-12 && !f(i)) return;  // OrientedBox::contains
       }
-  return false;
+}
+
+}  // namespace
+
+bool OccupancyMap::blocked(const OrientedBox& box, int ignore_segment) const {
+  bool any = false;
+  forEachObstacle(impl_->grid, box, ignore_segment, [&](std::size_t) {
+    any = true;
+    return false;
+  });
+  return any;
+}
+
+std::vector<int> OccupancyMap::occupants(const OrientedBox& box, int ignore_segment) const {
+  std::vector<int> out;
+  forEachObstacle(impl_->grid, box, ignore_segment, [&](std::size_t i) {
+    if (impl_->grid.label[i]) out.push_back(static_cast<int>(impl_->grid.label[i]) - 1);
+    return true;
+  });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 OccupancyMap::Counts OccupancyMap::counts() const {

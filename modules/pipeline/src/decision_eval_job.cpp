@@ -13,6 +13,7 @@
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
+#include "pilepick/decision/grasp_ways.h"
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
@@ -294,7 +295,12 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
-      if (records.pairs) pairRows(i, segmenter, pile, p, object_of, params[r].blocking, out.pairs);
+      if (records.pairs) {
+        const GraspWays ways = graspWays(p.fusion.segments, GraspEstimator(gripper, binGeometry(pile.scene.bin), params[r].grasp), occupancy);
+        BlockingParams blocking = params[r].blocking;
+        blocking.grasp_ways = &ways;
+        pairRows(i, segmenter, pile, p, object_of, blocking, out.pairs);
+      }
       out.tallies.push_back(score.tally);
     }
     progress.tick();

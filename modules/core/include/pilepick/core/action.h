@@ -26,6 +26,7 @@ struct GraspCandidate {
   double centrality = 0;         ///< 0..1: closeness to the segment's centroid
   bool feasible = false;         ///< fits the gripper and collides with nothing
   std::string rejection;         ///< "kind: details" when not feasible, else empty
+  std::vector<int> colliders;    ///< segments in the gripper's way when rejected for that, ascending
 };
 
 /// \brief The kinds of next action.

@@ -15,6 +15,7 @@
 namespace pilepick {
 
 class BlockingModel;
+struct GraspWays;
 
 /// \brief Thresholds of the lift-corridor test.
 struct BlockingParams {
@@ -47,6 +48,9 @@ struct BlockingParams {
   /// \brief Per class id, the size of its objects (any order), for the judge: what can reach
   /// over an object depends on what each of the two is. A class not listed gives zeros.
   std::map<int, Eigen::Vector3d> class_size;
+  /// \brief What stands in the way of each segment's grasps (graspWays of the same
+  /// segments), for the judge; null gives zeros and says so in the features.
+  const GraspWays* grasp_ways = nullptr;
 };
 
 /// \brief One candidate "blocker must go before blocked" pair with the evidence a learned

@@ -68,7 +68,8 @@ public:
 
 private:
   // With a learned judge: the next object by likelyPicks, the first of them with a grasp.
-  void takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph, const OccupancyQuery* occupancy) const;
+  void takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph, const BlockingParams& blocking,
+                      const OccupancyQuery* occupancy) const;
 
   GraspEstimator grasps_;
   SweepEstimator sweeps_;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -84,6 +85,10 @@ public:
   /// and not labelled `ignore_segment` (its own unseen inside does not block grasping a
   /// segment). Space outside the bounds is not the pile and counts as free.
   bool blocked(const OrientedBox& box, int ignore_segment = -1) const override;
+
+  /// \brief The segments labelling the voxels `blocked` counts in `box`, ascending
+  /// (unlabelled ones, the bin's and the floor's, are left out).
+  std::vector<int> occupants(const OrientedBox& box, int ignore_segment = -1) const override;
 
   /// \brief Number of voxels in each state.
   struct Counts {

@@ -1,0 +1,25 @@
+#include "pilepick/decision/grasp_ways.h"
+
+#include "pilepick/decision/grasp_estimator.h"
+
+namespace pilepick {
+
+GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy) {
+  const int n = static_cast<int>(segments.size());
+  GraspWays w;
+  w.graspable.assign(n, 0);
+  w.in_way.assign(n, std::vector<double>(n, 0.0));
+  for (int i = 0; i < n; ++i) {
+    const std::vector<GraspCandidate> candidates = grasps.estimate(segments[i], i, &occupancy);
+    for (const GraspCandidate& c : candidates) {
+      w.graspable[i] |= c.feasible;
+      for (const int j : c.colliders)
+        if (j >= 0 && j < n && j != i) w.in_way[i][j] += 1;
+    }
+    if (!candidates.empty())
+      for (double& v : w.in_way[i]) v /= static_cast<double>(candidates.size());
+  }
+  return w;
+}
+
+}  // namespace pilepick
