@@ -296,7 +296,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const PileScore score = scorePile(pile, object_of, d, gripper);
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
       if (records.pairs) {
-        const GraspWays ways = graspWays(p.fusion.segments, GraspEstimator(gripper, binGeometry(pile.scene.bin), params[r].grasp), occupancy);
+        // The same grasp ways the decision-maker weighed.
+        const GraspEstimator grasps(gripper, binGeometry(pile.scene.bin), params[r].grasp);
+        const GraspWays ways = graspWays(p.fusion.segments, grasps, occupancy);
         BlockingParams blocking = params[r].blocking;
         blocking.grasp_ways = &ways;
         pairRows(i, segmenter, pile, p, object_of, blocking, out.pairs);

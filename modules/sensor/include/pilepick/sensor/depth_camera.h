@@ -54,7 +54,7 @@ class DepthCamera {
 public:
   /// \brief Builds the ray-casting structure. Instances must be 1..N, each used once.
   /// `embree_config` goes to rtcNewDevice, e.g. "max_isa=sse4.2" to cast with narrower
-  /// SIMD than the CPU has; the frame is the same whatever the width.
+  /// SIMD than the CPU has: the same visible map and masks, depth within its last bits.
   DepthCamera(const CameraModel& camera, std::vector<Body> bodies, const std::string& embree_config = {});
   ~DepthCamera();
   DepthCamera(const DepthCamera&) = delete;
