@@ -24,11 +24,13 @@ $pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out d
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
-# The learned blocking judges: every candidate blocking pair of 1800 simulated piles with
+# The learned blocking judges: every candidate blocking pair of 3600 simulated piles with
 # the truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
 $pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
+$pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
 for segmenter in oracle net; do
-  $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv --segmenter $segmenter \
+  $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
+    --segmenter $segmenter \
     --out datasets/models/blocking-$segmenter.json
 done
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test
