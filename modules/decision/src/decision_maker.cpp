@@ -166,7 +166,9 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       ++unlikely;
       continue;
     }
-    auto candidates = grasps_.estimate(segments[c.segment], c.segment, occupancy);
+    // The grasp ways already hold every segment's candidates.
+    auto candidates = blocking.grasp_ways ? blocking.grasp_ways->candidates[c.segment]
+                                          : grasps_.estimate(segments[c.segment], c.segment, occupancy);
     const GraspCandidate* best = bestGrasp(candidates);
     if (!best) {
       const std::string why = text::segment(segments, c.segment) + " has no grasp: " + rejectionSummary(candidates);

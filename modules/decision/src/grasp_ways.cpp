@@ -7,10 +7,11 @@ namespace pilepick {
 GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy) {
   const int n = static_cast<int>(segments.size());
   GraspWays w;
+  w.candidates.resize(n);
   w.graspable.assign(n, 0);
   w.in_way.assign(n, std::vector<double>(n, 0.0));
   for (int i = 0; i < n; ++i) {
-    const std::vector<GraspCandidate> candidates = grasps.estimate(segments[i], i, &occupancy);
+    const std::vector<GraspCandidate>& candidates = w.candidates[i] = grasps.estimate(segments[i], i, &occupancy);
     for (const GraspCandidate& c : candidates) {
       w.graspable[i] |= c.feasible;
       for (const int j : c.colliders)

@@ -4,6 +4,7 @@
 /// object stops the fingers beside it too, so this is evidence for the blocking judge.
 #include <vector>
 
+#include "pilepick/core/action.h"
 #include "pilepick/core/occupancy_query.h"
 #include "pilepick/core/segments.h"
 
@@ -13,6 +14,7 @@ class GraspEstimator;
 
 /// \brief Per segment, from its grasp candidates.
 struct GraspWays {
+  std::vector<std::vector<GraspCandidate>> candidates;  ///< [i]: GraspEstimator::estimate of i, kept for the decision
   std::vector<char> graspable;              ///< [i]: i has a feasible candidate
   std::vector<std::vector<double>> in_way;  ///< [i][j]: share of i's candidates that j is in the way of
 };
