@@ -7,6 +7,8 @@ pilepick_module(core
   src/camera_fit.cpp
   src/mask.cpp
   src/mesh.cpp
+  src/mesh_sampling.cpp
+  src/mesh_stacking.cpp
   src/parallel.cpp
   src/pcd_writer.cpp
   src/progress.cpp

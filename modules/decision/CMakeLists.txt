@@ -10,6 +10,7 @@ pilepick_module(decision
   src/grasp_ways.cpp
   src/likely_picks.cpp
   src/picking_order.cpp
+  src/shape_fit.cpp
   src/sweep_estimator.cpp
 )
 target_link_libraries(pilepick_decision PUBLIC pilepick::core)

@@ -301,7 +301,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   std::string nan = csv;
   const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
   nan.replace(last, end - last, "nan");
-  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: blocker_graspable: 'nan' is not a finite number");
+  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: fit_outside_mask: 'nan' is not a finite number");
   rejects(runPilepick("train-blocking --segmenter net --pairs " + pairs.string() + " --out " + model.string(), dir),
           "no pair of segmenter 'net'");
 
@@ -310,5 +310,12 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("bad.json", "{\"format\": 3}") + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.json: format"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // A model that takes a feature nobody computes.
+  const std::string unknown = R"({"format": "pilepick blocking model 1", "features": ["occlusion", "x_ray"], "hidden": 0,
+    "mean": [0, 0], "scale": [1, 1], "w1": [], "b1": [], "w2": [1, 1], "b2": 0})";
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("unknown.json", unknown) + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown.json: features: takes x_ray"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }

@@ -4,7 +4,8 @@ pilepick_test(decision_test
   decision_maker_test.cpp
   grasp_estimator_test.cpp
   gripper_config_test.cpp
+  shape_fit_test.cpp
   sweep_estimator_test.cpp
 )
 # The gripper file's loader lives in scene (yaml-cpp); everything else is pilepick::decision.
-target_link_libraries(decision_test PRIVATE pilepick::decision pilepick::scene)
+target_link_libraries(decision_test PRIVATE pilepick::decision pilepick::scene pilepick::sensor)

@@ -10,6 +10,7 @@
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/decision/grasp_estimator.h"
 #include "pilepick/decision/grasp_ways.h"
+#include "pilepick/decision/shape_fit.h"
 #include "pilepick/decision/likely_picks.h"
 
 using namespace pilepick;
@@ -78,6 +79,25 @@ TEST(BlockingModel, LogisticRegressionIsTheSigmoidOfTheStandardisedDotProduct) {
   EXPECT_THROW(BlockingModel({"a"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0), std::invalid_argument);
   scale[1] = 0;
   EXPECT_THROW(BlockingModel({"a", "b"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0), std::invalid_argument);
+}
+
+TEST(BlockingModel, AModelOnFewerFeaturesPicksItsOwnByName) {
+  Eigen::VectorXd mean(2), scale(2), w(2);
+  mean << 1, 10;
+  scale << 2, 5;
+  w << 0.5, -1;
+  BlockingModel m({"a", "b"}, mean, scale, Eigen::MatrixXd(0, 2), Eigen::VectorXd(), w, 0.25);
+  const double before = m.probability({3, 20});
+  m.readFrom({"c", "b", "x", "a"});
+  EXPECT_DOUBLE_EQ(m.probability({-7, 20, 99, 3}), before);
+  EXPECT_NE(m.probability({-7, 3, 99, 20}), before);
+  EXPECT_THROW(m.probability({3, 20}), std::invalid_argument);
+  try {
+    m.readFrom({"a", "c"});
+    ADD_FAILURE() << "a missing feature was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("feature b"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BlockingModel, FitLearnsWhatALineCannotAndUnseenDataAgrees) {
@@ -218,6 +238,43 @@ TEST(BlockingModel, PairFeaturesTellWhoIsInTheWayOfWhoseGrasps) {
   // Without them every such feature is zero, and says it is not known.
   for (const char* name : {"grasp_ways_known", "blocker_in_way_of_blocked_grasps", "blocker_graspable"})
     EXPECT_EQ(at(BlockingParams{}, name), 0.0) << name;
+}
+
+TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.0, 0}, 0.03, 0.08, 0.03, 0.06)};
+  const OcclusionGraph graph{2, {edge(1, 0)}};
+  ShapeFits fits;
+  fits.fits.resize(2);
+  for (auto& f : fits.fits) f.fitted = true;
+  fits.fits[0].residual = 0.002;
+  fits.fits[1].residual = 0.004;
+  fits.fits[1].in_front = 0.25;
+  fits.fits[0].outside_mask = 0.125;
+  fits.blockers = {{1}, {}};
+  fits.clear_blockers = {{}, {}};
+  const auto& names = blockingFeatureNames();
+  auto at = [&](const BlockingParams& p, const std::string& name) {
+    const auto k = std::find(names.begin(), names.end(), name) - names.begin();
+    EXPECT_LT(k, static_cast<long>(names.size())) << name;
+    for (const auto& pair : blockingCandidates(segs, graph, p))
+      if (pair.blocker == 1 && pair.blocked == 0) return pair.features[k];
+    ADD_FAILURE() << "no pair 1 -> 0";
+    return -1.0;
+  };
+  BlockingParams with;
+  with.shape_fits = &fits;
+  EXPECT_EQ(at(with, "shapes_fitted"), 1.0);
+  EXPECT_EQ(at(with, "fitted_blocker_above"), 1.0);
+  EXPECT_EQ(at(with, "fitted_blocker_clear_above"), 0.0);
+  EXPECT_EQ(at(with, "fitted_blocked_above"), 0.0);
+  EXPECT_DOUBLE_EQ(at(with, "fit_residual_mm"), 4.0);
+  EXPECT_DOUBLE_EQ(at(with, "fit_in_front"), 0.25);
+  EXPECT_DOUBLE_EQ(at(with, "fit_outside_mask"), 0.125);
+  // One of the two not fitted: nothing is said of the shapes.
+  fits.fits[1].fitted = false;
+  EXPECT_EQ(at(with, "shapes_fitted"), 0.0);
+  EXPECT_EQ(at(with, "fitted_blocker_above"), 0.0);
+  EXPECT_EQ(at(BlockingParams{}, "shapes_fitted"), 0.0);
 }
 
 TEST(BlockingModel, TheRelationKeepsExactlyThePairsTheJudgeAccepts) {

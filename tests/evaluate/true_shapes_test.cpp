@@ -90,6 +90,26 @@ TEST(TrueShapes, SampleSurfaceIsDenseAndDeterministic) {
   EXPECT_THROW(sampleSurface(m, 0), std::invalid_argument);
 }
 
+TEST(TrueShapes, SampleNormalsPointOutOfTheFaceEachSampleLiesOn) {
+  const TriangleMesh m = block(0, 0, 0, 0.1, 0.1, 0.1);
+  std::vector<Vector3d> normals;
+  const auto a = sampleSurface(m, 0.01, &normals);
+  EXPECT_EQ(a, sampleSurface(m, 0.01));
+  ASSERT_EQ(normals.size(), a.size());
+  const Vector3d centre(0, 0, 0.05);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(normals[k].norm(), 1.0, 1e-9);
+    const Vector3d off = a[k] - centre;
+    // Outward, and on a face (not a corner) along that face's axis.
+    EXPECT_GT(normals[k].dot(off), 0.0) << k;
+    if ((off.cwiseAbs().array() > 0.0499).count() == 1) {
+      Eigen::Index axis = 0;
+      off.cwiseAbs().maxCoeff(&axis);
+      EXPECT_NEAR(std::abs(normals[k][axis]), 1.0, 1e-9) << k;
+    }
+  }
+}
+
 TEST(TrueShapes, BoxOnBoxTopBlocksBottom) {
   const std::vector<TriangleMesh> pile = {block(0, 0, 0, 0.1, 0.1, 0.05), block(0.01, 0, 0.05, 0.06, 0.06, 0.04)};
   const auto d = directBlockers(pile);

@@ -1,5 +1,6 @@
 #include "pilepick/decision/blocking_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -42,12 +43,25 @@ double BlockingModel::logit(const Eigen::VectorXd& z) const {
 }
 
 double BlockingModel::probability(const std::vector<double>& x) const {
-  if (x.size() != features_.size())
+  const std::size_t expected = columns_.empty() ? features_.size() : given_;
+  if (x.size() != expected)
     throw std::invalid_argument("blocking model: " + std::to_string(x.size()) + " features given, the model takes " +
-                                std::to_string(features_.size()));
-  const Eigen::VectorXd z = (Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())) - mean_)
-                                .cwiseQuotient(scale_);
-  return sigmoid(logit(z));
+                                std::to_string(expected));
+  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
+  Eigen::VectorXd z(n);
+  for (Eigen::Index k = 0; k < n; ++k) z[k] = x[columns_.empty() ? static_cast<std::size_t>(k) : columns_[k]];
+  return sigmoid(logit((z - mean_).cwiseQuotient(scale_)));
+}
+
+void BlockingModel::readFrom(const std::vector<std::string>& given) {
+  std::vector<int> columns;
+  for (const auto& f : features_) {
+    const auto at = std::find(given.begin(), given.end(), f);
+    if (at == given.end()) throw std::invalid_argument("blocking model: takes the feature " + f + ", which is not given");
+    columns.push_back(static_cast<int>(at - given.begin()));
+  }
+  columns_ = std::move(columns);
+  given_ = given.size();
 }
 
 BlockingModel fitBlockingModel(const std::vector<std::string>& features, const Eigen::MatrixXd& x,

@@ -1,6 +1,7 @@
 #include "pair_check.h"
 
 #include "pilepick/decision/grasp_ways.h"
+#include "pilepick/decision/shape_fit.h"
 
 #include <algorithm>
 #include <array>
@@ -156,6 +157,15 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
   const GraspWays* ways = params.grasp_ways;
   const bool ways_known = ways && static_cast<int>(ways->graspable.size()) == static_cast<int>(segments.size());
   auto share = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
+  // The class meshes fitted to both: does the blocker's shape lie on the blocked one's?
+  const ShapeFits* fits = params.shape_fits;
+  const bool fits_known = fits && fits->fits.size() == segments.size() && fits->blockers.size() == segments.size() &&
+                          fits->clear_blockers.size() == segments.size();
+  const bool fitted = fits_known && fits->fits[i].fitted && fits->fits[j].fitted;
+  const ShapeFit no_fit;
+  const ShapeFit& fit_t = fits_known ? fits->fits[i] : no_fit;
+  const ShapeFit& fit_b = fits_known ? fits->fits[j] : no_fit;
+  auto listed = [](const std::vector<int>& v, int k) { return std::find(v.begin(), v.end(), k) != v.end(); };
   const OcclusionEdge none;
   const OcclusionEdge& o = c.occlusion ? *c.occlusion : none;
   const OcclusionEdge& r = c.reverse ? *c.reverse : none;
@@ -221,7 +231,14 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
           ways_known ? ways->in_way[i][j] : 0.0,
           ways_known ? ways->in_way[j][i] : 0.0,
           ways_known && ways->graspable[i] ? 1.0 : 0.0,
-          ways_known && ways->graspable[j] ? 1.0 : 0.0};
+          ways_known && ways->graspable[j] ? 1.0 : 0.0,
+          fitted ? 1.0 : 0.0,
+          fitted && listed(fits->blockers[i], j) ? 1.0 : 0.0,
+          fitted && listed(fits->clear_blockers[i], j) ? 1.0 : 0.0,
+          fitted && listed(fits->blockers[j], i) ? 1.0 : 0.0,
+          fitted ? std::min(1e3 * std::max(fit_t.residual, fit_b.residual), 25.0) : 0.0,
+          fitted ? std::max(fit_t.in_front, fit_b.in_front) : 0.0,
+          fitted ? std::max(fit_t.outside_mask, fit_b.outside_mask) : 0.0};
 }
 
 }  // namespace pair_check
@@ -240,7 +257,8 @@ const std::vector<std::string>& blockingFeatureNames() {
       "blocked_class_side_0", "blocked_class_side_1", "blocked_class_side_2",
       "blocker_class_side_0", "blocker_class_side_1", "blocker_class_side_2", "class_sides_known",
       "grasp_ways_known", "blocker_in_way_of_blocked_grasps", "blocked_in_way_of_blocker_grasps", "blocked_graspable",
-      "blocker_graspable"};
+      "blocker_graspable", "shapes_fitted", "fitted_blocker_above", "fitted_blocker_clear_above", "fitted_blocked_above",
+      "fit_residual_mm", "fit_in_front", "fit_outside_mask"};
   return names;
 }
 

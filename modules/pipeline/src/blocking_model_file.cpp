@@ -45,8 +45,9 @@ BlockingModel loadBlockingModel(const std::string& path) {
     if (!f.is_string()) throw InputError(path, "features", "holds a value that is not a name");
     features.push_back(f.get<std::string>());
   }
-  if (features != blockingFeatureNames())
-    throw InputError(path, "features", "made for other pair features than this pilepick computes; train it again");
+  for (const auto& f : features)
+    if (std::find(blockingFeatureNames().begin(), blockingFeatureNames().end(), f) == blockingFeatureNames().end())
+      throw InputError(path, "features", "takes " + f + ", a pair feature this pilepick does not compute; train it again");
   const Eigen::Index n = static_cast<Eigen::Index>(features.size());
   const int hidden = j.contains("hidden") && j["hidden"].is_number_integer() ? static_cast<int>(std::clamp<long long>(j["hidden"].get<long long>(), -1, 1025)) : -1;
   if (hidden < 0 || hidden > 1024) throw InputError(path, "hidden", "must be in 0..1024");
@@ -64,7 +65,9 @@ BlockingModel loadBlockingModel(const std::string& path) {
   const Eigen::VectorXd b1 = vectorOf(field("b1"), path, "b1", hidden);
   const Eigen::VectorXd w2 = vectorOf(field("w2"), path, "w2", hidden ? hidden : n);
   const Eigen::VectorXd b2 = vectorOf(nlohmann::json::array({field("b2")}), path, "b2", 1);
-  return BlockingModel(features, mean, scale, w1, b1, w2, b2[0]);
+  BlockingModel model(features, mean, scale, w1, b1, w2, b2[0]);
+  model.readFrom(blockingFeatureNames());
+  return model;
 }
 
 void saveBlockingModel(const BlockingModel& model, const std::string& path) {

@@ -60,6 +60,12 @@ DecisionParams decisionParams(const Catalog& catalog, const BlockingModel* judge
   return params;
 }
 
+ShapeFitter shapeFitterOf(const Catalog& catalog) {
+  std::map<int, TriangleMesh> meshes;
+  for (const ObjectClass& c : catalog.classes()) meshes.emplace(c.id, c.mesh);
+  return ShapeFitter(meshes);
+}
+
 TargetSpec targetOf(const Catalog& catalog, const std::string& class_name) {
   const ObjectClass* c = catalog.find(class_name);
   if (!c) throw InputError("--target", "", "unknown class '" + class_name + "' (known: " + catalog.names() + ")");
@@ -135,6 +141,7 @@ Decision runDecideJob(const DecideJob& job) {
   Segments segments;
   OcclusionGraph graph;
   Image<std::uint8_t> rgb;
+  Image<float> depth;
   std::optional<OccupancyMap> occupancy;
   std::string second_look;
   if (!job.perception.empty()) {
@@ -150,6 +157,7 @@ Decision runDecideJob(const DecideJob& job) {
     segments = std::move(folder.segments);
     graph = std::move(folder.graph);
     rgb = std::move(folder.rgb);
+    depth = std::move(folder.depth);
     occupancy = std::move(folder.occupancy);
   } else {
     PerceiveJob looking = job.perceive;
@@ -163,6 +171,7 @@ Decision runDecideJob(const DecideJob& job) {
     segments = std::move(p.fusion.segments);
     graph = std::move(p.fusion.graph);
     rgb = std::move(p.rgb);
+    depth = std::move(p.fusion.depth);
   }
   const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
   if (segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
@@ -174,7 +183,14 @@ Decision runDecideJob(const DecideJob& job) {
   }
   std::optional<BlockingModel> judge;
   if (!judge_file.empty() && judge_file != "none") judge.emplace(loadBlockingModel(judge_file));
-  const DecisionMaker maker(gripper, bin ? binGeometry(*bin) : BinGeometry{}, decisionParams(catalog, judge ? &*judge : nullptr));
+  const BinGeometry bin_geometry = bin ? binGeometry(*bin) : BinGeometry{};
+  DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
+  ShapeFits fits;
+  if (judge) {
+    fits = shapeFitterOf(catalog).fitAll(segments, {&camera, depth.empty() ? nullptr : &depth}, bin ? &bin_geometry : nullptr);
+    params.blocking.shape_fits = &fits;
+  }
+  const DecisionMaker maker(gripper, bin_geometry, params);
   Decision d;
   try {
     d = maker.decide(target, segments, graph, occupancy ? &*occupancy : nullptr);

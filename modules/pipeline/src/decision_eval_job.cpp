@@ -262,6 +262,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     const auto judge = judges.find(run.first);
     params.push_back(decisionParams(catalog, judge != judges.end() ? &judge->second : nullptr));
   }
+  const ShapeFitter fitter = shapeFitterOf(catalog);
   // Piles run in parallel; what each records is put in pile order afterwards.
   struct PileRecords {
     std::vector<DecisionTally> tallies;
@@ -276,9 +277,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     const Pile pile = makePile(cfg, catalog, i);
     if (records.scenes) out.scene = encodeScene(pile.scene);
     const TargetSpec target = targetOf(catalog, pile.target);
+    const BinGeometry bin = binGeometry(pile.scene.bin);
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const std::string& segmenter = runs[r].first;
-      const DecisionMaker maker(gripper, binGeometry(pile.scene.bin), params[r]);
       Perception p;
       p.source = cfg.name;
       p.segmenter = segmenter;
@@ -291,15 +292,22 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       looking.wanted_class = target.class_id;
       segmentAndFuse(p, looking, catalog, net.get());
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
+      DecisionParams pile_params = params[r];
+      ShapeFits fits;
+      if (pile_params.blocking.model || records.pairs) {
+        fits = fitter.fitAll(p.fusion.segments, {&p.camera, &p.fusion.depth}, &bin);
+        pile_params.blocking.shape_fits = &fits;
+      }
+      const DecisionMaker maker(gripper, bin, pile_params);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
       const PileScore score = scorePile(pile, object_of, d, gripper);
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
       if (records.pairs) {
         // The same grasp ways the decision-maker weighed.
-        const GraspEstimator grasps(gripper, binGeometry(pile.scene.bin), params[r].grasp);
+        const GraspEstimator grasps(gripper, bin, params[r].grasp);
         const GraspWays ways = graspWays(p.fusion.segments, grasps, occupancy);
-        BlockingParams blocking = params[r].blocking;
+        BlockingParams blocking = pile_params.blocking;
         blocking.grasp_ways = &ways;
         pairRows(i, segmenter, pile, p, object_of, blocking, out.pairs);
       }

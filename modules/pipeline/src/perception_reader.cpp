@@ -8,6 +8,7 @@
 
 #include "pilepick/core/error.h"
 #include "pilepick/core/rle.h"
+#include "pilepick/fusion/fusion.h"
 #include "pilepick/fusion/pcd_reader.h"
 
 namespace pilepick {
@@ -90,12 +91,10 @@ struct Reader {
   }
 };
 
-// The occupancy of `cloud` (camera frame) with each voxel labelled by the segment whose
+// The occupancy of the Z-depth `depth` with each voxel labelled by the segment whose
 // visible mask holds the pixel that sees it, or hides it.
-OccupancyMap labelledOccupancy(const Image<float>& cloud, const PerceptionFolder& f, const Bounds3& bounds, double resolution) {
-  Image<float> depth(cloud.width, cloud.height, 1, NAN);
-  for (std::size_t p = 0; p < depth.pixels(); ++p) depth.data[p] = cloud.data[3 * p + 2];
-  Image<std::uint16_t> owners(cloud.width, cloud.height, 1, 0);
+OccupancyMap labelledOccupancy(const Image<float>& depth, const PerceptionFolder& f, const Bounds3& bounds, double resolution) {
+  Image<std::uint16_t> owners(depth.width, depth.height, 1, 0);
   for (std::size_t i = 0; i < f.segments.size(); ++i)
     for (std::size_t p = 0; p < owners.pixels() && p < f.segments[i].visible.data.size(); ++p)
       if (f.segments[i].visible.data[p]) owners.data[p] = static_cast<std::uint16_t>(i + 1);
@@ -200,9 +199,10 @@ PerceptionFolder readFolder(const std::string& dir_name) {
     if (cloud.cloud.width != out.camera.width || cloud.cloud.height != out.camera.height)
       throw InputError((dir / "cloud.pcd").string(), "WIDTH/HEIGHT", "differs from the camera of segments.json");
     out.rgb = std::move(cloud.rgb);
+    out.depth = depthOfCloud(cloud.cloud);
     // The .bt keeps no segment labels. The cloud and the visible masks give them back, so
     // a grasp ignores its own object and names what stands in its way, as after perceive.
-    if (out.occupancy) out.occupancy = labelledOccupancy(cloud.cloud, out, bounds, out.occupancy->resolution());
+    if (out.occupancy) out.occupancy = labelledOccupancy(out.depth, out, bounds, out.occupancy->resolution());
   }
   return out;
 }

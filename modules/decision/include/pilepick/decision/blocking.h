@@ -16,6 +16,7 @@ namespace pilepick {
 
 class BlockingModel;
 struct GraspWays;
+struct ShapeFits;
 
 /// \brief Thresholds of the lift-corridor test.
 struct BlockingParams {
@@ -51,6 +52,9 @@ struct BlockingParams {
   /// \brief What stands in the way of each segment's grasps (graspWays of the same
   /// segments), for the judge; null gives zeros and says so in the features.
   const GraspWays* grasp_ways = nullptr;
+  /// \brief The class meshes fitted to the same segments (ShapeFitter::fitAll), for the
+  /// judge; null gives zeros and says so in the features.
+  const ShapeFits* shape_fits = nullptr;
 };
 
 /// \brief One candidate "blocker must go before blocked" pair with the evidence a learned

@@ -19,9 +19,16 @@ public:
   BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale, Eigen::MatrixXd w1,
                 Eigen::VectorXd b1, Eigen::VectorXd w2, double b2);
 
-  /// \brief P(blocks) for one feature vector. Throws std::invalid_argument when its length
-  /// is not the model's.
+  /// \brief P(blocks) for one feature vector: the model's features in order, or, after
+  /// readFrom, vectors laid out as `given` there. Throws std::invalid_argument when its
+  /// length is not that.
   double probability(const std::vector<double>& x) const;
+
+  /// \brief From now on, feature vectors come laid out as `given` (names, in order) and the
+  /// model picks its own features out of them by name, so a model made on fewer features
+  /// keeps working when more are computed. Throws std::invalid_argument naming the first
+  /// feature of the model that `given` lacks.
+  void readFrom(const std::vector<std::string>& given);
 
   const std::vector<std::string>& features() const { return features_; }
   const Eigen::VectorXd& mean() const { return mean_; }
@@ -36,6 +43,8 @@ private:
   double logit(const Eigen::VectorXd& standardised) const;
 
   std::vector<std::string> features_;
+  std::vector<int> columns_;  // [k]: where feature k is in the vectors given; empty: in order
+  std::size_t given_ = 0;     // their length, when columns_ is set
   Eigen::VectorXd mean_, scale_;
   Eigen::MatrixXd w1_;  // hidden x inputs
   Eigen::VectorXd b1_;

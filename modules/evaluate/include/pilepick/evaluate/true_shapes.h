@@ -11,23 +11,10 @@
 #include "pilepick/core/action.h"
 #include "pilepick/core/gripper.h"
 #include "pilepick/core/mesh.h"
+#include "pilepick/core/mesh_sampling.h"
+#include "pilepick/core/mesh_stacking.h"
 
 namespace pilepick {
-
-/// \brief Deterministic points on the surface of `mesh` (world units), about `spacing`
-/// apart: every vertex, then each triangle scanned in rows parallel to its longest edge,
-/// so thin slivers get few points and the count follows the area. Edge points shared by
-/// neighbouring triangles repeat. Throws std::invalid_argument when `spacing` <= 0.
-std::vector<Eigen::Vector3d> sampleSurface(const TriangleMesh& mesh, double spacing);
-
-/// \brief For each object i (world meshes, z up), the objects j != i that must be removed
-/// before i can be lifted straight up: some point of j lies more than `tolerance` above
-/// i's surface at the same (x, y), at least `tolerance` inside i's footprint (so objects
-/// that merely touch or interpenetrate by less than `tolerance` do not block each other).
-/// j is sampled about `spacing` apart. Both directions are reported when two objects
-/// interlock. Each list is sorted ascending. Throws std::invalid_argument when `spacing` <= 0.
-std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance = 0.002,
-                                             double spacing = 0.003);
 
 /// \brief Everything that must go before `target` can be lifted: the transitive closure
 /// of `direct` from `target`, sorted, without `target` itself (even within a cycle).

@@ -7,6 +7,7 @@
 
 #include "pilepick/core/action.h"
 #include "pilepick/decision/decision_maker.h"
+#include "pilepick/decision/shape_fit.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/scene/catalog.h"
 
@@ -36,6 +37,9 @@ TargetSpec targetOf(const Catalog& catalog, const std::string& class_name);
 /// \brief The decision-maker's defaults with `judge` (null: the thresholds) and the catalog's
 /// class sizes, which a judge's pair features need: every caller with a judge starts here.
 DecisionParams decisionParams(const Catalog& catalog, const BlockingModel* judge);
+
+/// \brief A fitter of the catalog's class meshes to segments, for the learned judge.
+ShapeFitter shapeFitterOf(const Catalog& catalog);
 
 /// \brief decision.json: target, next action (grasp with its candidates and rejections, or
 /// sweep), picking order, blocking edges, hiding places and the reasoning.

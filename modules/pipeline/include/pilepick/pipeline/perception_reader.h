@@ -22,6 +22,7 @@ struct PerceptionFolder {
   Segments segments;
   OcclusionGraph graph;
   Image<std::uint8_t> rgb;  ///< from cloud.pcd; empty when it has no colour
+  Image<float> depth;       ///< Z-depth of cloud.pcd (NaN: no return); empty without one
   std::optional<OccupancyMap> occupancy;
 };
 
