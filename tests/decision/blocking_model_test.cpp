@@ -65,6 +65,18 @@ double accuracy(const BlockingModel& m, const Eigen::MatrixXd& x, const Eigen::V
   return double(right) / x.rows();
 }
 
+// Feature `name` of the candidate pair blocker -> blocked.
+double featureOf(const Segments& segs, const OcclusionGraph& graph, const BlockingParams& p, int blocker, int blocked,
+                 const std::string& name) {
+  const auto& names = blockingFeatureNames();
+  const auto k = std::find(names.begin(), names.end(), name) - names.begin();
+  EXPECT_LT(k, static_cast<long>(names.size())) << name;
+  for (const auto& pair : blockingCandidates(segs, graph, p))
+    if (pair.blocker == blocker && pair.blocked == blocked) return pair.features[k];
+  ADD_FAILURE() << "no pair " << blocker << " -> " << blocked;
+  return -1.0;
+}
+
 }  // namespace
 
 TEST(BlockingModel, LogisticRegressionIsTheSigmoidOfTheStandardisedDotProduct) {
@@ -219,15 +231,7 @@ TEST(BlockingModel, PairFeaturesTellWhoIsInTheWayOfWhoseGrasps) {
   EXPECT_EQ(ways.in_way[0][2], 0.0);
   EXPECT_EQ(ways.in_way[2][0] + ways.in_way[2][1], 0.0);
   EXPECT_TRUE(ways.graspable[1]);
-  const auto& names = blockingFeatureNames();
-  auto at = [&](const BlockingParams& p, const std::string& name) {
-    const auto k = std::find(names.begin(), names.end(), name) - names.begin();
-    EXPECT_LT(k, static_cast<long>(names.size())) << name;
-    for (const auto& pair : blockingCandidates(segs, graph, p))
-      if (pair.blocker == 1 && pair.blocked == 0) return pair.features[k];
-    ADD_FAILURE() << "no pair 1 -> 0";
-    return -1.0;
-  };
+  auto at = [&](const BlockingParams& p, const std::string& name) { return featureOf(segs, graph, p, 1, 0, name); };
   BlockingParams with;
   with.grasp_ways = &ways;
   EXPECT_EQ(at(with, "grasp_ways_known"), 1.0);
@@ -252,15 +256,7 @@ TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
   fits.fits[0].outside_mask = 0.125;
   fits.blockers = {{1}, {}};
   fits.clear_blockers = {{}, {}};
-  const auto& names = blockingFeatureNames();
-  auto at = [&](const BlockingParams& p, const std::string& name) {
-    const auto k = std::find(names.begin(), names.end(), name) - names.begin();
-    EXPECT_LT(k, static_cast<long>(names.size())) << name;
-    for (const auto& pair : blockingCandidates(segs, graph, p))
-      if (pair.blocker == 1 && pair.blocked == 0) return pair.features[k];
-    ADD_FAILURE() << "no pair 1 -> 0";
-    return -1.0;
-  };
+  auto at = [&](const BlockingParams& p, const std::string& name) { return featureOf(segs, graph, p, 1, 0, name); };
   BlockingParams with;
   with.shape_fits = &fits;
   EXPECT_EQ(at(with, "shapes_fitted"), 1.0);
