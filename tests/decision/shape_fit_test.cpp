@@ -154,6 +154,15 @@ TEST(ShapeFit, WhatCannotBeFittedIsSaidSoAndStacksWithNothing) {
   EXPECT_TRUE(fits.fits[0].mesh.triangles.empty());
   EXPECT_TRUE(fits.fits[2].fitted);
   for (const auto& b : fits.blockers) EXPECT_TRUE(b.empty());
+  // Points that are not numbers are left out, and too few numbers fit nothing.
+  Segment holes = s.segments[0];
+  for (std::size_t k = 0; k < holes.points.size(); k += 2) holes.points[k].x() = std::numeric_limits<float>::quiet_NaN();
+  const ShapeFit f = fitter().fit(holes, {&s.camera, &s.frame.depth}, nullptr);
+  ASSERT_TRUE(f.fitted);
+  EXPECT_TRUE(f.pose.matrix().allFinite());
+  EXPECT_LT(f.residual, 0.001);
+  for (auto& q : holes.points) q.y() = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(fitter().fit(holes, {&s.camera, &s.frame.depth}, nullptr).fitted);
 }
 
 TEST(ShapeFit, TheSameViewGivesTheSameFit) {

@@ -194,9 +194,9 @@ ShapeFitter::ShapeFitter(const std::map<int, TriangleMesh>& class_meshes, const 
     : params_(params) {
   const ShapeFitParams& p = params_;
   if (!(p.spacing > 0) || !(p.cell > 0) || !(p.reach > 0) || p.yaw_steps < 1 || p.coarse_iterations < 0 ||
-      p.fine_iterations < 0 || p.kept < 1 || !(p.free_margin >= 0) || p.min_points < 3 || p.max_points < 3 ||
-      p.max_checks < 1)
-    throw std::invalid_argument("shape fit: every parameter must be positive");
+      p.fine_iterations < 0 || p.kept < 1 || !(p.free_margin >= 0) || !(p.push_reach >= 0) || !(p.mask_weight >= 0) ||
+      p.mask_reach_px < 0 || p.min_points < 3 || p.max_points < 3 || p.max_checks < 1)
+    throw std::invalid_argument("shape fit: a parameter is negative, zero where it must not be, or not a number");
   for (const auto& [id, mesh] : class_meshes)
     if (!mesh.triangles.empty()) models_.emplace(id, std::make_unique<Lazy>(mesh));
 }
@@ -212,9 +212,13 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
   const Model& model = found->second->get(params_);
   const ShapeFitParams& p = params_;
 
-  std::vector<Vector3d> seen;
-  const std::size_t stride = std::max<std::size_t>(1, segment.points.size() / static_cast<std::size_t>(p.max_points));
-  for (std::size_t k = 0; k < segment.points.size(); k += stride) seen.push_back(segment.points[k].cast<double>());
+  std::vector<Vector3d> finite;
+  for (const auto& q : segment.points)
+    if (q.allFinite()) finite.push_back(q.cast<double>());
+  if (static_cast<int>(finite.size()) < p.min_points) return out;
+  std::vector<Vector3d> seen;  // evenly picked
+  const std::size_t stride = std::max<std::size_t>(1, finite.size() / static_cast<std::size_t>(p.max_points));
+  for (std::size_t k = 0; k < finite.size(); k += stride) seen.push_back(finite[k]);
   Vector3d centroid = Vector3d::Zero();
   for (const auto& s : seen) centroid += s;
   centroid /= static_cast<double>(seen.size());
@@ -378,6 +382,7 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
     return starts[a].score < starts[b].score || (starts[a].score == starts[b].score && a < b);
   });
   const Start& s = starts[best];
+  if (!s.pose.matrix().allFinite()) return out;
   out.fitted = true;
   out.pose = s.pose;
   out.residual = s.rms;
