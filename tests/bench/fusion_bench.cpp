@@ -1,5 +1,6 @@
 // Fusion of the default scene (640 x 480, 11 visible instances, full masks only) into
-// segments and the occlusion graph, stage by stage. The reference is what a plain PCL
+// segments and the occlusion graph, stage by stage, and the class meshes fitted to those
+// segments (what the learned blocking judge weighs next). The reference is what a plain PCL
 // pipeline spends on one step of it: pcl::StatisticalOutlierRemoval (k-d tree, k = 8) over
 // the same segments' points, which fusion replaces by the same criterion on the organized
 // neighbourhood.
@@ -9,6 +10,7 @@
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/point_types.h>
 
+#include "pilepick/decision/shape_fit.h"
 #include "pilepick/fusion/fusion.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
@@ -25,13 +27,21 @@ struct Input {
   Image<float> depth;
   Image<std::uint16_t> owners;
   std::map<int, Eigen::Vector3d> class_size;
+  std::map<int, TriangleMesh> meshes;
+  BinGeometry bin;
 };
 
 const Input& input() {
   static const Input in = [] {
     const Catalog catalog = Catalog::load(PILEPICK_SOURCE_DIR "/configs/catalog.yaml");
     Input r;
-    r.frame = renderScene(loadScene(PILEPICK_SOURCE_DIR "/datasets/scenes/demo.yaml", catalog), catalog);
+    const Scene scene = loadScene(PILEPICK_SOURCE_DIR "/datasets/scenes/demo.yaml", catalog);
+    r.frame = renderScene(scene, catalog);
+    for (const ObjectClass& c : catalog.classes()) r.meshes.emplace(c.id, c.mesh);
+    r.bin.inner_size = scene.bin.inner_size;
+    r.bin.wall_height = scene.bin.wall_height;
+    r.bin.wall_thickness = scene.bin.wall_thickness;
+    r.bin.pose = scene.bin.pose;
     for (std::size_t i = 0; i < r.frame.objects.size(); ++i) {
       if (countPixels(r.frame.visibleMask(i)) == 0) continue;
       Instance inst;
@@ -78,6 +88,19 @@ void graph(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(buildOcclusionGraph(in.depth, in.instances, in.owners));
 }
 
+void shapeFit(benchmark::State& state) {
+  const Input& in = input();
+  FusionConfig config;
+  config.segments.class_size = in.class_size;
+  const Fusion f = fuse(in.frame.cloud, in.frame.camera, in.instances, {}, config);
+  // The fitter is made once per run, its class models on first use: warm them up.
+  const ShapeFitter fitter(in.meshes);
+  const CameraView view{&in.frame.camera, &f.depth};
+  fitter.fitAll(f.segments, view, &in.bin);
+  for (auto _ : state) benchmark::DoNotOptimize(fitter.fitAll(f.segments, view, &in.bin));
+  state.counters["segments"] = static_cast<double>(f.segments.size());
+}
+
 void pclOutlierRemoval(benchmark::State& state) {
   const Input& in = input();
   std::map<int, pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
@@ -109,6 +132,7 @@ BENCHMARK(ownership)->Name("fusion/ownership")->Unit(benchmark::kMillisecond)->U
 BENCHMARK(parts)->Name("fusion/parts")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(segments)->Name("fusion/segments")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(graph)->Name("fusion/graph")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(shapeFit)->Name("fusion/shape_fit")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pclOutlierRemoval)->Name("fusion/pcl_outlier_removal")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
