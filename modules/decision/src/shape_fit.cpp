@@ -1,6 +1,7 @@
 #include "pilepick/decision/shape_fit.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -28,6 +29,7 @@ struct ShapeFitter::Model {
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
   double cell = 0;
   std::vector<int> nearest;  // per cell, a sample index or -1 (none within reach)
+  Vector3d half_extent = Vector3d::Zero();  // half the sizes of the samples' bounds
 
   Model(const TriangleMesh& mesh, const ShapeFitParams& p) : cell(p.cell) {
     samples = sampleSurface(mesh, p.spacing, &normals);
@@ -36,25 +38,44 @@ struct ShapeFitter::Model {
     Eigen::AlignedBox3d box;
     for (const auto& s : samples) box.extend(s);
     if (box.isEmpty()) return;
+    half_extent = 0.5 * box.sizes();
     lo = box.min() - Vector3d::Constant(p.reach);
     const Vector3d extent = box.max() + Vector3d::Constant(p.reach) - lo;
     for (int d = 0; d < 3; ++d) dims[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / cell)));
     nearest.assign(static_cast<std::size_t>(dims.prod()), -1);
     std::vector<float> best(nearest.size(), std::numeric_limits<float>::infinity());
+    // Cell centres per axis, and each sample's squared offsets to them axis by axis: the
+    // window of cells around a sample costs one add per cell.
+    std::array<std::vector<double>, 3> centres;
+    for (int d = 0; d < 3; ++d)
+      for (int i = 0; i < dims[d]; ++i) centres[d].push_back(lo[d] + cell * (i + 0.5));
     const int r = static_cast<int>(std::ceil(p.reach / cell));
+    std::array<std::vector<double>, 3> offset2;
     for (int k = 0; k < static_cast<int>(samples.size()); ++k) {
       const Eigen::Vector3i c = cellOf(samples[k]);
-      for (int z = std::max(0, c.z() - r); z <= std::min(dims.z() - 1, c.z() + r); ++z)
-        for (int y = std::max(0, c.y() - r); y <= std::min(dims.y() - 1, c.y() + r); ++y)
-          for (int x = std::max(0, c.x() - r); x <= std::min(dims.x() - 1, c.x() + r); ++x) {
-            const Vector3d centre = lo + cell * Vector3d(x + 0.5, y + 0.5, z + 0.5);
-            const float d2 = static_cast<float>((centre - samples[k]).squaredNorm());
-            const std::size_t i = index(x, y, z);
-            if (d2 < best[i]) {
-              best[i] = d2;
-              nearest[i] = k;
+      Eigen::Vector3i from, to;
+      for (int d = 0; d < 3; ++d) {
+        from[d] = std::max(0, c[d] - r);
+        to[d] = std::min(dims[d] - 1, c[d] + r);
+        offset2[d].clear();
+        for (int i = from[d]; i <= to[d]; ++i) {
+          const double o = centres[d][i] - samples[k][d];
+          offset2[d].push_back(o * o);
+        }
+      }
+      for (int z = from.z(); z <= to.z(); ++z)
+        for (int y = from.y(); y <= to.y(); ++y) {
+          const double yz = offset2[1][y - from.y()];
+          const double zz = offset2[2][z - from.z()];
+          const std::size_t row = index(0, y, z);
+          for (int x = from.x(); x <= to.x(); ++x) {
+            const float d2 = static_cast<float>(offset2[0][x - from.x()] + yz + zz);
+            if (d2 < best[row + x]) {
+              best[row + x] = d2;
+              nearest[row + x] = k;
             }
           }
+        }
     }
   }
 
@@ -331,9 +352,7 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
   // points by half the shape's depth along the viewing ray.
   const Vector3d axes[6] = {Vector3d::UnitX(), -Vector3d::UnitX(), Vector3d::UnitY(),
                             -Vector3d::UnitY(), Vector3d::UnitZ(), -Vector3d::UnitZ()};
-  Eigen::AlignedBox3d local_box;
-  for (const auto& s : model.samples) local_box.extend(s);
-  const Vector3d half = 0.5 * local_box.sizes();
+  const Vector3d& half = model.half_extent;
   struct Start {
     Eigen::Isometry3d pose;
     double score;
