@@ -159,6 +159,18 @@ TEST(TrueShapes, ThinOverhangWithinToleranceDoesNotBlock) {
   EXPECT_TRUE(d[1].empty());
 }
 
+TEST(TrueShapes, SeveralTolerancesAtOnceAreEachTheirOwn) {
+  // The top box overhangs by 10 mm: it blocks at 2 mm of tolerance, not at 12 mm.
+  const std::vector<TriangleMesh> pile = {block(-0.05, 0, 0, 0.1, 0.1, 0.05), block(0.04, 0, 0.05, 0.1, 0.1, 0.03)};
+  const auto at = directBlockersAt(pile, {0.002, 0.012});
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_EQ(at[0], directBlockers(pile, 0.002));
+  EXPECT_EQ(at[1], directBlockers(pile, 0.012));
+  EXPECT_EQ(at[0][0], std::vector<int>{1});
+  EXPECT_TRUE(at[1][0].empty());
+  EXPECT_TRUE(directBlockersAt(pile, {}).empty());
+}
+
 TEST(TrueShapes, ChainOfThreeIsTransitive) {
   // 0 small at the bottom, 1 a plank on it reaching far right, 2 on the plank's right end
   // beyond 0's footprint: 2 blocks 0 only through 1.

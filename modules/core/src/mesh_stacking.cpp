@@ -158,8 +158,8 @@ bool isAbove(const std::vector<Vector3d>& samples_j, const Eigen::AlignedBox3d& 
 }
 }  // namespace
 
-std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance,
-                                             double spacing) {
+std::vector<std::vector<std::vector<int>>> directBlockersAt(const std::vector<TriangleMesh>& objects,
+                                                           const std::vector<double>& tolerances, double spacing) {
   const int n = static_cast<int>(objects.size());
   std::vector<std::vector<Vector3d>> samples(n);
   std::vector<Eigen::AlignedBox3d> boxes(n);
@@ -170,22 +170,30 @@ std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& ob
     boxes[k] = toDouble(bounds(objects[k]));
     casters.emplace_back(objects[k]);
   }
-  std::vector<std::vector<int>> direct(n);
-  for (int i = 0; i < n; ++i) {
-    if (boxes[i].isEmpty()) continue;
-    for (int j = 0; j < n; ++j) {
-      if (j == i || boxes[j].isEmpty()) continue;
-      // Cheap rejection: j must overlap i's eroded footprint and reach above i's bottom.
-      const Eigen::AlignedBox3d& bi = boxes[i];
-      const Eigen::AlignedBox3d& bj = boxes[j];
-      if (bj.max().z() <= bi.min().z() + tolerance || bj.max().x() < bi.min().x() + tolerance ||
-          bj.min().x() > bi.max().x() - tolerance || bj.max().y() < bi.min().y() + tolerance ||
-          bj.min().y() > bi.max().y() - tolerance)
-        continue;
-      if (isAbove(samples[j], bi, casters[i], tolerance)) direct[i].push_back(j);
+  std::vector<std::vector<std::vector<int>>> out;
+  for (const double tolerance : tolerances) {
+    std::vector<std::vector<int>>& direct = out.emplace_back(n);
+    for (int i = 0; i < n; ++i) {
+      if (boxes[i].isEmpty()) continue;
+      for (int j = 0; j < n; ++j) {
+        if (j == i || boxes[j].isEmpty()) continue;
+        // Cheap rejection: j must overlap i's eroded footprint and reach above i's bottom.
+        const Eigen::AlignedBox3d& bi = boxes[i];
+        const Eigen::AlignedBox3d& bj = boxes[j];
+        if (bj.max().z() <= bi.min().z() + tolerance || bj.max().x() < bi.min().x() + tolerance ||
+            bj.min().x() > bi.max().x() - tolerance || bj.max().y() < bi.min().y() + tolerance ||
+            bj.min().y() > bi.max().y() - tolerance)
+          continue;
+        if (isAbove(samples[j], bi, casters[i], tolerance)) direct[i].push_back(j);
+      }
     }
   }
-  return direct;
+  return out;
+}
+
+std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance,
+                                             double spacing) {
+  return directBlockersAt(objects, {tolerance}, spacing).front();
 }
 
 }  // namespace pilepick

@@ -420,8 +420,9 @@ ShapeFits ShapeFitter::fitAll(const Segments& segments, const CameraView& view, 
     meshes[i] = f.mesh;
     out.fits.push_back(std::move(f));
   }
-  out.blockers = directBlockers(meshes, 0.002);
-  out.clear_blockers = directBlockers(meshes, 0.01);
+  auto stacked = directBlockersAt(meshes, {0.002, 0.01});
+  out.blockers = std::move(stacked[0]);
+  out.clear_blockers = std::move(stacked[1]);
   return out;
 }
 

@@ -16,4 +16,9 @@ namespace pilepick {
 std::vector<std::vector<int>> directBlockers(const std::vector<TriangleMesh>& objects, double tolerance = 0.002,
                                              double spacing = 0.003);
 
+/// \brief directBlockers at each of `tolerances`, in order, sampling and indexing the
+/// meshes once.
+std::vector<std::vector<std::vector<int>>> directBlockersAt(const std::vector<TriangleMesh>& objects,
+                                                           const std::vector<double>& tolerances, double spacing = 0.003);
+
 }  // namespace pilepick
