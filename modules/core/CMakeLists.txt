@@ -6,6 +6,7 @@ pilepick_module(core
   src/camera.cpp
   src/camera_fit.cpp
   src/mask.cpp
+  src/grasp_check.cpp
   src/mesh.cpp
   src/mesh_sampling.cpp
   src/mesh_stacking.cpp

@@ -2,9 +2,11 @@ pilepick_test(decision_test
   blocking_model_test.cpp
   blocking_test.cpp
   decision_maker_test.cpp
+  fitted_grasps_test.cpp
   grasp_estimator_test.cpp
   gripper_config_test.cpp
   shape_fit_test.cpp
+  shape_heights_test.cpp
   sweep_estimator_test.cpp
 )
 # The gripper file's loader lives in scene (yaml-cpp); everything else is pilepick::decision.

@@ -12,6 +12,7 @@
 #include "pilepick/decision/grasp_ways.h"
 #include "pilepick/decision/shape_fit.h"
 #include "pilepick/decision/likely_picks.h"
+#include "pilepick/scene/shapes.h"
 
 using namespace pilepick;
 using namespace pilepick::testing;
@@ -266,10 +267,30 @@ TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
   EXPECT_DOUBLE_EQ(at(with, "fit_residual_mm"), 4.0);
   EXPECT_DOUBLE_EQ(at(with, "fit_in_front"), 0.25);
   EXPECT_DOUBLE_EQ(at(with, "fit_outside_mask"), 0.125);
+  EXPECT_DOUBLE_EQ(at(with, "blocked_fit_residual_mm"), 2.0);
+  EXPECT_DOUBLE_EQ(at(with, "blocker_fit_residual_mm"), 4.0);
+  // Without heights the seen points are not set against the shapes.
+  EXPECT_EQ(at(with, "blocked_shape_fitted"), 0.0);
+  // The target's shape is its 3 cm slab; every seen point of the box on it lies above it,
+  // and none of the target's lies above the box's shape.
+  fits.fits[0].mesh = transformed(shapes::box(0.10, 0.04, 0.03), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.015)));
+  fits.fits[1].mesh = transformed(shapes::box(0.03, 0.08, 0.03), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.045)));
+  fits.heights = {shapeHeights(fits.fits[0].mesh), shapeHeights(fits.fits[1].mesh)};
+  const double over = static_cast<double>(pointsAgainst(fits.heights[0], segs[1].points, 0.004).above);
+  EXPECT_GT(over, 0.3 * segs[1].points.size());
+  EXPECT_EQ(at(with, "blocked_shape_fitted"), 1.0);
+  EXPECT_DOUBLE_EQ(at(with, "log_blocker_seen_above_fitted_blocked"), std::log1p(over));
+  EXPECT_DOUBLE_EQ(at(with, "blocker_seen_above_fitted_blocked"), over / segs[1].points.size());
+  EXPECT_EQ(at(with, "blocker_seen_below_fitted_blocked"), 0.0);
+  EXPECT_EQ(at(with, "blocked_seen_above_fitted_blocker"), 0.0);
+  // The other way round the box's seen top is the blocker's: it lies above the target.
+  EXPECT_GT(featureOf(segs, graph, with, 0, 1, "blocked_seen_above_fitted_blocker"), 0.3);
   // One of the two not fitted: nothing is said of the shapes.
   fits.fits[1].fitted = false;
   EXPECT_EQ(at(with, "shapes_fitted"), 0.0);
   EXPECT_EQ(at(with, "fitted_blocker_above"), 0.0);
+  EXPECT_EQ(at(with, "blocker_fit_residual_mm"), 0.0);
+  EXPECT_EQ(at(with, "blocked_shape_fitted"), 1.0);
   EXPECT_EQ(at(BlockingParams{}, "shapes_fitted"), 0.0);
 }
 

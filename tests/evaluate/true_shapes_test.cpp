@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "pilepick/evaluate/true_shapes.h"
+#include "top_down_grasp.h"
 
 using namespace pilepick;
 using Eigen::Vector3d;
@@ -48,18 +49,7 @@ TriangleMesh block(double x, double y, double z0, double sx, double sy, double s
   return boxMesh({x, y, z0 + 0.5 * sz}, {sx, sy, sz});
 }
 
-// Top-down grasp: approach along world -z, closing along world x, fingertips at `tip`.
-GraspCandidate topDown(const Vector3d& tip, double opening) {
-  GraspCandidate g;
-  Eigen::Matrix3d r;
-  r.col(0) = Vector3d::UnitX();
-  r.col(1) = -Vector3d::UnitY();
-  r.col(2) = -Vector3d::UnitZ();
-  g.pose.linear() = r;
-  g.pose.translation() = tip;
-  g.opening = opening;
-  return g;
-}
+GraspCandidate topDown(const Vector3d& tip, double opening) { return pilepick::testing::topDownGrasp(tip, opening); }
 
 const std::vector<TriangleMesh> kFloor = {boxMesh({0, 0, -0.005}, {1.0, 1.0, 0.01})};
 

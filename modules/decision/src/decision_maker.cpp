@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pilepick/decision/fitted_grasps.h"
 #include "pilepick/decision/grasp_ways.h"
 #include "pilepick/decision/likely_picks.h"
 #include "pilepick/decision/picking_order.h"
@@ -169,6 +170,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     // The grasp ways already hold every segment's candidates.
     auto candidates = blocking.grasp_ways ? blocking.grasp_ways->candidates[c.segment]
                                           : grasps_.estimate(segments[c.segment], c.segment, occupancy);
+    if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
     if (!best) {
       const std::string why = text::segment(segments, c.segment) + " has no grasp: " + rejectionSummary(candidates);

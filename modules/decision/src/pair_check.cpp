@@ -14,6 +14,10 @@ namespace pilepick {
 namespace pair_check {
 namespace {
 
+// A seen point counts as above or below a fitted shape beyond this (m): the fit's own
+// error on a true-mask segment is about 2 mm.
+constexpr double kSeenMargin = 0.004;
+
 // The full box when fusion estimated one, else the box of the visible points.
 const OrientedBox& extentBox(const Segment& s) { return footprint::valid(s.full_box) ? s.full_box : s.box; }
 
@@ -162,6 +166,15 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
   const bool fits_known = fits && fits->fits.size() == segments.size() && fits->blockers.size() == segments.size() &&
                           fits->clear_blockers.size() == segments.size();
   const bool fitted = fits_known && fits->fits[i].fitted && fits->fits[j].fitted;
+  // The seen points against the other's fitted shape: they are what the camera saw, while
+  // a fitted shape may sit on a few wrong points.
+  const bool t_fitted = fits_known && fits->fits[i].fitted;
+  const bool b_fitted = fits_known && fits->fits[j].fitted;
+  const bool heights_known = fits_known && fits->heights.size() == segments.size();
+  const bool t_heights = t_fitted && heights_known;
+  const PointsAgainstShape b_on_t = t_heights ? pointsAgainst(fits->heights[i], b.points, kSeenMargin) : PointsAgainstShape{};
+  const PointsAgainstShape t_on_b =
+      b_fitted && heights_known ? pointsAgainst(fits->heights[j], t.points, kSeenMargin) : PointsAgainstShape{};
   const ShapeFit no_fit;
   const ShapeFit& fit_t = fits_known ? fits->fits[i] : no_fit;
   const ShapeFit& fit_b = fits_known ? fits->fits[j] : no_fit;
@@ -238,7 +251,14 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
           fitted && listed(fits->blockers[j], i) ? 1.0 : 0.0,
           fitted ? std::min(1e3 * std::max(fit_t.residual, fit_b.residual), 25.0) : 0.0,
           fitted ? std::max(fit_t.in_front, fit_b.in_front) : 0.0,
-          fitted ? std::max(fit_t.outside_mask, fit_b.outside_mask) : 0.0};
+          fitted ? std::max(fit_t.outside_mask, fit_b.outside_mask) : 0.0,
+          t_heights ? 1.0 : 0.0,
+          std::log1p(b_on_t.above),
+          share(b_on_t.above, points),
+          share(b_on_t.below, points),
+          share(t_on_b.above, double(t.points.size())),
+          t_fitted ? std::min(1e3 * fit_t.residual, 25.0) : 0.0,
+          b_fitted ? std::min(1e3 * fit_b.residual, 25.0) : 0.0};
 }
 
 }  // namespace pair_check
@@ -258,7 +278,9 @@ const std::vector<std::string>& blockingFeatureNames() {
       "blocker_class_side_0", "blocker_class_side_1", "blocker_class_side_2", "class_sides_known",
       "grasp_ways_known", "blocker_in_way_of_blocked_grasps", "blocked_in_way_of_blocker_grasps", "blocked_graspable",
       "blocker_graspable", "shapes_fitted", "fitted_blocker_above", "fitted_blocker_clear_above", "fitted_blocked_above",
-      "fit_residual_mm", "fit_in_front", "fit_outside_mask"};
+      "fit_residual_mm", "fit_in_front", "fit_outside_mask", "blocked_shape_fitted", "log_blocker_seen_above_fitted_blocked",
+      "blocker_seen_above_fitted_blocked", "blocker_seen_below_fitted_blocked", "blocked_seen_above_fitted_blocker",
+      "blocked_fit_residual_mm", "blocker_fit_residual_mm"};
   return names;
 }
 

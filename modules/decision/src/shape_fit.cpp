@@ -418,6 +418,7 @@ ShapeFits ShapeFitter::fitAll(const Segments& segments, const CameraView& view, 
     ShapeFit f = fit(segments[i], view, bin);
     if (f.fitted) f.mesh = transformed(models_.at(segments[i].class_id)->mesh, f.pose);
     meshes[i] = f.mesh;
+    out.heights.push_back(shapeHeights(f.mesh));
     out.fits.push_back(std::move(f));
   }
   auto stacked = directBlockersAt(meshes, {0.002, 0.01});

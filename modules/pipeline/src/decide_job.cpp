@@ -108,7 +108,8 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
     for (const auto& c : a.grasp.candidates)
       candidates.push_back({{"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
                             {"depth", number(c.depth)}, {"angle", number(c.angle)}, {"score", number(c.score)},
-                            {"feasible", c.feasible}, {"rejection", c.rejection}});
+                            {"feasible", c.feasible}, {"rejection", c.rejection},
+                            {"on_fitted_shapes", c.on_fitted_shapes}});
     action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},
                        {"pose", poseJson(a.grasp.pose)}, {"opening", number(a.grasp.opening)}, {"candidates", candidates}};
   } else if (a.kind == ActionKind::Sweep) {

@@ -27,6 +27,9 @@ struct GraspCandidate {
   bool feasible = false;         ///< fits the gripper and collides with nothing
   std::string rejection;         ///< "kind: details" when not feasible, else empty
   std::vector<int> colliders;    ///< segments in the gripper's way when rejected for that, ascending
+  /// \brief The same grasp tried on the fitted shapes: "holds", why it would not, or empty
+  /// when it was not tried there.
+  std::string on_fitted_shapes;
 };
 
 /// \brief The kinds of next action.

@@ -14,6 +14,7 @@
 #include "pilepick/core/mesh.h"
 #include "pilepick/core/segments.h"
 #include "pilepick/decision/bin_geometry.h"
+#include "pilepick/decision/shape_heights.h"
 
 namespace pilepick {
 
@@ -58,6 +59,7 @@ struct ShapeFits {
   std::vector<ShapeFit> fits;                ///< [i]: segment i
   std::vector<std::vector<int>> blockers;    ///< [i]: fitted shapes above i (directBlockers, 2 mm)
   std::vector<std::vector<int>> clear_blockers;  ///< [i]: the same with 1 cm to spare
+  std::vector<ShapeHeights> heights;         ///< [i]: the fitted shape's top and bottom; empty when not fitted
 };
 
 /// \brief Fits class meshes to segments. Point-to-point ICP from the seen points to the
