@@ -1,4 +1,4 @@
-// pilepick train-blocking --pairs TABLE.csv... --segmenter net --out MODEL.json
+// pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N] --out MODEL.json
 #include <iostream>
 #include <memory>
 
@@ -26,7 +26,13 @@ void addTrainBlocking(CLI::App& app) {
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   cmd->add_option("--iterations", args->fit.iterations, "Full-batch Adam steps")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--seed", args->fit.seed, "Initial weights")->capture_default_str();
+  cmd->add_option("--seed", args->fit.seed, "Initial weights (member k: seed + k)")->capture_default_str();
+  cmd->add_option("--members", args->fit.members, "Perceptrons trained from other initial weights and averaged")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->fit.threads, "Members trained at once (0: one per core); the model does not depend on it")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
   cmd->callback([args] {
     BlockingTrainingReport report;
     const BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report);

@@ -245,11 +245,17 @@ TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
 
   const fs::path model = dir.path() / "judge.json";
   CliResult r = runPilepick("train-blocking --pairs " + pairs.string() +
-                                " --segmenter oracle --iterations 300 --out " + model.string(),
+                                " --segmenter oracle --iterations 300 --members 2 --out " + model.string(),
                             dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pairs"), std::string::npos) << r.out;
   ASSERT_TRUE(fs::exists(model));
+  {
+    std::ifstream in(model);
+    const json saved = json::parse(in);
+    EXPECT_EQ(saved["format"], "pilepick blocking model 2");
+    EXPECT_EQ(saved["members"].size(), 2u);
+  }
 
   // The same piles decided with the judge: each grasp says how probably it is right, and
   // each edge that it was learned.
@@ -317,5 +323,13 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("unknown.json", unknown) + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown.json: features: takes x_ray"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // A judge of two perceptrons whose second has too few weights.
+  const std::string short_member = R"({"format": "pilepick blocking model 2", "features": ["occlusion", "depth_gap"],
+    "mean": [0, 0], "scale": [1, 1], "members": [{"hidden": 0, "w1": [], "b1": [], "w2": [1, 1], "b2": 0},
+    {"hidden": 0, "w1": [], "b1": [], "w2": [1], "b2": 0}]})";
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("short.json", short_member) + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("short.json: members[1].w2: expected a list of 2 numbers"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }

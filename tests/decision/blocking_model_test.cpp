@@ -138,11 +138,45 @@ TEST(BlockingModel, FitIsDeterministicForASeed) {
   BlockingFit fit;
   fit.iterations = 200;
   const BlockingModel a = fitBlockingModel({"a", "b"}, x, y, fit), b = fitBlockingModel({"a", "b"}, x, y, fit);
-  EXPECT_EQ(a.w1(), b.w1());
-  EXPECT_EQ(a.w2(), b.w2());
-  EXPECT_EQ(a.b2(), b.b2());
+  ASSERT_EQ(a.members().size(), 1u);
+  EXPECT_EQ(a.members()[0].w1, b.members()[0].w1);
+  EXPECT_EQ(a.members()[0].w2, b.members()[0].w2);
+  EXPECT_EQ(a.members()[0].b2, b.members()[0].b2);
   fit.seed = 2;
-  EXPECT_NE(fitBlockingModel({"a", "b"}, x, y, fit).w1(), a.w1());
+  EXPECT_NE(fitBlockingModel({"a", "b"}, x, y, fit).members()[0].w1, a.members()[0].w1);
+}
+
+TEST(BlockingModel, AJudgeOfSeveralPerceptronsAveragesThemWhateverTheThreads) {
+  Eigen::MatrixXd x, xt;
+  Eigen::VectorXd y, yt;
+  twoFeatureData(x, y, 300, 4);
+  twoFeatureData(xt, yt, 50, 5);
+  BlockingFit fit;
+  fit.hidden = 4;
+  fit.iterations = 300;
+  fit.members = 3;
+  fit.threads = 1;
+  const BlockingModel one_thread = fitBlockingModel({"a", "b"}, x, y, fit);
+  fit.threads = 3;
+  const BlockingModel three = fitBlockingModel({"a", "b"}, x, y, fit);
+  ASSERT_EQ(three.members().size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(three.members()[k].w1, one_thread.members()[k].w1) << k;
+  // Member k is the perceptron of seed + k alone.
+  fit.members = 1;
+  fit.seed = 3;
+  const BlockingModel third = fitBlockingModel({"a", "b"}, x, y, fit);
+  EXPECT_EQ(third.members()[0].w1, three.members()[2].w1);
+  EXPECT_NE(three.members()[0].w1, three.members()[1].w1);
+  for (Eigen::Index r = 0; r < xt.rows(); ++r) {
+    const std::vector<double> row{xt(r, 0), xt(r, 1)};
+    double mean = 0;
+    for (const auto& m : three.members())
+      mean += BlockingModel({"a", "b"}, three.mean(), three.scale(), m.w1, m.b1, m.w2, m.b2).probability(row) / 3;
+    EXPECT_NEAR(three.probability(row), mean, 1e-12);
+  }
+  fit.members = 0;
+  EXPECT_THROW(fitBlockingModel({"a", "b"}, x, y, fit), std::invalid_argument);
+  EXPECT_THROW(BlockingModel({"a", "b"}, three.mean(), three.scale(), std::vector<BlockingPerceptron>{}), std::invalid_argument);
 }
 
 TEST(BlockingModel, FitRejectsInputItCannotLearnFrom) {

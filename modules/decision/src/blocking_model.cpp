@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "pilepick/core/parallel.h"
+
 namespace pilepick {
 namespace {
 
@@ -24,64 +26,18 @@ struct Adam {
   }
 };
 
-}  // namespace
-
-BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
-                             Eigen::MatrixXd w1, Eigen::VectorXd b1, Eigen::VectorXd w2, double b2)
-    : features_(std::move(features)), mean_(std::move(mean)), scale_(std::move(scale)), w1_(std::move(w1)),
-      b1_(std::move(b1)), w2_(std::move(w2)), b2_(b2) {
-  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
-  const bool shapes = mean_.size() == n && scale_.size() == n &&
-                      (w1_.rows() == 0 ? w2_.size() == n : w1_.cols() == n && b1_.size() == w1_.rows() && w2_.size() == w1_.rows());
-  if (!shapes) throw std::invalid_argument("blocking model: weight shapes do not match its " + std::to_string(n) + " features");
-  if (!(scale_.array() > 0).all()) throw std::invalid_argument("blocking model: a feature scale is not positive");
+double logit(const BlockingPerceptron& m, const Eigen::VectorXd& z) {
+  if (m.w1.rows() == 0) return m.w2.dot(z) + m.b2;
+  return m.w2.dot((m.w1 * z + m.b1).array().tanh().matrix()) + m.b2;
 }
 
-double BlockingModel::logit(const Eigen::VectorXd& z) const {
-  if (w1_.rows() == 0) return w2_.dot(z) + b2_;
-  return w2_.dot((w1_ * z + b1_).array().tanh().matrix()) + b2_;
-}
-
-double BlockingModel::probability(const std::vector<double>& x) const {
-  const std::size_t expected = columns_.empty() ? features_.size() : given_;
-  if (x.size() != expected)
-    throw std::invalid_argument("blocking model: " + std::to_string(x.size()) + " features given, the model takes " +
-                                std::to_string(expected));
-  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
-  Eigen::VectorXd z(n);
-  for (Eigen::Index k = 0; k < n; ++k) z[k] = x[columns_.empty() ? static_cast<std::size_t>(k) : columns_[k]];
-  return sigmoid(logit((z - mean_).cwiseQuotient(scale_)));
-}
-
-void BlockingModel::readFrom(const std::vector<std::string>& given) {
-  std::vector<int> columns;
-  for (const auto& f : features_) {
-    const auto at = std::find(given.begin(), given.end(), f);
-    if (at == given.end()) throw std::invalid_argument("blocking model: takes the feature " + f + ", which is not given");
-    columns.push_back(static_cast<int>(at - given.begin()));
-  }
-  columns_ = std::move(columns);
-  given_ = given.size();
-}
-
-BlockingModel fitBlockingModel(const std::vector<std::string>& features, const Eigen::MatrixXd& x,
-                               const Eigen::VectorXd& y, const BlockingFit& fit) {
-  const Eigen::Index n = x.rows(), d = x.cols();
-  if (n == 0 || d == 0) throw std::invalid_argument("blocking model: no training pairs");
-  if (d != static_cast<Eigen::Index>(features.size()) || y.size() != n)
-    throw std::invalid_argument("blocking model: " + std::to_string(d) + " columns, " + std::to_string(features.size()) +
-                                " feature names and " + std::to_string(y.size()) + " labels for " + std::to_string(n) + " rows");
+// One perceptron from initial weights of `seed`: full-batch Adam on the mean log loss of
+// the standardised rows `z`.
+BlockingPerceptron fitPerceptron(const Eigen::MatrixXd& z, const Eigen::VectorXd& y, const BlockingFit& fit, unsigned seed) {
+  const Eigen::Index n = z.rows(), d = z.cols();
   const double positives = y.sum();
-  if (positives <= 0 || positives >= n) throw std::invalid_argument("blocking model: the training pairs hold one label only");
-
-  const Eigen::VectorXd mean = x.colwise().mean().transpose();
-  Eigen::VectorXd scale = ((x.rowwise() - mean.transpose()).array().square().colwise().sum() / double(n)).sqrt().transpose();
-  for (Eigen::Index k = 0; k < d; ++k)
-    if (!(scale[k] > 1e-9)) scale[k] = 1;  // a constant column: left as it is
-  const Eigen::MatrixXd z = (x.rowwise() - mean.transpose()).array().rowwise() / scale.transpose().array();
-
   const int h = std::max(0, fit.hidden);
-  std::mt19937 rng(fit.seed);
+  std::mt19937 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto draw = [&](Eigen::Index rows, Eigen::Index cols, double sd) {
     Eigen::MatrixXd m(rows, cols);
@@ -127,7 +83,76 @@ BlockingModel fitBlockingModel(const std::vector<std::string>& features, const E
     a2.step(Eigen::Map<Eigen::ArrayXd>(w2.data(), w2.size()), g2.array(), fit.learning_rate, t);
     ab2.step(Eigen::Map<Eigen::ArrayXd>(&b2, 1), gb2, fit.learning_rate, t);
   }
-  return BlockingModel(features, mean, scale, w1, b1, w2, b2);
+  return {w1, b1, w2, b2};
+}
+
+}  // namespace
+
+BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                             std::vector<BlockingPerceptron> members)
+    : features_(std::move(features)), mean_(std::move(mean)), scale_(std::move(scale)), members_(std::move(members)) {
+  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
+  if (members_.empty()) throw std::invalid_argument("blocking model: no perceptron");
+  bool shapes = mean_.size() == n && scale_.size() == n;
+  for (const auto& m : members_)
+    shapes = shapes && (m.w1.rows() == 0 ? m.w2.size() == n
+                                         : m.w1.cols() == n && m.b1.size() == m.w1.rows() && m.w2.size() == m.w1.rows());
+  if (!shapes) throw std::invalid_argument("blocking model: weight shapes do not match its " + std::to_string(n) + " features");
+  if (!(scale_.array() > 0).all()) throw std::invalid_argument("blocking model: a feature scale is not positive");
+}
+
+BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                             Eigen::MatrixXd w1, Eigen::VectorXd b1, Eigen::VectorXd w2, double b2)
+    : BlockingModel(std::move(features), std::move(mean), std::move(scale),
+                    std::vector<BlockingPerceptron>{{std::move(w1), std::move(b1), std::move(w2), b2}}) {}
+
+double BlockingModel::probability(const std::vector<double>& x) const {
+  const std::size_t expected = columns_.empty() ? features_.size() : given_;
+  if (x.size() != expected)
+    throw std::invalid_argument("blocking model: " + std::to_string(x.size()) + " features given, the model takes " +
+                                std::to_string(expected));
+  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
+  Eigen::VectorXd z(n);
+  for (Eigen::Index k = 0; k < n; ++k) z[k] = x[columns_.empty() ? static_cast<std::size_t>(k) : columns_[k]];
+  const Eigen::VectorXd standardised = (z - mean_).cwiseQuotient(scale_);
+  double sum = 0;
+  for (const auto& m : members_) sum += sigmoid(logit(m, standardised));
+  return sum / static_cast<double>(members_.size());
+}
+
+void BlockingModel::readFrom(const std::vector<std::string>& given) {
+  std::vector<int> columns;
+  for (const auto& f : features_) {
+    const auto at = std::find(given.begin(), given.end(), f);
+    if (at == given.end()) throw std::invalid_argument("blocking model: takes the feature " + f + ", which is not given");
+    columns.push_back(static_cast<int>(at - given.begin()));
+  }
+  columns_ = std::move(columns);
+  given_ = given.size();
+}
+
+BlockingModel fitBlockingModel(const std::vector<std::string>& features, const Eigen::MatrixXd& x,
+                               const Eigen::VectorXd& y, const BlockingFit& fit) {
+  const Eigen::Index n = x.rows(), d = x.cols();
+  if (n == 0 || d == 0) throw std::invalid_argument("blocking model: no training pairs");
+  if (d != static_cast<Eigen::Index>(features.size()) || y.size() != n)
+    throw std::invalid_argument("blocking model: " + std::to_string(d) + " columns, " + std::to_string(features.size()) +
+                                " feature names and " + std::to_string(y.size()) + " labels for " + std::to_string(n) + " rows");
+  const double positives = y.sum();
+  if (positives <= 0 || positives >= n) throw std::invalid_argument("blocking model: the training pairs hold one label only");
+
+  const Eigen::VectorXd mean = x.colwise().mean().transpose();
+  Eigen::VectorXd scale = ((x.rowwise() - mean.transpose()).array().square().colwise().sum() / double(n)).sqrt().transpose();
+  for (Eigen::Index k = 0; k < d; ++k)
+    if (!(scale[k] > 1e-9)) scale[k] = 1;  // a constant column: left as it is
+  const Eigen::MatrixXd z = (x.rowwise() - mean.transpose()).array().rowwise() / scale.transpose().array();
+
+  if (fit.members < 1) throw std::invalid_argument("blocking model: at least one member");
+  std::vector<BlockingPerceptron> members(static_cast<std::size_t>(fit.members));
+  forEachIndex(members.size(), fit.threads, [&](std::size_t k) {
+    members[k] = fitPerceptron(z, y, fit, fit.seed + static_cast<unsigned>(k));
+  });
+  return BlockingModel(features, mean, scale, std::move(members));
 }
 
 }  // namespace pilepick

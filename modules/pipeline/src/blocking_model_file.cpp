@@ -14,7 +14,8 @@
 namespace pilepick {
 namespace {
 
-constexpr const char* kFormat = "pilepick blocking model 1";
+constexpr const char* kFormat = "pilepick blocking model 1";          // one perceptron, its weights at the top
+constexpr const char* kFormatMembers = "pilepick blocking model 2";   // "members": a list of perceptrons
 
 Eigen::VectorXd vectorOf(const nlohmann::json& j, const std::string& path, const std::string& field, Eigen::Index n) {
   if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != n)
@@ -38,7 +39,9 @@ BlockingModel loadBlockingModel(const std::string& path) {
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not JSON");
-  if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != kFormat) throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");
+  const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
+  if (format != kFormat && format != kFormatMembers)
+    throw InputError(path, "format", std::string("expected \"") + kFormat + "\" or \"" + kFormatMembers + "\"");
   if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, "features", "missing");
   std::vector<std::string> features;
   for (const auto& f : j["features"]) {
@@ -49,33 +52,59 @@ BlockingModel loadBlockingModel(const std::string& path) {
     if (std::find(blockingFeatureNames().begin(), blockingFeatureNames().end(), f) == blockingFeatureNames().end())
       throw InputError(path, "features", "takes " + f + ", a pair feature this pilepick does not compute; train it again");
   const Eigen::Index n = static_cast<Eigen::Index>(features.size());
-  const int hidden = j.contains("hidden") && j["hidden"].is_number_integer() ? static_cast<int>(std::clamp<long long>(j["hidden"].get<long long>(), -1, 1025)) : -1;
-  if (hidden < 0 || hidden > 1024) throw InputError(path, "hidden", "must be in 0..1024");
-  auto field = [&](const char* name) -> const nlohmann::json& {
-    if (!j.contains(name)) throw InputError(path, name, "missing");
-    return j[name];
+  auto field = [&](const nlohmann::json& o, const std::string& where, const char* name) -> const nlohmann::json& {
+    if (!o.is_object() || !o.contains(name)) throw InputError(path, where + name, "missing");
+    return o[name];
   };
-  const Eigen::VectorXd mean = vectorOf(field("mean"), path, "mean", n);
-  const Eigen::VectorXd scale = vectorOf(field("scale"), path, "scale", n);
+  const Eigen::VectorXd mean = vectorOf(field(j, "", "mean"), path, "mean", n);
+  const Eigen::VectorXd scale = vectorOf(field(j, "", "scale"), path, "scale", n);
   if (!(scale.array() > 0).all()) throw InputError(path, "scale", "holds a value that is not positive");
-  Eigen::MatrixXd w1(hidden, n);
-  const nlohmann::json& rows = field("w1");
-  if (!rows.is_array() || static_cast<int>(rows.size()) != hidden) throw InputError(path, "w1", "expected " + std::to_string(hidden) + " rows");
-  for (int r = 0; r < hidden; ++r) w1.row(r) = vectorOf(rows[r], path, "w1", n).transpose();
-  const Eigen::VectorXd b1 = vectorOf(field("b1"), path, "b1", hidden);
-  const Eigen::VectorXd w2 = vectorOf(field("w2"), path, "w2", hidden ? hidden : n);
-  const Eigen::VectorXd b2 = vectorOf(nlohmann::json::array({field("b2")}), path, "b2", 1);
-  BlockingModel model(features, mean, scale, w1, b1, w2, b2[0]);
+  // One perceptron's weights, from the top of the file or from one entry of "members".
+  auto perceptron = [&](const nlohmann::json& o, const std::string& where) {
+    const int hidden = o.is_object() && o.contains("hidden") && o["hidden"].is_number_integer()
+                           ? static_cast<int>(std::clamp<long long>(o["hidden"].get<long long>(), -1, 1025))
+                           : -1;
+    if (hidden < 0 || hidden > 1024) throw InputError(path, where + "hidden", "must be in 0..1024");
+    BlockingPerceptron m;
+    m.w1.resize(hidden, n);
+    const nlohmann::json& rows = field(o, where, "w1");
+    if (!rows.is_array() || static_cast<int>(rows.size()) != hidden)
+      throw InputError(path, where + "w1", "expected " + std::to_string(hidden) + " rows");
+    for (int r = 0; r < hidden; ++r) m.w1.row(r) = vectorOf(rows[r], path, where + "w1", n).transpose();
+    m.b1 = vectorOf(field(o, where, "b1"), path, where + "b1", hidden);
+    m.w2 = vectorOf(field(o, where, "w2"), path, where + "w2", hidden ? hidden : n);
+    m.b2 = vectorOf(nlohmann::json::array({field(o, where, "b2")}), path, where + "b2", 1)[0];
+    return m;
+  };
+  std::vector<BlockingPerceptron> members;
+  if (format == kFormat) {
+    members.push_back(perceptron(j, ""));
+  } else {
+    const nlohmann::json& list = field(j, "", "members");
+    if (!list.is_array() || list.empty() || list.size() > 64) throw InputError(path, "members", "expected a list of 1 to 64 perceptrons");
+    for (std::size_t k = 0; k < list.size(); ++k) members.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
+  }
+  BlockingModel model(features, mean, scale, std::move(members));
   model.readFrom(blockingFeatureNames());
   return model;
 }
 
 void saveBlockingModel(const BlockingModel& model, const std::string& path) {
-  nlohmann::json w1 = nlohmann::json::array();
-  for (int r = 0; r < model.hidden(); ++r) w1.push_back(listOf(model.w1().row(r).transpose()));
-  const nlohmann::json j = {{"format", kFormat}, {"features", model.features()}, {"hidden", model.hidden()},
-                            {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}, {"w1", w1},
-                            {"b1", listOf(model.b1())}, {"w2", listOf(model.w2())}, {"b2", model.b2()}};
+  auto weights = [](const BlockingPerceptron& m) {
+    nlohmann::json w1 = nlohmann::json::array();
+    for (int r = 0; r < m.hidden(); ++r) w1.push_back(listOf(m.w1.row(r).transpose()));
+    return nlohmann::json{{"hidden", m.hidden()}, {"w1", w1}, {"b1", listOf(m.b1)}, {"w2", listOf(m.w2)}, {"b2", m.b2}};
+  };
+  nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
+  if (model.members().size() == 1) {
+    j["format"] = kFormat;
+    j.update(weights(model.members().front()));
+  } else {
+    j["format"] = kFormatMembers;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& m : model.members()) list.push_back(weights(m));
+    j["members"] = list;
+  }
   writeFileAtomically(path, j.dump(1) + "\n");
 }
 

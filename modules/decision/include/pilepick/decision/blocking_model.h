@@ -11,11 +11,27 @@
 
 namespace pilepick {
 
+/// \brief One perceptron of a judge: `hidden` rows of `w1` (none: logistic regression on
+/// the inputs, `w2` then one weight per input).
+struct BlockingPerceptron {
+  Eigen::MatrixXd w1;  ///< hidden x inputs
+  Eigen::VectorXd b1;
+  Eigen::VectorXd w2;  ///< hidden, or inputs when there is no hidden layer
+  double b2 = 0;
+
+  int hidden() const { return static_cast<int>(w1.rows()); }
+};
+
 class BlockingModel {
 public:
   BlockingModel() = default;
   /// \brief A model over `features` (their names, in order), inputs standardised by `mean` and
-  /// `scale`; `hidden` rows of `w1` (zero: logistic regression on the inputs).
+  /// `scale`, whose probability is the mean of its members' (several perceptrons from
+  /// other initial weights err in other places, so their mean errs less). Throws
+  /// std::invalid_argument when there is no member or a weight's shape does not fit.
+  BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                std::vector<BlockingPerceptron> members);
+  /// \brief A model of one perceptron.
   BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale, Eigen::MatrixXd w1,
                 Eigen::VectorXd b1, Eigen::VectorXd w2, double b2);
 
@@ -33,23 +49,14 @@ public:
   const std::vector<std::string>& features() const { return features_; }
   const Eigen::VectorXd& mean() const { return mean_; }
   const Eigen::VectorXd& scale() const { return scale_; }
-  const Eigen::MatrixXd& w1() const { return w1_; }
-  const Eigen::VectorXd& b1() const { return b1_; }
-  const Eigen::VectorXd& w2() const { return w2_; }
-  double b2() const { return b2_; }
-  int hidden() const { return static_cast<int>(w1_.rows()); }
+  const std::vector<BlockingPerceptron>& members() const { return members_; }
 
 private:
-  double logit(const Eigen::VectorXd& standardised) const;
-
   std::vector<std::string> features_;
   std::vector<int> columns_;  // [k]: where feature k is in the vectors given; empty: in order
   std::size_t given_ = 0;     // their length, when columns_ is set
   Eigen::VectorXd mean_, scale_;
-  Eigen::MatrixXd w1_;  // hidden x inputs
-  Eigen::VectorXd b1_;
-  Eigen::VectorXd w2_;  // hidden, or inputs when there is no hidden layer
-  double b2_ = 0;
+  std::vector<BlockingPerceptron> members_;
 };
 
 /// \brief How fitBlockingModel trains.
@@ -58,11 +65,13 @@ struct BlockingFit {
   int iterations = 3000;  ///< full-batch Adam steps
   double learning_rate = 0.01;
   double weight_decay = 1e-4;  ///< L2 on the weights, per sample
-  unsigned seed = 1;           ///< initial weights
+  unsigned seed = 1;           ///< initial weights of the first member; member k starts from seed + k
+  int members = 1;             ///< perceptrons averaged
+  int threads = 0;             ///< members trained at once (0: one per core); the result does not depend on it
 };
 
 /// \brief Fits a model to rows of `x` (one per pair, columns named `features`) and labels
-/// `y` (1: blocks). Deterministic for a seed. Throws std::invalid_argument on empty or
+/// `y` (1: blocks). Deterministic for a seed, whatever the threads. Throws std::invalid_argument on empty or
 /// mis-sized input, or when only one label occurs.
 BlockingModel fitBlockingModel(const std::vector<std::string>& features, const Eigen::MatrixXd& x,
                                const Eigen::VectorXd& y, const BlockingFit& fit = {});
