@@ -24,13 +24,14 @@ $pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out d
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
-# The learned blocking judges: every candidate blocking pair of 3600 simulated piles with
-# the truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
+# The learned blocking judges: every candidate blocking pair of simulated piles with the
+# truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
+# The oracle's judge learns from 3600 piles; the network's, five perceptrons averaged, from
+# the first 1800 (its 71 measurements were made on those alone so far).
 $pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
 $pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
-for segmenter in oracle net; do
-  $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
-    --segmenter $segmenter \
-    --out datasets/models/blocking-$segmenter.json
-done
+$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
+  --segmenter oracle --out datasets/models/blocking-oracle.json
+$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv --segmenter net --members 5 \
+  --out datasets/models/blocking-net.json
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test
