@@ -127,8 +127,11 @@ TEST(GraspEstimator, OwnVoxelsAreIgnoredOthersAreNot) {
   const auto as_other = GraspEstimator().estimate(s, 1, &occ);
   EXPECT_EQ(bestGrasp(as_other), nullptr);
   for (const auto& c : as_itself) EXPECT_TRUE(c.colliders.empty());
-  for (const auto& c : as_other)
-    if (startsWith(c.rejection, "finger blocked")) EXPECT_EQ(c.colliders, std::vector<int>{0});
+  for (const auto& c : as_other) {
+    if (startsWith(c.rejection, "finger blocked")) {
+      EXPECT_EQ(c.colliders, std::vector<int>{0});
+    }
+  }
   EXPECT_NE(rejectionSummary(as_other).find("finger blocked"), std::string::npos);
 }
 
