@@ -60,6 +60,25 @@ void twoFeatureData(Eigen::MatrixXd& x, Eigen::VectorXd& y, int n, unsigned seed
   }
 }
 
+// Training rows of `seed` and unseen rows of the next seed.
+struct TwoFeatureSets {
+  Eigen::MatrixXd x, xt;
+  Eigen::VectorXd y, yt;
+};
+TwoFeatureSets twoFeatureSets(int n, int unseen, unsigned seed) {
+  TwoFeatureSets d;
+  twoFeatureData(d.x, d.y, n, seed);
+  twoFeatureData(d.xt, d.yt, unseen, seed + 1);
+  return d;
+}
+
+BlockingFit perceptronFit(int hidden, int iterations) {
+  BlockingFit fit;
+  fit.hidden = hidden;
+  fit.iterations = iterations;
+  return fit;
+}
+
 double accuracy(const BlockingModel& m, const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
   int right = 0;
   for (Eigen::Index i = 0; i < x.rows(); ++i) right += (m.probability({x(i, 0), x(i, 1)}) >= 0.5) == (y[i] > 0.5);
@@ -114,13 +133,8 @@ TEST(BlockingModel, AModelOnFewerFeaturesPicksItsOwnByName) {
 }
 
 TEST(BlockingModel, FitLearnsWhatALineCannotAndUnseenDataAgrees) {
-  Eigen::MatrixXd x, xt;
-  Eigen::VectorXd y, yt;
-  twoFeatureData(x, y, 800, 1);
-  twoFeatureData(xt, yt, 400, 2);
-  BlockingFit fit;
-  fit.hidden = 8;
-  fit.iterations = 1500;
+  const auto [x, xt, y, yt] = twoFeatureSets(800, 400, 1);
+  BlockingFit fit = perceptronFit(8, 1500);
   fit.learning_rate = 0.05;
   const BlockingModel mlp = fitBlockingModel({"a", "b"}, x, y, fit);
   EXPECT_GT(accuracy(mlp, xt, yt), 0.93);
@@ -147,13 +161,8 @@ TEST(BlockingModel, FitIsDeterministicForASeed) {
 }
 
 TEST(BlockingModel, AJudgeOfSeveralPerceptronsAveragesThemWhateverTheThreads) {
-  Eigen::MatrixXd x, xt;
-  Eigen::VectorXd y, yt;
-  twoFeatureData(x, y, 300, 4);
-  twoFeatureData(xt, yt, 50, 5);
-  BlockingFit fit;
-  fit.hidden = 4;
-  fit.iterations = 300;
+  const auto [x, xt, y, yt] = twoFeatureSets(300, 50, 4);
+  BlockingFit fit = perceptronFit(4, 300);
   fit.members = 3;
   fit.threads = 1;
   const BlockingModel one_thread = fitBlockingModel({"a", "b"}, x, y, fit);

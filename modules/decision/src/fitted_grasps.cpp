@@ -17,22 +17,14 @@ void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates,
   std::vector<TriangleMesh> shapes;
   shapes.reserve(fits.fits.size());
   for (const ShapeFit& f : fits.fits) shapes.push_back(f.mesh);
-  std::vector<char> holds(candidates.size(), 0);
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    GraspCandidate& c = candidates[k];
+  for (GraspCandidate& c : candidates) {
     if (!c.feasible) continue;
     const GraspCheck check = checkGrasp(c, gripper, segment, shapes, {});
-    holds[k] = check.valid();
     c.on_fitted_shapes = check.valid() ? "holds" : check.reason;
   }
-  std::vector<GraspCandidate> ordered;
-  ordered.reserve(candidates.size());
-  for (int pass : {1, 0})
-    for (std::size_t k = 0; k < candidates.size(); ++k)
-      if (candidates[k].feasible && holds[k] == pass) ordered.push_back(std::move(candidates[k]));
-  for (auto& c : candidates)
-    if (!c.feasible) ordered.push_back(std::move(c));
-  candidates = std::move(ordered);
+  // Only feasible candidates can hold; the rest keep their order behind them.
+  std::stable_partition(candidates.begin(), candidates.end(),
+                        [](const GraspCandidate& c) { return c.on_fitted_shapes == "holds"; });
 }
 
 }  // namespace pilepick

@@ -62,9 +62,11 @@ struct ShapeFits {
   std::vector<ShapeHeights> heights;         ///< [i]: the fitted shape's top and bottom; empty when not fitted
 };
 
-/// \brief Fits class meshes to segments. Point-to-point ICP from the seen points to the
-/// shape's surface, from six upward axes times `yaw_steps` headings (from the seen points' main direction); parts of the shape in
-/// front of a seen surface are pushed back along their ray, parts below the floor up. The
+/// \brief Fits class meshes to segments. Point-to-plane ICP (with a tenth of point-to-point)
+/// from the seen points to the shape's surface, from six upward axes times `yaw_steps`
+/// headings (from the seen points' main direction); parts of the shape in front of a seen
+/// surface are pushed back along their ray, parts outside the full mask pulled in, parts
+/// below the floor up. The
 /// start that ends with the lowest combined misfit (residual, in-front, outside-mask and
 /// below-floor shares) wins. Deterministic.
 class ShapeFitter {
