@@ -307,7 +307,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   std::string nan = csv;
   const std::size_t end = nan.find('\n', row), last = nan.rfind(',', end) + 1;
   nan.replace(last, end - last, "nan");
-  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: blocker_fit_residual_mm: 'nan' is not a finite number");
+  rejects(train(dir.write("nan.csv", nan)), "nan.csv: line 2: fitted_blocked_near_mm: 'nan' is not a finite number");
   rejects(runPilepick("train-blocking --segmenter net --pairs " + pairs.string() + " --out " + model.string(), dir),
           "no pair of segmenter 'net'");
 

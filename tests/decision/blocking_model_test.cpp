@@ -312,8 +312,11 @@ TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
   EXPECT_DOUBLE_EQ(at(with, "fit_outside_mask"), 0.125);
   EXPECT_DOUBLE_EQ(at(with, "blocked_fit_residual_mm"), 2.0);
   EXPECT_DOUBLE_EQ(at(with, "blocker_fit_residual_mm"), 4.0);
-  // Without heights the seen points are not set against the shapes.
+  // Without heights the seen points are not set against the shapes, nor the shapes against
+  // each other.
   EXPECT_EQ(at(with, "blocked_shape_fitted"), 0.0);
+  EXPECT_EQ(at(with, "log_fitted_blocker_cells_above"), 0.0);
+  EXPECT_EQ(at(with, "fitted_blocker_near_mm"), 40.0);
   // The target's shape is its 3 cm slab; every seen point of the box on it lies above it,
   // and none of the target's lies above the box's shape.
   fits.fits[0].mesh = transformed(shapes::box(0.10, 0.04, 0.03), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.015)));
@@ -326,12 +329,24 @@ TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
   EXPECT_DOUBLE_EQ(at(with, "blocker_seen_above_fitted_blocked"), over / segs[1].points.size());
   EXPECT_EQ(at(with, "blocker_seen_below_fitted_blocked"), 0.0);
   EXPECT_EQ(at(with, "blocked_seen_above_fitted_blocker"), 0.0);
+  // The box's shape rises above the slab's over their common cells (the half of the box
+  // across the slab's 4 cm); the slab nowhere above the box.
+  const ShapeOverShape cells = shapeOverShape(fits.heights[1], fits.heights[0], 0.002, 0.01, 0.04);
+  EXPECT_GT(cells.above, 0.4 * cells.upper_cells);
+  EXPECT_LT(cells.above, 0.8 * cells.upper_cells);
+  EXPECT_DOUBLE_EQ(at(with, "log_fitted_blocker_cells_above"), std::log1p(cells.above));
+  EXPECT_DOUBLE_EQ(at(with, "fitted_blocker_cells_above_share"), double(cells.above) / cells.upper_cells);
+  EXPECT_EQ(at(with, "fitted_blocker_near_mm"), 0.0);
+  EXPECT_EQ(at(with, "log_fitted_blocked_cells_above"), 0.0);
+  EXPECT_EQ(at(with, "fitted_blocked_near_mm"), 40.0);
   // The other way round the box's seen top is the blocker's: it lies above the target.
   EXPECT_GT(featureOf(segs, graph, with, 0, 1, "blocked_seen_above_fitted_blocker"), 0.3);
+  EXPECT_GT(featureOf(segs, graph, with, 0, 1, "log_fitted_blocked_cells_above"), 0.0);
   // One of the two not fitted: nothing is said of the shapes.
   fits.fits[1].fitted = false;
   EXPECT_EQ(at(with, "shapes_fitted"), 0.0);
   EXPECT_EQ(at(with, "fitted_blocker_above"), 0.0);
+  EXPECT_EQ(at(with, "log_fitted_blocker_cells_above"), 0.0);
   EXPECT_EQ(at(with, "blocker_fit_residual_mm"), 0.0);
   EXPECT_EQ(at(with, "blocked_shape_fitted"), 1.0);
   EXPECT_EQ(at(BlockingParams{}, "shapes_fitted"), 0.0);

@@ -41,3 +41,33 @@ TEST(ShapeHeights, AnEmptyShapeHasNoFootprint) {
   EXPECT_EQ(a.over_footprint + a.above + a.below, 0);
   EXPECT_THROW(shapeHeights(shapes::box(0.1, 0.1, 0.1), 0), std::invalid_argument);
 }
+
+TEST(ShapeHeights, AShapeOnAnotherRisesAboveItAndOneBesideItComesNearAtItsHeight) {
+  auto slab = [](double x, double y, double z, double sx, double sy, double sz) {
+    return shapeHeights(transformed(shapes::box(sx, sy, sz), Eigen::Isometry3d(Eigen::Translation3d(x, y, z + sz / 2))));
+  };
+  // A 10 x 10 x 3 cm slab on the floor.
+  const ShapeHeights lower = slab(0, 0, 0, 0.10, 0.10, 0.03);
+  // A 4 cm cube on it: over 4 x 4 cm of its footprint, above its top.
+  const ShapeOverShape on = shapeOverShape(slab(0, 0, 0.03, 0.04, 0.04, 0.04), lower, 0.002, 0.01, 0.04);
+  EXPECT_GT(on.upper_cells, 80);
+  EXPECT_GT(on.above, 0.8 * on.upper_cells);
+  EXPECT_EQ(on.nearest, 0.0);
+  // The slab is not above the cube: the cube's top is higher wherever both reach.
+  const ShapeOverShape under = shapeOverShape(lower, slab(0, 0, 0.03, 0.04, 0.04, 0.04), 0.002, 0.01, 0.04);
+  EXPECT_EQ(under.above, 0);
+  EXPECT_EQ(under.nearest, 0.04);
+  // The cube fitted 1.2 cm off the slab's edge, at the slab's top height: near, but not over.
+  const ShapeOverShape off = shapeOverShape(slab(0.082, 0, 0.03, 0.04, 0.04, 0.04), lower, 0.002, 0.01, 0.04);
+  EXPECT_EQ(off.above, 0);
+  EXPECT_GT(off.nearest, 0.006);
+  EXPECT_LT(off.nearest, 0.02);
+  // The same cube standing on the floor beside the slab is taller, but not up at its height.
+  const ShapeOverShape beside = shapeOverShape(slab(0.082, 0, 0, 0.04, 0.04, 0.07), lower, 0.002, 0.01, 0.04);
+  EXPECT_EQ(beside.above, 0);
+  EXPECT_EQ(beside.nearest, 0.04);
+  // Grids of other cells are not compared.
+  EXPECT_THROW(shapeOverShape(shapeHeights(shapes::box(0.1, 0.1, 0.1), 0.002), lower, 0.002, 0.01, 0.04),
+               std::invalid_argument);
+  EXPECT_EQ(shapeOverShape(ShapeHeights{}, lower, 0.002, 0.01, 0.04).nearest, 0.04);
+}

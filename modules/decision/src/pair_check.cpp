@@ -17,6 +17,11 @@ namespace {
 // A seen point counts as above or below a fitted shape beyond this (m): the fit's own
 // error on a true-mask segment is about 2 mm.
 constexpr double kSeenMargin = 0.004;
+// One fitted shape above another: the truth's own 2 mm, a shape beside the other counted as
+// up at its height within 1 cm of its top, looked for up to 4 cm from its footprint.
+constexpr double kShapeMargin = 0.002;
+constexpr double kShapeElevated = 0.01;
+constexpr double kShapeReach = 0.04;
 
 // The full box when fusion estimated one, else the box of the visible points.
 const OrientedBox& extentBox(const Segment& s) { return footprint::valid(s.full_box) ? s.full_box : s.box; }
@@ -175,6 +180,14 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
   const PointsAgainstShape b_on_t = t_heights ? pointsAgainst(fits->heights[i], b.points, kSeenMargin) : PointsAgainstShape{};
   const PointsAgainstShape t_on_b =
       b_fitted && heights_known ? pointsAgainst(fits->heights[j], t.points, kSeenMargin) : PointsAgainstShape{};
+  // The two fitted shapes cell by cell: how much of the one rises above the other, and when
+  // none does, how near it comes at the other's height.
+  const bool both_heights = fitted && heights_known;
+  const ShapeOverShape far{0, 0, kShapeReach};
+  const ShapeOverShape b_over_t =
+      both_heights ? shapeOverShape(fits->heights[j], fits->heights[i], kShapeMargin, kShapeElevated, kShapeReach) : far;
+  const ShapeOverShape t_over_b =
+      both_heights ? shapeOverShape(fits->heights[i], fits->heights[j], kShapeMargin, kShapeElevated, kShapeReach) : far;
   const ShapeFit no_fit;
   const ShapeFit& fit_t = fits_known ? fits->fits[i] : no_fit;
   const ShapeFit& fit_b = fits_known ? fits->fits[j] : no_fit;
@@ -258,7 +271,12 @@ std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments&
           share(b_on_t.below, points),
           share(t_on_b.above, double(t.points.size())),
           t_fitted ? std::min(1e3 * fit_t.residual, 25.0) : 0.0,
-          b_fitted ? std::min(1e3 * fit_b.residual, 25.0) : 0.0};
+          b_fitted ? std::min(1e3 * fit_b.residual, 25.0) : 0.0,
+          std::log1p(b_over_t.above),
+          share(b_over_t.above, b_over_t.upper_cells),
+          std::log1p(t_over_b.above),
+          1e3 * b_over_t.nearest,
+          1e3 * t_over_b.nearest};
 }
 
 }  // namespace pair_check
@@ -280,7 +298,9 @@ const std::vector<std::string>& blockingFeatureNames() {
       "blocker_graspable", "shapes_fitted", "fitted_blocker_above", "fitted_blocker_clear_above", "fitted_blocked_above",
       "fit_residual_mm", "fit_in_front", "fit_outside_mask", "blocked_shape_fitted", "log_blocker_seen_above_fitted_blocked",
       "blocker_seen_above_fitted_blocked", "blocker_seen_below_fitted_blocked", "blocked_seen_above_fitted_blocker",
-      "blocked_fit_residual_mm", "blocker_fit_residual_mm"};
+      "blocked_fit_residual_mm", "blocker_fit_residual_mm", "log_fitted_blocker_cells_above",
+      "fitted_blocker_cells_above_share", "log_fitted_blocked_cells_above", "fitted_blocker_near_mm",
+      "fitted_blocked_near_mm"};
   return names;
 }
 

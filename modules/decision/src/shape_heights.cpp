@@ -55,4 +55,53 @@ PointsAgainstShape pointsAgainst(const ShapeHeights& h, const std::vector<Eigen:
   return out;
 }
 
+ShapeOverShape shapeOverShape(const ShapeHeights& upper, const ShapeHeights& lower, double margin, double elevated,
+                              double reach) {
+  if (upper.cell != lower.cell) throw std::invalid_argument("shapeOverShape: the two grids' cells differ");
+  ShapeOverShape out;
+  out.nearest = reach;
+  if (upper.empty() || lower.empty()) return out;
+  const double cell = lower.cell;
+  const int r = static_cast<int>(std::ceil(reach / cell));
+  for (int uy = 0; uy < upper.ny; ++uy) {
+    for (int ux = 0; ux < upper.nx; ++ux) {
+      const std::size_t uk = static_cast<std::size_t>(uy) * upper.nx + ux;
+      const float top = upper.top[uk];
+      if (!std::isfinite(top)) continue;
+      ++out.upper_cells;
+      // The upper cell's centre in the lower grid's cell coordinates.
+      const Eigen::Vector2d c = upper.origin + cell * Eigen::Vector2d(ux + 0.5, uy + 0.5);
+      const int lx = static_cast<int>(std::floor((c.x() - lower.origin.x()) / cell));
+      const int ly = static_cast<int>(std::floor((c.y() - lower.origin.y()) / cell));
+      if (lx < -r || ly < -r || lx >= lower.nx + r || ly >= lower.ny + r) continue;
+      if (lx >= 0 && ly >= 0 && lx < lower.nx && ly < lower.ny) {
+        const float under = lower.top[static_cast<std::size_t>(ly) * lower.nx + lx];
+        if (std::isfinite(under)) {
+          if (top > under + margin) {
+            ++out.above;
+            out.nearest = 0;
+          }
+          continue;
+        }
+      }
+      // Beside the footprint: the nearest lower cell within reach says how high it is there.
+      int best = std::numeric_limits<int>::max();
+      float best_top = 0;
+      for (int y = std::max(ly - r, 0); y <= std::min(ly + r, lower.ny - 1); ++y)
+        for (int x = std::max(lx - r, 0); x <= std::min(lx + r, lower.nx - 1); ++x) {
+          const float t = lower.top[static_cast<std::size_t>(y) * lower.nx + x];
+          const int d2 = (x - lx) * (x - lx) + (y - ly) * (y - ly);
+          if (std::isfinite(t) && d2 < best) {
+            best = d2;
+            best_top = t;
+          }
+        }
+      if (best == std::numeric_limits<int>::max()) continue;
+      const double d = cell * std::sqrt(static_cast<double>(best));
+      if (d < out.nearest && top > best_top + margin && upper.bottom[uk] >= best_top - elevated) out.nearest = d;
+    }
+  }
+  return out;
+}
+
 }  // namespace pilepick
