@@ -382,7 +382,7 @@ TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
   const BlockingModel judge = occlusionJudge();
   BlockingParams params;
   params.model = &judge;
-  const auto picks = likelyPicks(0, segs, graph, params);
+  const auto picks = likelyPicks({0}, segs, graph, params);
   ASSERT_EQ(picks.size(), 3u);
   EXPECT_EQ(picks[0].segment, 2);
   // Free: nothing has an edge into the tuna; useful: two edges of 0.95 lead to the sponge.
@@ -393,7 +393,7 @@ TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
   EXPECT_NEAR(picks[0].rank, picks[0].free * std::pow(picks[0].useful, params.useful_exponent), 1e-12);
   EXPECT_GT(picks[0].rank, picks[0].score);
   params.useful_exponent = 1;
-  for (const auto& p : likelyPicks(0, segs, graph, params)) EXPECT_DOUBLE_EQ(p.rank, p.score);
+  for (const auto& p : likelyPicks({0}, segs, graph, params)) EXPECT_DOUBLE_EQ(p.rank, p.score);
   params.useful_exponent = 0.5;
   for (const auto& p : picks) {
     if (p.segment == 0) {
@@ -404,9 +404,32 @@ TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
     }
   }
   // Without the edge into the sponge, the sponge itself is the pick.
-  EXPECT_EQ(likelyPicks(0, segs, OcclusionGraph{3, {edge(2, 1)}}, params).front().segment, 0);
-  EXPECT_THROW(likelyPicks(0, segs, graph, BlockingParams{}), std::invalid_argument);
-  EXPECT_THROW(likelyPicks(3, segs, graph, params), std::invalid_argument);
+  EXPECT_EQ(likelyPicks({0}, segs, OcclusionGraph{3, {edge(2, 1)}}, params).front().segment, 0);
+  EXPECT_THROW(likelyPicks({0}, segs, graph, BlockingParams{}), std::invalid_argument);
+  EXPECT_THROW(likelyPicks({3}, segs, graph, params), std::invalid_argument);
+  EXPECT_THROW(likelyPicks({}, segs, graph, params), std::invalid_argument);
+  // Every pick says which target its chain ends at.
+  for (const auto& p : picks) EXPECT_EQ(p.toward, 0);
+}
+
+TEST(LikelyPicks, AnotherSegmentOfTheClassThatIsFreeIsAsGoodAsTheTarget) {
+  // Tuna can on mint box on sponge, and a second sponge (3) lying free beside them.
+  Segments segs = chainOfThree();
+  segs.push_back(boxSegment(12, "sponge", {0.2, 0.2}, 0.08, 0.05, 0, 0.03));
+  const OcclusionGraph graph{4, {edge(2, 1), edge(1, 0)}};
+  const BlockingModel judge = occlusionJudge();
+  BlockingParams params;
+  params.model = &judge;
+  const auto picks = likelyPicks({0, 3}, segs, graph, params);
+  ASSERT_EQ(picks.size(), 4u);
+  EXPECT_EQ(picks[0].segment, 3);
+  EXPECT_EQ(picks[0].toward, 3);
+  EXPECT_EQ(picks[0].useful, 1.0);
+  for (const auto& p : picks) {
+    if (p.segment == 1 || p.segment == 2) {
+      EXPECT_EQ(p.toward, 0);
+    }
+  }
 }
 
 TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
@@ -423,6 +446,40 @@ TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
   EXPECT_EQ(d.next_object, 2);
   EXPECT_EQ(d.order, (std::vector<int>{2, 1, 0}));
   EXPECT_NE(d.action.reason.find("the most likely pick"), std::string::npos) << d.action.reason;
+}
+
+TEST(LikelyPicks, TheDecisionMakerTakesAFreeSegmentOfTheClassOverTheChosenOne) {
+  // The chooser prefers the first sponge (scored higher), under the mint box and the tuna
+  // can; a second sponge lies free beside them.
+  Segments segs = chainOfThree();
+  segs.push_back(boxSegment(12, "sponge", {0.0, 0.1}, 0.08, 0.05, 0, 0.03));
+  segs[0].score = 0.9;
+  segs[3].score = 0.5;
+  const OcclusionGraph graph{4, {edge(2, 1), edge(1, 0)}};
+  const BlockingModel judge = occlusionJudge();
+  DecisionParams params;
+  params.blocking.model = &judge;
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const Decision d = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  ASSERT_EQ(d.instances.size(), 2u);
+  EXPECT_EQ(d.instances.front().segment, 0);
+  ASSERT_EQ(d.action.kind, ActionKind::Grasp) << d.action.reason;
+  EXPECT_EQ(d.action.grasp.segment, 3);
+  EXPECT_EQ(d.target, 3);
+  EXPECT_EQ(d.order, std::vector<int>{3});
+  EXPECT_TRUE(d.blockers.empty());
+  EXPECT_NE(std::find_if(d.evidence.begin(), d.evidence.end(),
+                         [](const std::string& e) { return e.find("the one the most likely pick leads to") != std::string::npos; }),
+            d.evidence.end());
+  // Seen as a sliver (5 % of it), the second sponge is more likely a false detection: the
+  // chain to the chosen one is taken.
+  segs[3].hidden_fraction = 0.95;
+  const Decision sliver = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  ASSERT_EQ(sliver.action.kind, ActionKind::Grasp) << sliver.action.reason;
+  EXPECT_EQ(sliver.action.grasp.segment, 2);
+  EXPECT_EQ(sliver.target, 0);
+  EXPECT_EQ(sliver.order, (std::vector<int>{2, 1, 0}));
 }
 
 TEST(LikelyPicks, AnUnlikelyPickIsNotGraspedWhenTheLikelyOneHasNoHold) {

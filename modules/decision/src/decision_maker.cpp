@@ -84,14 +84,26 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
     ways = graspWays(segments, grasps_, *occupancy);
     blocking.grasp_ways = &ways;
   }
+  // With the judge, the pick chooses among the class's segments first: the target is the one
+  // its chain leads to.
+  if (blocking.model) takeMostLikely(d, segments, graph, blocking, occupancy);
   const BlockingRelation relation(d.target, segments, graph, blocking);
   d.blockers = relation.blockers();
   d.blocking = relation.edges();
   for (const auto& e : d.blocking) d.evidence.push_back(e.evidence);
   d.evidence.insert(d.evidence.end(), relation.cycleNotes().begin(), relation.cycleNotes().end());
   d.order = pickingOrder(relation, segments, params_.height_tie);
-  if (params_.blocking.model) {
-    takeMostLikely(d, segments, graph, blocking, occupancy);
+  if (blocking.model) {
+    // The picking order starts with what is taken next.
+    if (d.next_object == d.target) {
+      d.order.assign(1, d.target);
+      d.evidence.push_back("picking order: " + list(d.order) + " (the target alone)");
+      return d;
+    }
+    auto at = std::find(d.order.begin(), d.order.end(), d.next_object);
+    if (at != d.order.end()) d.order.erase(at);
+    d.order.insert(d.order.begin(), d.next_object);
+    d.evidence.push_back("picking order: " + list(d.order) + " (the next pick first, the target last)");
     return d;
   }
   d.evidence.push_back("picking order: " + list(d.order) + " (the target last)");
@@ -151,17 +163,26 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
 
 void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph,
                                    const BlockingParams& blocking, const OccupancyQuery* occupancy) const {
-  const std::vector<LikelyPick> picks = likelyPicks(d.target, segments, graph, blocking);
+  std::vector<int> targets;
+  for (const TargetInstance& t : d.instances)
+    if (targets.empty() || t.rank >= params_.other_target_min_rank_share * d.instances.front().rank) targets.push_back(t.segment);
+  const std::vector<LikelyPick> picks = likelyPicks(targets, segments, graph, blocking);
   std::string line = "most likely to take next (P free x P target or blocking it):";
   for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +
             text::num("%.2f", picks[k].useful) + (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
   d.evidence.push_back(line);
+  const int chooser = d.target;
   d.next_object = picks.front().segment;
+  d.target = picks.front().toward;
   std::string failures;
   int unlikely = 0;
+  // Targets the first pick found without a hold: nothing taken instead clears the way to them.
+  std::vector<int> holdless;
   for (std::size_t k = 0; k < picks.size(); ++k) {
     const LikelyPick& c = picks[k];
+    const bool is_target = c.segment == c.toward;
+    if (k > 0 && !is_target && std::find(holdless.begin(), holdless.end(), c.toward) != holdless.end()) continue;
     // Past the first pick, only one more likely right than wrong is worth the trip.
     if (k > 0 && c.score < params_.min_fallback_probability) {
       ++unlikely;
@@ -176,17 +197,16 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       const std::string why = text::segment(segments, c.segment) + " has no grasp: " + rejectionSummary(candidates);
       d.evidence.push_back(why);
       failures += (failures.empty() ? "" : "; ") + why;
-      // The target itself is what the robot came for: when it has no hold, nothing else
-      // taken instead clears the way to it.
-      if (c.segment == d.target && k == 0) break;
+      if (is_target && k == 0) holdless.push_back(c.segment);
       continue;
     }
     d.next_object = c.segment;
+    d.target = c.toward;
     d.action.kind = ActionKind::Grasp;
     d.action.grasp = {c.segment, best->pose, best->opening, {}};
-    d.action.reason = (c.segment == d.target ? "the target" : text::segment(segments, c.segment)) + " is free with probability " +
+    d.action.reason = (is_target ? "the target" : text::segment(segments, c.segment)) + " is free with probability " +
                       text::num("%.2f", c.free) +
-                      (c.segment == d.target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
+                      (is_target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
                       (k == 0 ? ": the most likely pick" : ": the more likely picks have no grasp") + "; grasp score " +
                       text::num("%.2f", best->score);
     d.action.grasp.candidates = std::move(candidates);
@@ -196,16 +216,9 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     d.evidence.push_back(std::to_string(unlikely) + " more picks are right with a probability below " +
                          text::num("%.2f", params_.min_fallback_probability) + ": not tried");
   if (d.action.kind != ActionKind::Grasp) d.action.reason = "no grasp for the likely picks: " + failures;
-  // The picking order starts with what is taken next.
-  if (d.next_object == d.target) {
-    d.order.assign(1, d.target);
-    d.evidence.push_back("picking order: " + list(d.order) + " (the target alone)");
-    return;
-  }
-  auto at = std::find(d.order.begin(), d.order.end(), d.next_object);
-  if (at != d.order.end()) d.order.erase(at);
-  d.order.insert(d.order.begin(), d.next_object);
-  d.evidence.push_back("picking order: " + list(d.order) + " (the next pick first, the target last)");
+  if (d.target != chooser)
+    d.evidence.push_back("target: " + text::segment(segments, d.target) + " of the " + std::to_string(targets.size()) +
+                         " segments of the class, the one the most likely pick leads to");
 }
 
 }  // namespace pilepick

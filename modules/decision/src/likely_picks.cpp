@@ -9,11 +9,13 @@
 
 namespace pilepick {
 
-std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const OcclusionGraph& graph,
+std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segments& segments, const OcclusionGraph& graph,
                                     const BlockingParams& params) {
   if (!params.model) throw std::invalid_argument("likelyPicks needs a learned blocking judge");
+  if (targets.empty()) throw std::invalid_argument("likelyPicks needs a target segment");
   const int n = static_cast<int>(segments.size());
-  if (target < 0 || target >= n) throw std::invalid_argument("target segment " + std::to_string(target) + " does not exist");
+  for (int target : targets)
+    if (target < 0 || target >= n) throw std::invalid_argument("target segment " + std::to_string(target) + " does not exist");
   struct Pair {
     int blocker, blocked;
     double p;
@@ -25,15 +27,21 @@ std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const 
   std::vector<LikelyPick> picks(n);
   for (int i = 0; i < n; ++i) picks[i].segment = i;
   for (const auto& q : pairs) picks[q.blocked].free *= 1 - q.p;
-  // The most probable chain into the target: at most n - 1 rounds of relaxation, since
+  // The most probable chain into a target: at most n - 1 rounds of relaxation, since
   // every factor is at most 1 and no chain gains by a cycle.
-  picks[target].useful = 1;
+  std::vector<char> is_target(n, 0);
+  for (int target : targets) {
+    is_target[target] = 1;
+    picks[target].useful = 1;
+    picks[target].toward = target;
+  }
   for (int round = 0; round + 1 < n; ++round) {
     bool changed = false;
     for (const auto& q : pairs) {
       const double via = q.p * picks[q.blocked].useful;
       if (via > picks[q.blocker].useful) {
         picks[q.blocker].useful = via;
+        picks[q.blocker].toward = picks[q.blocked].toward;
         changed = true;
       }
     }
@@ -48,7 +56,7 @@ std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const 
     }
   std::stable_sort(out.begin(), out.end(), [&](const LikelyPick& a, const LikelyPick& b) {
     if (a.rank != b.rank) return a.rank > b.rank;
-    return a.segment == target && b.segment != target;
+    return is_target[a.segment] && !is_target[b.segment];
   });
   return out;
 }

@@ -36,6 +36,10 @@ struct DecisionParams {
   /// \brief With a learned blocking judge: when the most probable pick has no grasp, the
   /// next ones are grasped only if they are right with at least this probability.
   double min_fallback_probability = 0.5;
+  /// \brief With a learned blocking judge: another segment of the class counts as a target
+  /// when its score x visible fraction is at least this share of the chosen one's. A
+  /// detection seen far less than the chosen one is more often a false one, or a sliver.
+  double other_target_min_rank_share = 0.25;
   BlockingParams blocking;
   GraspParams grasp;
   SweepParams sweep;
@@ -48,9 +52,11 @@ struct DecisionParams {
 /// nothing blocks it; else grasp the preferred unblocked blocker (rankByPreference) that has
 /// a feasible grasp; when the class is not seen, sweep through its most probable hiding
 /// place. Long-term: pickingOrder of the target's blocking relation. With a learned blocking
-/// judge (`params.blocking.model`), the short-term pick is the first of likelyPicks that has
-/// a grasp (past the first, only those right with `min_fallback_probability`), and the
-/// picking order starts with it.
+/// judge (`params.blocking.model`), the short-term pick is the first of likelyPicks over
+/// the segments of the class seen about as well as the chosen one
+/// (`other_target_min_rank_share`) that has a grasp (past the first, only those right with
+/// `min_fallback_probability`); the target is then the segment of the class that pick
+/// leads to, and the picking order starts with it.
 class DecisionMaker {
 public:
   /// \brief A decision-maker for this gripper and bin.
@@ -67,7 +73,8 @@ public:
   const DecisionParams& params() const { return params_; }
 
 private:
-  // With a learned judge: the next object by likelyPicks, the first of them with a grasp.
+  // With a learned judge: the next object by likelyPicks, the first of them with a grasp,
+  // and the target it leads to.
   void takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph, const BlockingParams& blocking,
                       const OccupancyQuery* occupancy) const;
 

@@ -16,15 +16,17 @@ namespace pilepick {
 struct LikelyPick {
   int segment = -1;
   double free = 1;    ///< P(nothing lies on it): the product of 1 - P(j blocks it) over the other segments
-  double useful = 0;  ///< P(it is the target or blocks it): 1 for the target, else the most probable chain of blocking pairs to it
+  double useful = 0;  ///< P(it is a target or blocks one): 1 for a target, else the most probable chain of blocking pairs to one
+  int toward = -1;    ///< the target that chain ends at: the segment itself when it is a target
   double score = 0;   ///< free x useful: the probability that taking it is right
   double rank = 0;    ///< free x useful ^ BlockingParams::useful_exponent: what the picks are ordered by
 };
 
-/// \brief The target and every segment with a chain of candidate pairs into it, by rank,
-/// highest first (ties: the target, then the lower index). Requires `params.model`;
-/// throws std::invalid_argument without it or on bad indices.
-std::vector<LikelyPick> likelyPicks(int target, const Segments& segments, const OcclusionGraph& graph,
+/// \brief The targets and every segment with a chain of candidate pairs into one of them, by
+/// rank, highest first (ties: a target, then the lower index). The targets are every segment
+/// of the wanted class: any of them is what the robot came for. Requires `params.model` and
+/// at least one target; throws std::invalid_argument without them or on bad indices.
+std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segments& segments, const OcclusionGraph& graph,
                                     const BlockingParams& params);
 
 }  // namespace pilepick
