@@ -96,8 +96,12 @@ PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const D
   for (std::size_t i = 0; i < objects.size(); ++i)
     if (objects[i].class_name == pile.target) best_visible = std::max(best_visible, pile.visible_fraction[i]);
   const bool visible = best_visible > 0, visible10 = best_visible >= 0.1;
+  // Found: the segment the target chooser ranked first is an object of the class. The pick
+  // may then lead to another segment of the class (Decision::target), which the picking
+  // order is scored against.
+  const int chosen_object = d.instances.empty() ? -1 : objectOf(object_of, d.instances.front().segment);
+  const bool found = chosen_object >= 0 && objects[chosen_object].class_name == pile.target;
   const int target_object = objectOf(object_of, d.target);
-  const bool found = target_object >= 0 && objects[target_object].class_name == pile.target;
   t.target_visible = visible;
   t.target_visible10 = visible10;
   t.found_visible = visible && found;
@@ -142,9 +146,10 @@ PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const D
 
   if (found) {
     t.ltd_scored = 1;
-    const std::vector<int> truth = allBlockers(pile.blockers, target_object);
+    const std::vector<int> truth = target_object >= 0 ? allBlockers(pile.blockers, target_object) : std::vector<int>{};
     std::vector<int> removed_order;
-    bool ok = !d.order.empty() && objectOf(object_of, d.order.back()) == target_object;
+    bool ok = target_object >= 0 && objects[target_object].class_name == pile.target && !d.order.empty() &&
+              objectOf(object_of, d.order.back()) == target_object;
     for (std::size_t k = 0; ok && k + 1 < d.order.size(); ++k) {
       const int o = objectOf(object_of, d.order[k]);
       if (o < 0) ok = false;
