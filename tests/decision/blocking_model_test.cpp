@@ -432,15 +432,22 @@ TEST(LikelyPicks, AnotherSegmentOfTheClassThatIsFreeIsAsGoodAsTheTarget) {
   }
 }
 
-TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
-  const Segments segs = chainOfThree();
-  const OcclusionGraph graph{3, {edge(2, 1), edge(1, 0)}};
+namespace {
+
+// The decision for a sponge with the occlusion judge, the segments' boxes as occupancy.
+Decision decideSponge(const Segments& segs, const OcclusionGraph& graph) {
   const BlockingModel judge = occlusionJudge();
   DecisionParams params;
   params.blocking.model = &judge;
   BoxOccupancy occ;
   occ.addSegments(segs);
-  const Decision d = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  return DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+}
+
+}  // namespace
+
+TEST(LikelyPicks, TheDecisionMakerGraspsTheMostLikelyAndOrdersFromIt) {
+  const Decision d = decideSponge(chainOfThree(), OcclusionGraph{3, {edge(2, 1), edge(1, 0)}});
   ASSERT_EQ(d.action.kind, ActionKind::Grasp) << d.action.reason;
   EXPECT_EQ(d.action.grasp.segment, 2);
   EXPECT_EQ(d.next_object, 2);
@@ -456,12 +463,7 @@ TEST(LikelyPicks, TheDecisionMakerTakesAFreeSegmentOfTheClassOverTheChosenOne) {
   segs[0].score = 0.9;
   segs[3].score = 0.5;
   const OcclusionGraph graph{4, {edge(2, 1), edge(1, 0)}};
-  const BlockingModel judge = occlusionJudge();
-  DecisionParams params;
-  params.blocking.model = &judge;
-  BoxOccupancy occ;
-  occ.addSegments(segs);
-  const Decision d = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  const Decision d = decideSponge(segs, graph);
   ASSERT_EQ(d.instances.size(), 2u);
   EXPECT_EQ(d.instances.front().segment, 0);
   ASSERT_EQ(d.action.kind, ActionKind::Grasp) << d.action.reason;
@@ -475,7 +477,7 @@ TEST(LikelyPicks, TheDecisionMakerTakesAFreeSegmentOfTheClassOverTheChosenOne) {
   // Seen as a sliver (5 % of it), the second sponge is more likely a false detection: the
   // chain to the chosen one is taken.
   segs[3].hidden_fraction = 0.95;
-  const Decision sliver = DecisionMaker({}, {}, params).decide({12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)}, segs, graph, &occ);
+  const Decision sliver = decideSponge(segs, graph);
   ASSERT_EQ(sliver.action.kind, ActionKind::Grasp) << sliver.action.reason;
   EXPECT_EQ(sliver.action.grasp.segment, 2);
   EXPECT_EQ(sliver.target, 0);
