@@ -84,6 +84,8 @@ ShapeOverShape shapeOverShape(const ShapeHeights& upper, const ShapeHeights& low
           continue;
         }
       }
+      // Once a cell lies over the footprint, nothing beside it comes nearer.
+      if (out.nearest == 0) continue;
       // Beside the footprint: the nearest lower cell within reach says how high it is there.
       int best = std::numeric_limits<int>::max();
       float best_top = 0;
