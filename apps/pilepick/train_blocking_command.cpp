@@ -1,4 +1,4 @@
-// pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N] --out MODEL.json
+// pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N | --trees N] [--held-out TABLE.csv...] --out MODEL.json
 #include <iostream>
 #include <memory>
 
@@ -10,11 +10,13 @@ namespace pilepick::cli {
 
 void addTrainBlocking(CLI::App& app) {
   struct Args {
-    std::vector<std::string> tables;
+    std::vector<std::string> tables, held_out;
     std::string segmenter = "net", out;
     BlockingFit fit;
+    BoostingFit boosting;
   };
   auto args = std::make_shared<Args>();
+  args->boosting.trees = 0;
   CLI::App* cmd = app.add_subcommand("train-blocking", "Train the learned blocking judge on pair tables of eval-decisions --pairs");
   cmd->add_option("--pairs", args->tables, "blocking_pairs.csv written by eval-decisions --pairs (several: trained on together)")
       ->required();
@@ -33,9 +35,27 @@ void addTrainBlocking(CLI::App& app) {
   cmd->add_option("--threads", args->fit.threads, "Members trained at once (0: one per core); the model does not depend on it")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
+  cmd->add_option("--trees", args->boosting.trees, "Boosted trees instead of perceptrons (0: perceptrons)")
+      ->check(CLI::Range(0, 20000))
+      ->capture_default_str();
+  cmd->add_option("--depth", args->boosting.depth, "Trees: splits from the root to a leaf")->check(CLI::Range(1, 16))->capture_default_str();
+  cmd->add_option("--rate", args->boosting.learning_rate, "Trees: what each tree's leaves are shrunk by")
+      ->check(CLI::Range(1e-4, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--min-leaf", args->boosting.min_leaf_weight, "Trees: least sum of p (1 - p) in a leaf")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--row-share", args->boosting.row_share, "Trees: share of the pairs each tree sees, drawn with --seed")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--held-out", args->held_out, "Pair tables the fit does not see; their log loss is reported");
   cmd->callback([args] {
+    if (args->boosting.trees > 0) {
+      args->boosting.seed = args->fit.seed;
+      args->fit.boosting = args->boosting;
+    }
     BlockingTrainingReport report;
-    const BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report);
+    const BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out);
     saveBlockingModel(model, args->out);
     std::cout << "trained on " << report.summary() << "\n";
   });

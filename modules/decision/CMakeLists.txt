@@ -3,6 +3,7 @@
 pilepick_module(decision
   src/blocking.cpp
   src/blocking_model.cpp
+  src/boosted_trees.cpp
   src/pair_check.cpp
   src/decision_maker.cpp
   src/fitted_grasps.cpp

@@ -281,6 +281,41 @@ TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// Boosted trees instead of perceptrons: saved in their own format, scored on pairs held out,
+// and taken by decide as any judge.
+TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
+  const TempDir dir;
+  const fs::path pairs = smokePairs(dir);
+  ASSERT_TRUE(fs::exists(pairs));
+  const fs::path model = dir.path() / "trees.json";
+  CliResult r = runPilepick("train-blocking --pairs " + pairs.string() + " --segmenter oracle --trees 30 --depth 3 --held-out " +
+                                pairs.string() + " --out " + model.string(),
+                            dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Held out here are the training pairs themselves: both losses must be the same number.
+  const std::size_t own = r.out.find(", log loss "), held = r.out.find("held-out pairs: log loss ");
+  ASSERT_NE(own, std::string::npos) << r.out;
+  ASSERT_NE(held, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(own + 11, 6), r.out.substr(held + 25, 6)) << r.out;
+  const json saved = load(model);
+  EXPECT_EQ(saved["format"], "pilepick blocking model 3");
+  EXPECT_EQ(saved["trees"].size(), 30u);
+  EXPECT_FALSE(saved.contains("members"));
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + model.string() + " --out " + (dir.path() / "d").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(load(dir.path() / "d" / "decision.json").dump().find("with probability"), std::string::npos);
+
+  // A tree whose split sends a row back to its root.
+  const std::string loop = R"({"format": "pilepick blocking model 3", "features": ["occlusion"], "mean": [0], "scale": [1],
+    "base": 0, "trees": [[[0, 0.5, 0, 2], [1], [-1]]]})";
+  const fs::path out = dir.path() / "bad";
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("loop.json", loop) + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("loop.json: trees: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   const TempDir dir;
   const fs::path pairs = smokePairs(dir);

@@ -188,6 +188,88 @@ TEST(BlockingModel, AJudgeOfSeveralPerceptronsAveragesThemWhateverTheThreads) {
   EXPECT_THROW(BlockingModel({"a", "b"}, three.mean(), three.scale(), std::vector<BlockingPerceptron>{}), std::invalid_argument);
 }
 
+BlockingFit treesFit(int trees, int depth) {
+  BlockingFit fit;
+  BoostingFit boosting;
+  boosting.trees = trees;
+  boosting.depth = depth;
+  fit.boosting = boosting;
+  return fit;
+}
+
+TEST(BlockingModel, BoostedTreesLearnWhatALineCannotAndUnseenDataAgrees) {
+  const auto [x, xt, y, yt] = twoFeatureSets(800, 400, 1);
+  const BlockingModel trees = fitBlockingModel({"a", "b"}, x, y, treesFit(200, 3));
+  ASSERT_NE(trees.trees(), nullptr);
+  EXPECT_TRUE(trees.members().empty());
+  EXPECT_EQ(trees.trees()->trees.size(), 200u);
+  EXPECT_GT(accuracy(trees, xt, yt), 0.93);
+  // One tree of one split can only cut one input once: no better than the majority on a disc.
+  BlockingFit stump = treesFit(1, 1);
+  stump.boosting->learning_rate = 1;
+  const BlockingModel one = fitBlockingModel({"a", "b"}, x, y, stump);
+  EXPECT_LT(accuracy(one, xt, yt), std::max(yt.mean(), 1 - yt.mean()) + 0.05);
+}
+
+TEST(BlockingModel, ATreeCutsAStepBetweenTheValuesOnEitherSide) {
+  // Blocks exactly when the gap is over 2 mm; the gaps come in whole tenths of a millimetre.
+  Eigen::MatrixXd x(101, 1);
+  Eigen::VectorXd y(101);
+  for (int i = 0; i <= 100; ++i) {
+    x(i, 0) = 0.1 * i;
+    y[i] = x(i, 0) > 2.05 ? 1 : 0;
+  }
+  const BoostedTrees t = fitBoostedTrees(x, y, treesFit(1, 1).boosting.value());
+  ASSERT_EQ(t.trees.size(), 1u);
+  ASSERT_EQ(t.trees[0].size(), 3u);
+  EXPECT_EQ(t.trees[0][0].feature, 0);
+  EXPECT_NEAR(t.trees[0][0].threshold, 2.05, 1e-9);
+  Eigen::VectorXd v(1);
+  v[0] = 2.0;
+  const double below = t.logit(v);
+  v[0] = 2.1;
+  EXPECT_GT(t.logit(v), below);
+}
+
+TEST(BlockingModel, BoostedTreesAreTheSameForASeedWhateverTheThreads) {
+  const auto [x, xt, y, yt] = twoFeatureSets(300, 50, 4);
+  BlockingFit fit = treesFit(40, 3);
+  fit.boosting->row_share = 0.7;
+  fit.threads = 1;
+  const BlockingModel one_thread = fitBlockingModel({"a", "b"}, x, y, fit);
+  fit.threads = 3;
+  const BlockingModel three = fitBlockingModel({"a", "b"}, x, y, fit);
+  fit.boosting->seed = 2;
+  const BlockingModel other = fitBlockingModel({"a", "b"}, x, y, fit);
+  bool differs = false;
+  for (Eigen::Index r = 0; r < xt.rows(); ++r) {
+    const std::vector<double> row{xt(r, 0), xt(r, 1)};
+    EXPECT_EQ(three.probability(row), one_thread.probability(row)) << r;
+    differs = differs || other.probability(row) != three.probability(row);
+  }
+  EXPECT_TRUE(differs) << "another seed draws other rows";
+}
+
+TEST(BlockingModel, TreesThatReadPastTheirInputsOrLoopAreRejected) {
+  BoostedTrees t;
+  t.trees.push_back({{0, 0.5, 1, 2, 0}, {-1, 0, -1, -1, 1}, {-1, 0, -1, -1, -1}});
+  EXPECT_NO_THROW(t.check(1));
+  EXPECT_THROW(t.check(0), std::invalid_argument);
+  t.trees[0][0].left = 0;  // a loop back to the root
+  EXPECT_THROW(t.check(1), std::invalid_argument);
+  t.trees[0][0].left = 3;  // past the tree
+  EXPECT_THROW(t.check(1), std::invalid_argument);
+  t.trees[0][0].left = 1;
+  t.trees[0][1].value = std::nan("");
+  EXPECT_THROW(t.check(1), std::invalid_argument);
+  t.trees[0][1].value = 1;
+  EXPECT_THROW(BlockingModel({"a", "b"}, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1), t), std::invalid_argument);
+  const BlockingModel m({"a"}, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1) * 2, t);
+  // Standardised 0.8 / 2 = 0.4 goes left, 1.2 / 2 = 0.6 right.
+  EXPECT_NEAR(m.probability({0.8}), 1 / (1 + std::exp(-1.0)), 1e-12);
+  EXPECT_NEAR(m.probability({1.2}), 1 / (1 + std::exp(1.0)), 1e-12);
+}
+
 TEST(BlockingModel, FitRejectsInputItCannotLearnFrom) {
   Eigen::MatrixXd x(3, 2);
   x << 1, 2, 3, 4, 5, 6;

@@ -102,6 +102,16 @@ BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd 
 }
 
 BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
+                             BoostedTrees trees)
+    : features_(std::move(features)), mean_(std::move(mean)), scale_(std::move(scale)), trees_(std::move(trees)) {
+  const Eigen::Index n = static_cast<Eigen::Index>(features_.size());
+  if (mean_.size() != n || scale_.size() != n)
+    throw std::invalid_argument("blocking model: mean and scale do not match its " + std::to_string(n) + " features");
+  if (!(scale_.array() > 0).all()) throw std::invalid_argument("blocking model: a feature scale is not positive");
+  trees_->check(static_cast<int>(n));
+}
+
+BlockingModel::BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
                              Eigen::MatrixXd w1, Eigen::VectorXd b1, Eigen::VectorXd w2, double b2)
     : BlockingModel(std::move(features), std::move(mean), std::move(scale),
                     std::vector<BlockingPerceptron>{{std::move(w1), std::move(b1), std::move(w2), b2}}) {}
@@ -115,6 +125,7 @@ double BlockingModel::probability(const std::vector<double>& x) const {
   Eigen::VectorXd z(n);
   for (Eigen::Index k = 0; k < n; ++k) z[k] = x[columns_.empty() ? static_cast<std::size_t>(k) : columns_[k]];
   const Eigen::VectorXd standardised = (z - mean_).cwiseQuotient(scale_);
+  if (trees_) return sigmoid(trees_->logit(standardised));
   double sum = 0;
   for (const auto& m : members_) sum += sigmoid(logit(m, standardised));
   return sum / static_cast<double>(members_.size());
@@ -147,6 +158,11 @@ BlockingModel fitBlockingModel(const std::vector<std::string>& features, const E
     if (!(scale[k] > 1e-9)) scale[k] = 1;  // a constant column: left as it is
   const Eigen::MatrixXd z = (x.rowwise() - mean.transpose()).array().rowwise() / scale.transpose().array();
 
+  if (fit.boosting) {
+    BoostingFit boosting = *fit.boosting;
+    boosting.threads = fit.threads;
+    return BlockingModel(features, mean, scale, fitBoostedTrees(z, y, boosting));
+  }
   if (fit.members < 1) throw std::invalid_argument("blocking model: at least one member");
   std::vector<BlockingPerceptron> members(static_cast<std::size_t>(fit.members));
   forEachIndex(members.size(), fit.threads, [&](std::size_t k) {

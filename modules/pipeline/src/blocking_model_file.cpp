@@ -16,6 +16,7 @@ namespace {
 
 constexpr const char* kFormat = "pilepick blocking model 1";          // one perceptron, its weights at the top
 constexpr const char* kFormatMembers = "pilepick blocking model 2";   // "members": a list of perceptrons
+constexpr const char* kFormatTrees = "pilepick blocking model 3";     // "base" and "trees": boosted trees
 
 Eigen::VectorXd vectorOf(const nlohmann::json& j, const std::string& path, const std::string& field, Eigen::Index n) {
   if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != n)
@@ -40,8 +41,9 @@ BlockingModel loadBlockingModel(const std::string& path) {
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not JSON");
   const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
-  if (format != kFormat && format != kFormatMembers)
-    throw InputError(path, "format", std::string("expected \"") + kFormat + "\" or \"" + kFormatMembers + "\"");
+  if (format != kFormat && format != kFormatMembers && format != kFormatTrees)
+    throw InputError(path, "format", std::string("expected \"") + kFormat + "\", \"" + kFormatMembers + "\" or \"" +
+                                         kFormatTrees + "\"");
   if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, "features", "missing");
   std::vector<std::string> features;
   for (const auto& f : j["features"]) {
@@ -76,6 +78,39 @@ BlockingModel loadBlockingModel(const std::string& path) {
     m.b2 = vectorOf(nlohmann::json::array({field(o, where, "b2")}), path, where + "b2", 1)[0];
     return m;
   };
+  if (format == kFormatTrees) {
+    BoostedTrees trees;
+    trees.base = vectorOf(nlohmann::json::array({field(j, "", "base")}), path, "base", 1)[0];
+    const nlohmann::json& list = field(j, "", "trees");
+    if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string where = "trees[" + std::to_string(k) + "]";
+      if (!list[k].is_array() || list[k].empty() || list[k].size() > 65536)
+        throw InputError(path, where, "expected a list of 1 to 65536 nodes");
+      RegressionTree tree;
+      // A node: [value] (a leaf) or [feature, threshold, left, right] (a split).
+      for (const auto& node : list[k]) {
+        const Eigen::VectorXd v = vectorOf(node, path, where, node.is_array() && node.size() == 1 ? 1 : 4);
+        if (v.size() == 1) {
+          tree.push_back({-1, 0, -1, -1, v[0]});
+          continue;
+        }
+        if (v[0] != std::floor(v[0]) || v[2] != std::floor(v[2]) || v[3] != std::floor(v[3]) || v[0] < 0 || v[0] >= n ||
+            v[2] < 0 || v[3] < 0 || v[2] > 65536 || v[3] > 65536)
+          throw InputError(path, where, "a split's feature or child is not an index");
+        tree.push_back({static_cast<int>(v[0]), v[1], static_cast<int>(v[2]), static_cast<int>(v[3]), 0});
+      }
+      trees.trees.push_back(std::move(tree));
+    }
+    try {
+      trees.check(static_cast<int>(n));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(path, "trees", e.what());
+    }
+    BlockingModel model(features, mean, scale, std::move(trees));
+    model.readFrom(blockingFeatureNames());
+    return model;
+  }
   std::vector<BlockingPerceptron> members;
   if (format == kFormat) {
     members.push_back(perceptron(j, ""));
@@ -96,7 +131,19 @@ void saveBlockingModel(const BlockingModel& model, const std::string& path) {
     return nlohmann::json{{"hidden", m.hidden()}, {"w1", w1}, {"b1", listOf(m.b1)}, {"w2", listOf(m.w2)}, {"b2", m.b2}};
   };
   nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
-  if (model.members().size() == 1) {
+  if (const BoostedTrees* trees = model.trees()) {
+    j["format"] = kFormatTrees;
+    j["base"] = trees->base;
+    nlohmann::json list = nlohmann::json::array();
+    for (const RegressionTree& t : trees->trees) {
+      nlohmann::json nodes = nlohmann::json::array();
+      for (const TreeNode& node : t)
+        nodes.push_back(node.feature < 0 ? nlohmann::json::array({node.value})
+                                         : nlohmann::json::array({node.feature, node.threshold, node.left, node.right}));
+      list.push_back(nodes);
+    }
+    j["trees"] = list;
+  } else if (model.members().size() == 1) {
     j["format"] = kFormat;
     j.update(weights(model.members().front()));
   } else {

@@ -1,6 +1,8 @@
 #include "pilepick/pipeline/blocking_training.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -20,19 +22,32 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+std::string fixed4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4f", v);
+  return b;
+}
+
+// Clipped, so one sure mistake costs a lot but not infinitely much.
+double logLoss(double p, bool real) { return -std::log(std::clamp(real ? p : 1 - p, 1e-12, 1.0)); }
+
 }  // namespace
 
 std::string BlockingTrainingReport::summary() const {
   auto pct = [](int a, int b) { return b ? std::to_string(static_cast<int>(std::lround(100.0 * a / b))) + " %" : std::string("-"); };
   return std::to_string(pairs) + " pairs, " + std::to_string(positives) + " blocking; on them at 0.5: precision " +
-         pct(true_positives, true_positives + false_positives) + ", recall " + pct(true_positives, positives);
+         pct(true_positives, true_positives + false_positives) + ", recall " + pct(true_positives, positives) +
+         ", log loss " + fixed4(log_loss) +
+         (held_out_pairs ? "; " + std::to_string(held_out_pairs) + " held-out pairs: log loss " + fixed4(held_out_log_loss)
+                         : std::string());
 }
 
-BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::string& segmenter, const BlockingFit& fit,
-                            BlockingTrainingReport* report) {
+PairRows readPairTables(const std::vector<std::string>& tables, const std::string& segmenter) {
   const std::vector<std::string>& names = blockingFeatureNames();
   const std::size_t columns = 7 + names.size();
-  std::vector<double> values, labels;
+  PairRows rows;
+  std::vector<double>& values = rows.values;
+  std::vector<double>& labels = rows.labels;
   for (const auto& path : tables) {
     std::ifstream in(path);
     if (!in) throw InputError(path, "", "cannot open the pair table");
@@ -59,6 +74,15 @@ BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::s
       }
     }
   }
+  return rows;
+}
+
+BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::string& segmenter, const BlockingFit& fit,
+                            BlockingTrainingReport* report, const std::vector<std::string>& held_out) {
+  const std::vector<std::string>& names = blockingFeatureNames();
+  const PairRows rows = readPairTables(tables, segmenter);
+  const std::vector<double>& values = rows.values;
+  const std::vector<double>& labels = rows.labels;
   const std::string all = tables.empty() ? std::string("(no table)") : tables.front();
   if (labels.empty()) throw InputError(all, "segmenter", "no pair of segmenter '" + segmenter + "' in the tables");
   const Eigen::Index n = static_cast<Eigen::Index>(labels.size()), d = static_cast<Eigen::Index>(names.size());
@@ -71,11 +95,24 @@ BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::s
     report->pairs = static_cast<int>(n);
     for (Eigen::Index r = 0; r < n; ++r) {
       const std::vector<double> row(values.begin() + r * d, values.begin() + (r + 1) * d);
-      const bool said = model.probability(row) >= 0.5, real = y[r] > 0.5;
+      const double p = model.probability(row);
+      const bool said = p >= 0.5, real = y[r] > 0.5;
       report->positives += real;
       report->true_positives += said && real;
       report->false_positives += said && !real;
       report->false_negatives += !said && real;
+      report->log_loss += logLoss(p, real) / static_cast<double>(n);
+    }
+    if (!held_out.empty()) {
+      const PairRows test = readPairTables(held_out, segmenter);
+      const std::size_t m = test.labels.size();
+      if (m == 0) throw InputError(held_out.front(), "segmenter", "no pair of segmenter '" + segmenter + "' in the held-out tables");
+      report->held_out_pairs = static_cast<int>(m);
+      for (std::size_t r = 0; r < m; ++r) {
+        const std::vector<double> row(test.values.begin() + static_cast<std::ptrdiff_t>(r * names.size()),
+                                      test.values.begin() + static_cast<std::ptrdiff_t>((r + 1) * names.size()));
+        report->held_out_log_loss += logLoss(model.probability(row), test.labels[r] > 0.5) / static_cast<double>(m);
+      }
     }
   }
   return model;

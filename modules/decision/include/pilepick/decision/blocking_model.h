@@ -1,13 +1,16 @@
 #pragma once
 /// \file
 /// \brief A learned judge of blocking pairs: the probability that one segment must go before
-/// another, from the evidence BlockingPair carries. A small perceptron (one tanh layer, or
-/// none: logistic regression), trained on simulated piles whose true shapes say which objects
-/// really block which.
+/// another, from the evidence BlockingPair carries. Small perceptrons (one tanh layer, or
+/// none: logistic regression) averaged, or boosted trees, trained on simulated piles whose
+/// true shapes say which objects really block which.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "pilepick/decision/boosted_trees.h"
 
 namespace pilepick {
 
@@ -31,6 +34,9 @@ public:
   /// std::invalid_argument when there is no member or a weight's shape does not fit.
   BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale,
                 std::vector<BlockingPerceptron> members);
+  /// \brief A model of boosted trees over the standardised inputs. Throws
+  /// std::invalid_argument when a tree reads past the features (BoostedTrees::check).
+  BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale, BoostedTrees trees);
   /// \brief A model of one perceptron.
   BlockingModel(std::vector<std::string> features, Eigen::VectorXd mean, Eigen::VectorXd scale, Eigen::MatrixXd w1,
                 Eigen::VectorXd b1, Eigen::VectorXd w2, double b2);
@@ -49,7 +55,10 @@ public:
   const std::vector<std::string>& features() const { return features_; }
   const Eigen::VectorXd& mean() const { return mean_; }
   const Eigen::VectorXd& scale() const { return scale_; }
+  /// \brief The perceptrons averaged; none when the model is boosted trees.
   const std::vector<BlockingPerceptron>& members() const { return members_; }
+  /// \brief The trees, or null when the model is perceptrons.
+  const BoostedTrees* trees() const { return trees_ ? &*trees_ : nullptr; }
 
 private:
   std::vector<std::string> features_;
@@ -57,6 +66,7 @@ private:
   std::size_t given_ = 0;     // their length, when columns_ is set
   Eigen::VectorXd mean_, scale_;
   std::vector<BlockingPerceptron> members_;
+  std::optional<BoostedTrees> trees_;
 };
 
 /// \brief How fitBlockingModel trains.
@@ -68,6 +78,8 @@ struct BlockingFit {
   unsigned seed = 1;           ///< initial weights of the first member; member k starts from seed + k
   int members = 1;             ///< perceptrons averaged
   int threads = 0;             ///< members trained at once (0: one per core); the result does not depend on it
+  /// \brief Set: boosted trees instead of perceptrons (their threads: `threads`).
+  std::optional<BoostingFit> boosting;
 };
 
 /// \brief Fits a model to rows of `x` (one per pair, columns named `features`) and labels
