@@ -1,6 +1,7 @@
 // pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N | --trees N] [--held-out TABLE.csv...] --out MODEL.json
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "pilepick/pipeline/blocking_model_file.h"
@@ -14,6 +15,7 @@ void addTrainBlocking(CLI::App& app) {
     std::string segmenter = "net", out;
     BlockingFit fit;
     BoostingFit boosting;
+    std::optional<double> useful_exponent;
   };
   auto args = std::make_shared<Args>();
   args->boosting.trees = 0;
@@ -48,6 +50,9 @@ void addTrainBlocking(CLI::App& app) {
   cmd->add_option("--row-share", args->boosting.row_share, "Trees: share of the pairs each tree sees, drawn with --seed")
       ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
+  cmd->add_option("--useful-exponent", args->useful_exponent,
+                  "Stored with the judge: picks decided with it are ranked by P(free) x P(useful) ^ this (unset: 0.5)")
+      ->check(CLI::Range(0.01, 4.0));
   cmd->add_option("--held-out", args->held_out, "Pair tables the fit does not see; their log loss is reported");
   cmd->callback([args] {
     if (args->boosting.trees > 0) {
@@ -55,7 +60,8 @@ void addTrainBlocking(CLI::App& app) {
       args->fit.boosting = args->boosting;
     }
     BlockingTrainingReport report;
-    const BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out);
+    BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out);
+    model.setUsefulExponent(args->useful_exponent);
     saveBlockingModel(model, args->out);
     std::cout << "trained on " << report.summary() << "\n";
   });

@@ -289,7 +289,7 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   ASSERT_TRUE(fs::exists(pairs));
   const fs::path model = dir.path() / "trees.json";
   CliResult r = runPilepick("train-blocking --pairs " + pairs.string() + " --segmenter oracle --trees 30 --depth 3 --held-out " +
-                                pairs.string() + " --out " + model.string(),
+                                pairs.string() + " --useful-exponent 1 --out " + model.string(),
                             dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Held out here are the training pairs themselves: both losses must be the same number.
@@ -301,9 +301,16 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   EXPECT_EQ(saved["format"], "pilepick blocking model 3");
   EXPECT_EQ(saved["trees"].size(), 30u);
   EXPECT_FALSE(saved.contains("members"));
+  EXPECT_EQ(saved["useful_exponent"], 1.0);
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + model.string() + " --out " + (dir.path() / "d").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(load(dir.path() / "d" / "decision.json").dump().find("with probability"), std::string::npos);
+  const std::string decision = load(dir.path() / "d" / "decision.json").dump();
+  EXPECT_NE(decision.find("with probability"), std::string::npos);
+  // The judge's own exponent ranks the picks; a judge without one keeps the root.
+  EXPECT_NE(decision.find("blocking it ^ 1.00"), std::string::npos) << decision;
+  r = runPilepick("decide " + kDemo + " --target bowl --out " + (dir.path() / "root").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(load(dir.path() / "root" / "decision.json").dump().find("blocking it ^ 0.50"), std::string::npos);
 
   // A tree whose split sends a row back to its root.
   const std::string loop = R"({"format": "pilepick blocking model 3", "features": ["occlusion"], "mean": [0], "scale": [1],
@@ -313,6 +320,12 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("loop.json: trees: "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  json negative = saved;
+  negative["useful_exponent"] = -1;
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("negative.json", negative.dump()) + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("negative.json: useful_exponent: must be in (0, 4]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -131,6 +131,12 @@ double BlockingModel::probability(const std::vector<double>& x) const {
   return sum / static_cast<double>(members_.size());
 }
 
+void BlockingModel::setUsefulExponent(std::optional<double> exponent) {
+  if (exponent && !(*exponent > 0 && *exponent <= 4))
+    throw std::invalid_argument("blocking model: the useful exponent must be in (0, 4]");
+  useful_exponent_ = exponent;
+}
+
 void BlockingModel::readFrom(const std::vector<std::string>& given) {
   std::vector<int> columns;
   for (const auto& f : features_) {

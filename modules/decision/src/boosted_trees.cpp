@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -14,8 +16,24 @@ namespace {
 
 double sigmoid(double z) { return z >= 0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z)); }
 
-// Where an input may be cut: halfway between neighbouring distinct values, all of them
-// when there are few, else those at its quantiles. A value v falls in bin b when cuts[b - 1] < v <= cuts[b].
+double withDigits(double v, int digits) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", digits, v);
+  return std::strtod(text, nullptr);
+}
+
+// A number with few decimal digits strictly between a < b: it splits the values as the
+// midpoint does, and a model file of such numbers is a third the size.
+double shortBetween(double a, double b) {
+  for (int digits = 1; digits < 17; ++digits) {
+    const double r = withDigits(0.5 * (a + b), digits);
+    if (r > a && r < b) return r;
+  }
+  return 0.5 * (a + b);
+}
+
+// Where an input may be cut: between neighbouring distinct values, all of them when there
+// are few, else those at its quantiles. A value v falls in bin b when cuts[b - 1] < v <= cuts[b].
 std::vector<double> cutsOf(const Eigen::Ref<const Eigen::VectorXd>& column, int bins) {
   std::vector<double> v(column.data(), column.data() + column.size());
   std::sort(v.begin(), v.end());
@@ -23,13 +41,13 @@ std::vector<double> cutsOf(const Eigen::Ref<const Eigen::VectorXd>& column, int 
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::vector<double> cuts;
   if (static_cast<int>(distinct.size()) <= bins) {
-    for (std::size_t k = 0; k + 1 < distinct.size(); ++k) cuts.push_back(0.5 * (distinct[k] + distinct[k + 1]));
+    for (std::size_t k = 0; k + 1 < distinct.size(); ++k) cuts.push_back(shortBetween(distinct[k], distinct[k + 1]));
     return cuts;
   }
   for (int k = 1; k < bins; ++k) {
     const double q = v[static_cast<std::size_t>(static_cast<double>(k) * static_cast<double>(v.size()) / bins)];
     if (q >= distinct.back()) break;
-    const double cut = 0.5 * (q + *std::upper_bound(distinct.begin(), distinct.end(), q));  // halfway to the next value
+    const double cut = shortBetween(q, *std::upper_bound(distinct.begin(), distinct.end(), q));
     if (cuts.empty() || cut > cuts.back()) cuts.push_back(cut);
   }
   return cuts;
@@ -48,7 +66,8 @@ struct Grower {
   std::vector<double> g, h;
   std::vector<int> split_bin;  // [node] of the tree being grown: the bin its split keeps on the left
 
-  double leafValue(double gs, double hs) const { return -fit.learning_rate * gs / (hs + fit.l2); }
+  // Six digits are far finer than any leaf needs, and the rows move by what the file holds.
+  double leafValue(double gs, double hs) const { return withDigits(-fit.learning_rate * gs / (hs + fit.l2), 6); }
   double score(double gs, double hs) const { return gs * gs / (hs + fit.l2); }
 
   Split bestSplit(const std::vector<int>& rows, double gs, double hs) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +62,11 @@ BlockingModel loadBlockingModel(const std::string& path) {
   const Eigen::VectorXd mean = vectorOf(field(j, "", "mean"), path, "mean", n);
   const Eigen::VectorXd scale = vectorOf(field(j, "", "scale"), path, "scale", n);
   if (!(scale.array() > 0).all()) throw InputError(path, "scale", "holds a value that is not positive");
+  std::optional<double> exponent;
+  if (j.contains("useful_exponent")) {
+    exponent = vectorOf(nlohmann::json::array({j["useful_exponent"]}), path, "useful_exponent", 1)[0];
+    if (!(*exponent > 0 && *exponent <= 4)) throw InputError(path, "useful_exponent", "must be in (0, 4]");
+  }
   // One perceptron's weights, from the top of the file or from one entry of "members".
   auto perceptron = [&](const nlohmann::json& o, const std::string& where) {
     const int hidden = o.is_object() && o.contains("hidden") && o["hidden"].is_number_integer()
@@ -108,6 +114,7 @@ BlockingModel loadBlockingModel(const std::string& path) {
       throw InputError(path, "trees", e.what());
     }
     BlockingModel model(features, mean, scale, std::move(trees));
+    model.setUsefulExponent(exponent);
     model.readFrom(blockingFeatureNames());
     return model;
   }
@@ -120,6 +127,7 @@ BlockingModel loadBlockingModel(const std::string& path) {
     for (std::size_t k = 0; k < list.size(); ++k) members.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
   }
   BlockingModel model(features, mean, scale, std::move(members));
+  model.setUsefulExponent(exponent);
   model.readFrom(blockingFeatureNames());
   return model;
 }
@@ -131,19 +139,25 @@ void saveBlockingModel(const BlockingModel& model, const std::string& path) {
     return nlohmann::json{{"hidden", m.hidden()}, {"w1", w1}, {"b1", listOf(m.b1)}, {"w2", listOf(m.w2)}, {"b2", m.b2}};
   };
   nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
+  if (model.usefulExponent()) j["useful_exponent"] = *model.usefulExponent();
   if (const BoostedTrees* trees = model.trees()) {
     j["format"] = kFormatTrees;
     j["base"] = trees->base;
-    nlohmann::json list = nlohmann::json::array();
+    // One tree per line: indenting every number would make the file several times larger.
+    std::string list;
     for (const RegressionTree& t : trees->trees) {
       nlohmann::json nodes = nlohmann::json::array();
       for (const TreeNode& node : t)
         nodes.push_back(node.feature < 0 ? nlohmann::json::array({node.value})
                                          : nlohmann::json::array({node.feature, node.threshold, node.left, node.right}));
-      list.push_back(nodes);
+      list += (list.empty() ? "\n  " : ",\n  ") + nodes.dump();
     }
-    j["trees"] = list;
-  } else if (model.members().size() == 1) {
+    std::string text = j.dump(1);
+    text.insert(text.rfind("\n}"), ",\n \"trees\": [" + list + "\n ]");
+    writeFileAtomically(path, text + "\n");
+    return;
+  }
+  if (model.members().size() == 1) {
     j["format"] = kFormat;
     j.update(weights(model.members().front()));
   } else {

@@ -56,6 +56,7 @@ BinGeometry binGeometry(const Bin& bin) {
 DecisionParams decisionParams(const Catalog& catalog, const BlockingModel* judge) {
   DecisionParams params;
   params.blocking.model = judge;
+  if (judge && judge->usefulExponent()) params.blocking.useful_exponent = *judge->usefulExponent();
   params.blocking.class_size = catalog.sizes();
   return params;
 }

@@ -44,7 +44,8 @@ struct BlockingParams {
   /// \brief The next pick is the one most free of blockers and most surely useful, ranked
   /// by P(free) x P(useful) ^ this. A chain's probability multiplies its pairs as if they were
   /// independent, and pairs seen in the same overlaps are not: a root keeps a long chain
-  /// from losing to a shorter, less sure one (1: rank by the joint probability).
+  /// from losing to a shorter, less sure one (1: rank by the joint probability). A judge
+  /// file may carry its own (BlockingModel::usefulExponent), which decisionParams takes.
   double useful_exponent = 0.5;
   /// \brief Per class id, the size of its objects (any order), for the judge: what can reach
   /// over an object depends on what each of the two is. A class not listed gives zeros.

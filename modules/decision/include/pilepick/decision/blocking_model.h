@@ -60,6 +60,13 @@ public:
   /// \brief The trees, or null when the model is perceptrons.
   const BoostedTrees* trees() const { return trees_ ? &*trees_ : nullptr; }
 
+  /// \brief The exponent of P(useful) that picks should be ranked by with this judge
+  /// (BlockingParams::useful_exponent), when it was chosen for it: how far a chain's product
+  /// understates it depends on how the judge's probabilities are spread.
+  const std::optional<double>& usefulExponent() const { return useful_exponent_; }
+  /// \brief Throws std::invalid_argument unless 0 < exponent <= 4.
+  void setUsefulExponent(std::optional<double> exponent);
+
 private:
   std::vector<std::string> features_;
   std::vector<int> columns_;  // [k]: where feature k is in the vectors given; empty: in order
@@ -67,6 +74,7 @@ private:
   Eigen::VectorXd mean_, scale_;
   std::vector<BlockingPerceptron> members_;
   std::optional<BoostedTrees> trees_;
+  std::optional<double> useful_exponent_;
 };
 
 /// \brief How fitBlockingModel trains.
