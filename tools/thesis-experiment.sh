@@ -26,12 +26,13 @@ $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/ev
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
 # The learned blocking judges: every candidate blocking pair of simulated piles with the
 # truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
-# The oracle's judge learns from 3600 piles; the network's, five perceptrons averaged, from
-# the first 1800 (its 71 measurements were made on those alone so far).
+# Both judges learn from the same 3600 piles: the oracle's is a perceptron, the network's
+# 1500 boosted trees whose picks are ranked by the plain product (--useful-exponent 1).
 $pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
 $pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
 $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
   --segmenter oracle --out datasets/models/blocking-oracle.json
-$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv --segmenter net --members 5 \
+$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
+  --segmenter net --trees 1500 --depth 6 --rate 0.02 --row-share 0.7 --useful-exponent 1 \
   --out datasets/models/blocking-net.json
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test
