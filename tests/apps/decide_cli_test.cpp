@@ -307,10 +307,10 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   const std::string decision = load(dir.path() / "d" / "decision.json").dump();
   EXPECT_NE(decision.find("with probability"), std::string::npos);
   // The judge's own exponent ranks the picks; a judge without one keeps the root.
-  EXPECT_NE(decision.find("blocking it ^ 1.00"), std::string::npos) << decision;
+  EXPECT_NE(decision.find("the latter ^ 1.00"), std::string::npos) << decision;
   r = runPilepick("decide " + kDemo + " --target bowl --out " + (dir.path() / "root").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(load(dir.path() / "root" / "decision.json").dump().find("blocking it ^ 0.50"), std::string::npos);
+  EXPECT_NE(load(dir.path() / "root" / "decision.json").dump().find("the latter ^ 0.50"), std::string::npos);
 
   // A tree whose split sends a row back to its root.
   const std::string loop = R"({"format": "pilepick blocking model 3", "features": ["occlusion"], "mean": [0], "scale": [1],

@@ -23,7 +23,7 @@ double withDigits(double v, int digits) {
 }
 
 // A number with few decimal digits strictly between a < b: it splits the values as the
-// midpoint does, and a model file of such numbers is a third the size.
+// midpoint does, and a model file writes it in a few characters.
 double shortBetween(double a, double b) {
   for (int digits = 1; digits < 17; ++digits) {
     const double r = withDigits(0.5 * (a + b), digits);
@@ -59,7 +59,6 @@ struct Split {
 };
 
 struct Grower {
-  const Eigen::MatrixXd& x;
   const BoostingFit& fit;
   std::vector<std::vector<double>> cuts;        // [feature]
   std::vector<std::vector<std::uint8_t>> bins;  // [feature][row]
@@ -162,7 +161,7 @@ BoostedTrees fitBoostedTrees(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   const double positives = y.sum();
   if (positives <= 0 || positives >= n) throw std::invalid_argument("boosted trees: the rows hold one label only");
 
-  Grower grower{x, fit, {}, {}, {}, {}, {}};
+  Grower grower{fit, {}, {}, {}, {}, {}};
   for (Eigen::Index f = 0; f < d; ++f) {
     grower.cuts.push_back(cutsOf(x.col(f), fit.bins));
     const std::vector<double>& c = grower.cuts.back();

@@ -167,7 +167,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
   for (const TargetInstance& t : d.instances)
     if (targets.empty() || t.rank >= params_.other_target_min_rank_share * d.instances.front().rank) targets.push_back(t.segment);
   const std::vector<LikelyPick> picks = likelyPicks(targets, segments, graph, blocking);
-  std::string line = "most likely to take next (P free x P target or blocking it, ranked by P free x P target or blocking it ^ " +
+  std::string line = "most likely to take next (P free x P target or blocking it, ranked with the latter ^ " +
                      text::num("%.2f", blocking.useful_exponent) + "):";
   for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +

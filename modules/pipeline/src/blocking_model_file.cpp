@@ -5,6 +5,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,40 @@ Eigen::VectorXd vectorOf(const nlohmann::json& j, const std::string& path, const
 }
 
 nlohmann::json listOf(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// The trees of a "pilepick blocking model 3" file over `n` features.
+BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::Index n) {
+  if (!j.contains("base") || !j.contains("trees")) throw InputError(path, j.contains("base") ? "trees" : "base", "missing");
+  BoostedTrees trees;
+  trees.base = vectorOf(nlohmann::json::array({j["base"]}), path, "base", 1)[0];
+  const nlohmann::json& list = j["trees"];
+  if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string where = "trees[" + std::to_string(k) + "]";
+    if (!list[k].is_array() || list[k].empty() || list[k].size() > 65536)
+      throw InputError(path, where, "expected a list of 1 to 65536 nodes");
+    RegressionTree tree;
+    // A node: [value] (a leaf) or [feature, threshold, left, right] (a split).
+    for (const auto& node : list[k]) {
+      const Eigen::VectorXd v = vectorOf(node, path, where, node.is_array() && node.size() == 1 ? 1 : 4);
+      if (v.size() == 1) {
+        tree.push_back({-1, 0, -1, -1, v[0]});
+        continue;
+      }
+      if (v[0] != std::floor(v[0]) || v[2] != std::floor(v[2]) || v[3] != std::floor(v[3]) || v[0] < 0 || v[0] >= n ||
+          v[2] < 0 || v[3] < 0 || v[2] > 65536 || v[3] > 65536)
+        throw InputError(path, where, "a split's feature or child is not an index");
+      tree.push_back({static_cast<int>(v[0]), v[1], static_cast<int>(v[2]), static_cast<int>(v[3]), 0});
+    }
+    trees.trees.push_back(std::move(tree));
+  }
+  try {
+    trees.check(static_cast<int>(n));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, "trees", e.what());
+  }
+  return trees;
+}
 
 }  // namespace
 
@@ -85,34 +120,7 @@ BlockingModel loadBlockingModel(const std::string& path) {
     return m;
   };
   if (format == kFormatTrees) {
-    BoostedTrees trees;
-    trees.base = vectorOf(nlohmann::json::array({field(j, "", "base")}), path, "base", 1)[0];
-    const nlohmann::json& list = field(j, "", "trees");
-    if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string where = "trees[" + std::to_string(k) + "]";
-      if (!list[k].is_array() || list[k].empty() || list[k].size() > 65536)
-        throw InputError(path, where, "expected a list of 1 to 65536 nodes");
-      RegressionTree tree;
-      // A node: [value] (a leaf) or [feature, threshold, left, right] (a split).
-      for (const auto& node : list[k]) {
-        const Eigen::VectorXd v = vectorOf(node, path, where, node.is_array() && node.size() == 1 ? 1 : 4);
-        if (v.size() == 1) {
-          tree.push_back({-1, 0, -1, -1, v[0]});
-          continue;
-        }
-        if (v[0] != std::floor(v[0]) || v[2] != std::floor(v[2]) || v[3] != std::floor(v[3]) || v[0] < 0 || v[0] >= n ||
-            v[2] < 0 || v[3] < 0 || v[2] > 65536 || v[3] > 65536)
-          throw InputError(path, where, "a split's feature or child is not an index");
-        tree.push_back({static_cast<int>(v[0]), v[1], static_cast<int>(v[2]), static_cast<int>(v[3]), 0});
-      }
-      trees.trees.push_back(std::move(tree));
-    }
-    try {
-      trees.check(static_cast<int>(n));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(path, "trees", e.what());
-    }
+    BoostedTrees trees = treesOf(j, path, n);
     BlockingModel model(features, mean, scale, std::move(trees));
     model.setUsefulExponent(exponent);
     model.readFrom(blockingFeatureNames());
