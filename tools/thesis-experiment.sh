@@ -27,12 +27,12 @@ $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco
 # The learned blocking judges: every candidate blocking pair of simulated piles with the
 # truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
 # Both judges learn from the same 3600 piles: the oracle's is a perceptron, the network's
-# 1500 boosted trees whose picks are ranked by the plain product (--useful-exponent 1).
+# 1500 boosted trees.
 $pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
 $pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
 $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
   --segmenter oracle --out datasets/models/blocking-oracle.json
 $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
-  --segmenter net --trees 1500 --depth 6 --rate 0.02 --row-share 0.7 --useful-exponent 1 \
+  --segmenter net --trees 1500 --depth 6 --rate 0.02 --row-share 0.7 \
   --out datasets/models/blocking-net.json
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test
