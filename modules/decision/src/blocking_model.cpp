@@ -132,7 +132,7 @@ double BlockingModel::probability(const std::vector<double>& x) const {
 }
 
 void BlockingModel::setUsefulExponent(std::optional<double> exponent) {
-  if (exponent && !(*exponent > 0 && *exponent <= 4))
+  if (exponent && !isUsefulExponent(*exponent))
     throw std::invalid_argument("blocking model: the useful exponent must be in (0, 4]");
   useful_exponent_ = exponent;
 }

@@ -31,13 +31,17 @@ Eigen::VectorXd vectorOf(const nlohmann::json& j, const std::string& path, const
   return v;
 }
 
+double numberOf(const nlohmann::json& j, const std::string& path, const std::string& field) {
+  return vectorOf(nlohmann::json::array({j}), path, field, 1)[0];
+}
+
 nlohmann::json listOf(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 // The trees of a "pilepick blocking model 3" file over `n` features.
 BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::Index n) {
   if (!j.contains("base") || !j.contains("trees")) throw InputError(path, j.contains("base") ? "trees" : "base", "missing");
   BoostedTrees trees;
-  trees.base = vectorOf(nlohmann::json::array({j["base"]}), path, "base", 1)[0];
+  trees.base = numberOf(j["base"], path, "base");
   const nlohmann::json& list = j["trees"];
   if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
   for (std::size_t k = 0; k < list.size(); ++k) {
@@ -99,8 +103,8 @@ BlockingModel loadBlockingModel(const std::string& path) {
   if (!(scale.array() > 0).all()) throw InputError(path, "scale", "holds a value that is not positive");
   std::optional<double> exponent;
   if (j.contains("useful_exponent")) {
-    exponent = vectorOf(nlohmann::json::array({j["useful_exponent"]}), path, "useful_exponent", 1)[0];
-    if (!(*exponent > 0 && *exponent <= 4)) throw InputError(path, "useful_exponent", "must be in (0, 4]");
+    exponent = numberOf(j["useful_exponent"], path, "useful_exponent");
+    if (!isUsefulExponent(*exponent)) throw InputError(path, "useful_exponent", "must be in (0, 4]");
   }
   // One perceptron's weights, from the top of the file or from one entry of "members".
   auto perceptron = [&](const nlohmann::json& o, const std::string& where) {
@@ -116,25 +120,20 @@ BlockingModel loadBlockingModel(const std::string& path) {
     for (int r = 0; r < hidden; ++r) m.w1.row(r) = vectorOf(rows[r], path, where + "w1", n).transpose();
     m.b1 = vectorOf(field(o, where, "b1"), path, where + "b1", hidden);
     m.w2 = vectorOf(field(o, where, "w2"), path, where + "w2", hidden ? hidden : n);
-    m.b2 = vectorOf(nlohmann::json::array({field(o, where, "b2")}), path, where + "b2", 1)[0];
+    m.b2 = numberOf(field(o, where, "b2"), path, where + "b2");
     return m;
   };
-  if (format == kFormatTrees) {
-    BoostedTrees trees = treesOf(j, path, n);
-    BlockingModel model(features, mean, scale, std::move(trees));
-    model.setUsefulExponent(exponent);
-    model.readFrom(blockingFeatureNames());
-    return model;
-  }
-  std::vector<BlockingPerceptron> members;
-  if (format == kFormat) {
-    members.push_back(perceptron(j, ""));
-  } else {
+  // The perceptrons of format 1 (one, at the top) or 2 ("members").
+  auto members = [&] {
+    std::vector<BlockingPerceptron> out;
+    if (format == kFormat) return std::vector<BlockingPerceptron>{perceptron(j, "")};
     const nlohmann::json& list = field(j, "", "members");
     if (!list.is_array() || list.empty() || list.size() > 64) throw InputError(path, "members", "expected a list of 1 to 64 perceptrons");
-    for (std::size_t k = 0; k < list.size(); ++k) members.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
-  }
-  BlockingModel model(features, mean, scale, std::move(members));
+    for (std::size_t k = 0; k < list.size(); ++k) out.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
+    return out;
+  };
+  BlockingModel model = format == kFormatTrees ? BlockingModel(features, mean, scale, treesOf(j, path, n))
+                                               : BlockingModel(features, mean, scale, members());
   model.setUsefulExponent(exponent);
   model.readFrom(blockingFeatureNames());
   return model;

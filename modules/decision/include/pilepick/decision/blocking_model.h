@@ -25,6 +25,9 @@ struct BlockingPerceptron {
   int hidden() const { return static_cast<int>(w1.rows()); }
 };
 
+/// \brief Whether `e` can rank picks as P(free) x P(useful) ^ e: 0 < e <= 4.
+inline bool isUsefulExponent(double e) { return e > 0 && e <= 4; }
+
 class BlockingModel {
 public:
   BlockingModel() = default;
@@ -64,7 +67,7 @@ public:
   /// (BlockingParams::useful_exponent), when it was chosen for it: how far a chain's product
   /// understates it depends on how the judge's probabilities are spread.
   const std::optional<double>& usefulExponent() const { return useful_exponent_; }
-  /// \brief Throws std::invalid_argument unless 0 < exponent <= 4.
+  /// \brief Throws std::invalid_argument unless isUsefulExponent.
   void setUsefulExponent(std::optional<double> exponent);
 
 private:
