@@ -73,7 +73,7 @@ TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainBeforeASweep) {
   const json d = load(out / "decision.json");
   EXPECT_EQ(d["next_action"]["kind"], "sweep");
   ASSERT_FALSE(d["evidence"].empty());
-  EXPECT_EQ(d["evidence"][0], "no spray_bottle detected at score >= 0.30, nor when looked for alone down to 0.15");
+  EXPECT_EQ(d["evidence"][0], "no spray_bottle detected at score >= 0.30, nor when looked for alone down to 0.10");
 }
 
 TEST(DecideCli, APerceptionFolderGivesTheSameDecisionAsTheScene) {

@@ -33,7 +33,7 @@ struct PerceiveJob {
   /// The class the robot came for (0: none). When the net finds none of it, it looks once
   /// more for that class alone, down to `wanted_score`.
   int wanted_class = 0;
-  float wanted_score = 0.15f;
+  float wanted_score = kWantedScore;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.

@@ -29,7 +29,7 @@ struct NetDecode {
   float score_threshold = 0.3f;
   /// \brief Detections of SegmentInput::wanted_class are kept down to this score: when the
   /// robot knows what it looks for, a faint sign of it is worth more than none.
-  float wanted_score = 0.15f;
+  float wanted_score = 0.1f;
   int max_instances = 50;
   float mask_threshold = 0.5f;
   /// \brief Above mask_threshold, the probability above which a full mask is sure (see
