@@ -133,7 +133,7 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   EXPECT_TRUE(fs::exists(out / "decisions_eval.md"));
   // One line per pile, each naming the target and whether the decision was right.
   std::ifstream lines(out / "decisions_piles.jsonl");
-  int n = 0, correct = 0;
+  int n = 0, correct = 0, no_grasp = 0;
   json first;
   for (std::string line; std::getline(lines, line); ++n) {
     const json pile = json::parse(line);
@@ -143,10 +143,14 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
       EXPECT_TRUE(pile["truth"]["target_blockers"].is_array());
     }
     correct += pile["correct"].get<bool>();
+    no_grasp += pile["action"] == "none" && !pile["next_object"].is_null();
     if (n == 0) first = pile;
   }
   EXPECT_EQ(n, 4);
   EXPECT_DOUBLE_EQ(correct / 4.0, runs[0]["correct_object_to_pick"].get<double>());
+  // A named object without a grasp is no action: counted apart, not hidden in the grasp rate.
+  EXPECT_EQ(runs[0]["counts"]["no_grasp"].get<int>(), no_grasp);
+  EXPECT_DOUBLE_EQ(runs[0]["no_grasp"].get<double>(), no_grasp / 4.0);
   // Each pile is written as a scene; deciding on it again names the same object.
   const fs::path replay = dir.path() / "replay";
   ASSERT_EQ(runPilepick("decide " + (out / "piles" / "pile_000.yaml").string() + " --target " + first["target"].get<std::string>() +
@@ -204,6 +208,32 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
     EXPECT_FALSE(sa.empty()) << file;
     EXPECT_EQ(sa, sb) << file;
   }
+}
+
+// Jaws of 80 mm span no cereal box lying flat: the decision names one and has no action.
+// Such piles are counted apart, since the valid-grasp rate counts only piles that grasp.
+TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string config =
+      dir.write("wide.yaml", "name: wide\npiles: 2\nobjects: 3\nclasses: [cereal_box]\nseed: 5\nsegmenters: [oracle]\n");
+  const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json runs = load(out / "decisions_eval.json");
+  ASSERT_EQ(runs.size(), 1u);
+  std::ifstream lines(out / "decisions_piles.jsonl");
+  int no_action = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const json pile = json::parse(line);
+    no_action += pile["action"] == "none" && !pile["next_object"].is_null();
+  }
+  EXPECT_EQ(no_action, 2);
+  EXPECT_EQ(runs[0]["counts"]["no_grasp"].get<int>(), no_action);
+  EXPECT_EQ(runs[0]["counts"]["grasps"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(runs[0]["no_grasp"].get<double>(), 1.0);
+  std::ifstream md(out / "decisions_eval.md");
+  const std::string table((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(table.find("| named object without a grasp (no action) | 100.0 % (2/2) |"), std::string::npos) << table;
 }
 
 TEST(EvalDecisionsCli, AThresholdOutOfRangeIsRejectedWithOneLine) {

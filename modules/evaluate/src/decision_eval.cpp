@@ -25,6 +25,7 @@ DecisionTally& DecisionTally::operator+=(const DecisionTally& o) {
   ltd_exact += o.ltd_exact;
   grasps += o.grasps;
   valid_top3 += o.valid_top3;
+  no_grasp += o.no_grasp;
   return *this;
 }
 
@@ -43,13 +44,14 @@ std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>
       << ", \"false_sweeps\": " << rate(t.sweeps_when_visible, t.target_visible)
       << ", \"sweeps_when_hidden\": " << rate(t.sweeps_when_hidden, t.hidden_piles)
       << ", \"ltd_exact\": " << rate(t.ltd_exact, t.ltd_scored)
-      << ", \"valid_grasp_top3\": " << rate(t.valid_top3, t.grasps) << ", \"counts\": {\"target_visible\": "
+      << ", \"valid_grasp_top3\": " << rate(t.valid_top3, t.grasps) << ", \"no_grasp\": " << rate(t.no_grasp, t.piles)
+      << ", \"counts\": {\"target_visible\": "
       << t.target_visible << ", \"found_visible\": " << t.found_visible << ", \"target_visible10\": " << t.target_visible10
       << ", \"found_visible10\": " << t.found_visible10 << ", \"correct_pick\": " << t.correct_pick
       << ", \"sweeps_when_visible\": " << t.sweeps_when_visible << ", \"hidden_piles\": " << t.hidden_piles
       << ", \"sweeps_when_hidden\": " << t.sweeps_when_hidden << ", \"ltd_scored\": " << t.ltd_scored
       << ", \"ltd_exact\": " << t.ltd_exact << ", \"grasps\": " << t.grasps << ", \"valid_top3\": " << t.valid_top3
-      << "}}" << (k + 1 < runs.size() ? "," : "") << "\n";
+      << ", \"no_grasp\": " << t.no_grasp << "}}" << (k + 1 < runs.size() ? "," : "") << "\n";
   }
   s << "]\n";
   return s.str();
@@ -71,6 +73,7 @@ std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTa
   row("finds target (visible fraction >= 10 %)", [](const DecisionTally& t) { return pct(t.found_visible10, t.target_visible10); });
   row("correct object to pick", [](const DecisionTally& t) { return pct(t.correct_pick, t.piles); });
   row("valid grasp among the top 3 candidates", [](const DecisionTally& t) { return pct(t.valid_top3, t.grasps); });
+  row("named object without a grasp (no action)", [](const DecisionTally& t) { return pct(t.no_grasp, t.piles); });
   row("false sweeps (target visible)", [](const DecisionTally& t) { return pct(t.sweeps_when_visible, t.target_visible); });
   row("sweeps when the target is hidden", [](const DecisionTally& t) { return pct(t.sweeps_when_hidden, t.hidden_piles); });
   row("picking order (LTD) exact", [](const DecisionTally& t) { return pct(t.ltd_exact, t.ltd_scored); });

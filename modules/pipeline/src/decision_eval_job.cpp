@@ -126,6 +126,7 @@ PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const D
       t.correct_pick = useful;
     }
   }
+  t.no_grasp = a.kind == ActionKind::None && d.next_object >= 0;
   if (a.kind == ActionKind::Grasp) {
     const int g = objectOf(object_of, a.grasp.segment);
     // Grasp validity on the true shapes: any of the three best feasible candidates holds.

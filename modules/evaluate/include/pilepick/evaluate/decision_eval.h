@@ -19,6 +19,9 @@ struct DecisionTally {
   int hidden_piles = 0, sweeps_when_hidden = 0;   ///< target not visible at all / swept then
   int ltd_scored = 0, ltd_exact = 0;              ///< piles whose target was found / order exactly right
   int grasps = 0, valid_top3 = 0;                 ///< next actions that grasp / a top-3 candidate holds
+  /// Piles whose decision names an object to take but finds no grasp on it: no action.
+  /// They are outside `grasps`, so the valid-grasp rate alone does not show them.
+  int no_grasp = 0;
 
   DecisionTally& operator+=(const DecisionTally& o);
 };
