@@ -37,7 +37,8 @@ std::string blockingPairsHeader();
 /// the class is visible at all. The picking order is
 /// exact when it removes exactly the true blockers of the chosen target, each liftable in
 /// its turn, and the target last. Grasps: a top-3 candidate closes on the true object and
-/// hits nothing (checkGrasp).
+/// hits nothing (checkGrasp); a decision that names an object without a grasp on it counts
+/// in DecisionTally::no_grasp.
 /// `records.piles`, when given, receives one JSON line per pile and segmenter: the target, what
 /// the decision named and did, whether that was right, the decision's reason, the true
 /// blockers of the target and of the named object, every object's class and true blockers
