@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include "pile_builder.h"
 #include "pilepick/decision/fitted_grasps.h"
+#include "pilepick/decision/grasp_estimator.h"
 #include "pilepick/scene/shapes.h"
 #include "top_down_grasp.h"
 
@@ -62,4 +64,35 @@ TEST(FittedGrasps, WithoutAFitNothingMoves) {
   EXPECT_DOUBLE_EQ(c[0].pose.translation().x(), 0.3);
   EXPECT_TRUE(c[0].on_fitted_shapes.empty());
   EXPECT_THROW(preferGraspsThatHoldOnFittedShapes(c, 2, fits, GripperModel{}), std::out_of_range);
+}
+
+// The seen points of a 50 mm wide box also hold a neighbour's, 130 x 100 mm in all: no
+// jaws span them. Its fitted shape is the box, and across it the jaws close.
+TEST(FittedGrasps, APickTooWideOnItsPointsIsGraspedOnItsFittedShape) {
+  const Segments segs{pilepick::testing::boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05)};
+  const GraspEstimator estimator;
+  const std::vector<GraspCandidate> on_points = estimator.estimate(segs[0], 0, nullptr);
+  ASSERT_EQ(bestGrasp(on_points), nullptr);
+  ShapeFits fits;
+  ShapeFit fit;
+  fit.fitted = true;
+  fit.residual = 0.003;
+  fit.pose.translation() = Vector3d(0, 0, 0.025);
+  fit.mesh = transformed(shapes::box(0.10, 0.05, 0.05), fit.pose);
+  fits.fits = {fit};
+  fits.heights = {shapeHeights(fit.mesh)};
+
+  const std::vector<GraspCandidate> c = graspsOnFittedShape(estimator, segs, 0, fits, 0.004, nullptr);
+  const GraspCandidate* best = bestGrasp(c);
+  ASSERT_NE(best, nullptr) << rejectionSummary(c);
+  EXPECT_NEAR(best->width, 0.05, 0.005);  // the height grid's cells are 4 mm
+  EXPECT_NEAR(std::abs(best->pose.linear().col(0).y()), 1.0, 1e-6);  // across the narrow side
+  EXPECT_EQ(best->segment, 0);
+  EXPECT_EQ(best->on_fitted_shapes, "holds");
+
+  // A fit that explains the seen points worse than the limit is not planned on, nor no fit.
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, 0.002, nullptr).empty());
+  fits.fits[0].fitted = false;
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, 0.004, nullptr).empty());
+  EXPECT_THROW(graspsOnFittedShape(estimator, segs, 1, fits, 0.004, nullptr), std::out_of_range);
 }

@@ -194,6 +194,18 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
                                           : grasps_.estimate(segments[c.segment], c.segment, occupancy);
     if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
+    bool on_shape = false;
+    if (!best && blocking.shape_fits) {
+      std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
+                                                               params_.fitted_grasp_max_residual, occupancy);
+      if (bestGrasp(shaped)) {
+        d.evidence.push_back(text::segment(segments, c.segment) + " has no grasp on its seen points (" +
+                             rejectionSummary(candidates) + "); planned on its fitted shape");
+        candidates = std::move(shaped);
+        best = bestGrasp(candidates);
+        on_shape = true;
+      }
+    }
     if (!best) {
       const std::string why = text::segment(segments, c.segment) + " has no grasp: " + rejectionSummary(candidates);
       d.evidence.push_back(why);
@@ -209,7 +221,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
                       text::num("%.2f", c.free) +
                       (is_target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
                       (k == 0 ? ": the most likely pick" : ": the more likely picks have no grasp") + "; grasp score " +
-                      text::num("%.2f", best->score);
+                      text::num("%.2f", best->score) + (on_shape ? ", planned on its fitted shape" : "");
     d.action.grasp.candidates = std::move(candidates);
     break;
   }

@@ -1,10 +1,12 @@
 #include "pilepick/decision/fitted_grasps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "pilepick/core/grasp_check.h"
+#include "pilepick/decision/grasp_estimator.h"
 
 namespace pilepick {
 
@@ -25,6 +27,47 @@ void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates,
   // Only feasible candidates can hold; the rest keep their order behind them.
   std::stable_partition(candidates.begin(), candidates.end(),
                         [](const GraspCandidate& c) { return c.on_fitted_shapes == "holds"; });
+}
+
+bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, double max_residual, Segment& out) {
+  if (segment < 0 || segment >= static_cast<int>(fits.fits.size()) || segment >= static_cast<int>(segments.size()))
+    throw std::out_of_range("fittedShapeSegment: segment " + std::to_string(segment) + " has no fit");
+  const ShapeFit& fit = fits.fits[segment];
+  if (!fit.fitted || !(fit.residual <= max_residual) || segment >= static_cast<int>(fits.heights.size())) return false;
+  const ShapeHeights& h = fits.heights[segment];
+  if (h.empty()) return false;
+  Segment s = segments[segment];
+  s.points.clear();
+  s.normals.clear();
+  for (int y = 0; y < h.ny; ++y)
+    for (int x = 0; x < h.nx; ++x) {
+      const float top = h.top[static_cast<std::size_t>(y) * h.nx + x];
+      if (!std::isfinite(top)) continue;
+      const Eigen::Vector2d c = h.origin + h.cell * Eigen::Vector2d(x + 0.5, y + 0.5);
+      s.points.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()), top);
+      s.normals.emplace_back(Eigen::Vector3f::UnitZ());
+    }
+  if (s.points.empty()) return false;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  s.top = s.points.front().cast<double>();
+  for (const auto& p : s.points) {
+    sum += p.cast<double>();
+    if (p.z() > s.top.z()) s.top = p.cast<double>();
+  }
+  s.centroid = sum / static_cast<double>(s.points.size());
+  s.hidden_fraction = 0;  // the shape is whole: its own width is the width
+  out = std::move(s);
+  return true;
+}
+
+std::vector<GraspCandidate> graspsOnFittedShape(const GraspEstimator& estimator, const Segments& segments, int segment,
+                                                const ShapeFits& fits, double max_residual,
+                                                const OccupancyQuery* occupancy) {
+  Segment shaped;
+  if (!fittedShapeSegment(segments, segment, fits, max_residual, shaped)) return {};
+  std::vector<GraspCandidate> candidates = estimator.estimate(shaped, segment, occupancy);
+  preferGraspsThatHoldOnFittedShapes(candidates, segment, fits, estimator.gripper());
+  return candidates;
 }
 
 }  // namespace pilepick

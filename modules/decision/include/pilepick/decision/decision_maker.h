@@ -40,6 +40,9 @@ struct DecisionParams {
   /// when its score x visible fraction is at least this share of the chosen one's. A
   /// detection seen far less than the chosen one is more often a false one, or a sliver.
   double other_target_min_rank_share = 0.25;
+  /// \brief With fitted shapes: a pick whose seen points allow no grasp is planned again on
+  /// its fitted shape when the fit's residual is at most this (m); 0 never.
+  double fitted_grasp_max_residual = 0.004;
   BlockingParams blocking;
   GraspParams grasp;
   SweepParams sweep;

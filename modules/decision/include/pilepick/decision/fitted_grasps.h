@@ -11,6 +11,9 @@
 
 namespace pilepick {
 
+class GraspEstimator;
+class OccupancyQuery;
+
 /// \brief Checks the feasible `candidates` of segment `segment` on the fitted shapes
 /// (checkGrasp with every fitted mesh as an object) and moves those that hold there ahead
 /// of those that do not, each group in its old order; each checked candidate says what
@@ -18,5 +21,19 @@ namespace pilepick {
 /// Throws std::out_of_range when `segment` has no entry in `fits`.
 void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates, int segment, const ShapeFits& fits,
                                         const GripperModel& gripper);
+
+/// \brief Segment `segment` as its fitted shape shows it from above: the shape's top over
+/// its height grid as the seen points, nothing hidden. What a segment holds of its
+/// neighbours widens the jaws its own points need; its class's shape does not.
+/// Returns false, leaving `out` alone, when the segment has no fit, or one whose residual
+/// exceeds `max_residual` (m). Throws std::out_of_range when `segment` has no entry in `fits`.
+bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, double max_residual, Segment& out);
+
+/// \brief Top-down grasps planned on segment `segment`'s fitted shape (fittedShapeSegment),
+/// checked against the occupancy like any other, and those that hold on the fitted shapes
+/// first (preferGraspsThatHoldOnFittedShapes). Empty when the segment has no fit good enough.
+std::vector<GraspCandidate> graspsOnFittedShape(const GraspEstimator& estimator, const Segments& segments, int segment,
+                                                const ShapeFits& fits, double max_residual,
+                                                const OccupancyQuery* occupancy);
 
 }  // namespace pilepick
