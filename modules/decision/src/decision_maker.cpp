@@ -195,7 +195,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
     bool on_shape = false;
-    if (!best && blocking.shape_fits) {
+    if (!best && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
                                                                params_.fitted_grasp_max_residual, occupancy);
       if (bestGrasp(shaped)) {
