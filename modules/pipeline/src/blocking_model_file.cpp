@@ -31,6 +31,12 @@ Eigen::VectorXd vectorOf(const nlohmann::json& j, const std::string& path, const
   return v;
 }
 
+// Member `name` of object `o`, which sits at `where` in the file.
+const nlohmann::json& fieldOf(const nlohmann::json& o, const std::string& path, const std::string& where, const char* name) {
+  if (!o.is_object() || !o.contains(name)) throw InputError(path, where + name, "missing");
+  return o[name];
+}
+
 double numberOf(const nlohmann::json& j, const std::string& path, const std::string& field) {
   return vectorOf(nlohmann::json::array({j}), path, field, 1)[0];
 }
@@ -39,10 +45,9 @@ nlohmann::json listOf(const Eigen::VectorXd& v) { return std::vector<double>(v.d
 
 // The trees of a "pilepick blocking model 3" file over `n` features.
 BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::Index n) {
-  if (!j.contains("base") || !j.contains("trees")) throw InputError(path, j.contains("base") ? "trees" : "base", "missing");
   BoostedTrees trees;
-  trees.base = numberOf(j["base"], path, "base");
-  const nlohmann::json& list = j["trees"];
+  trees.base = numberOf(fieldOf(j, path, "", "base"), path, "base");
+  const nlohmann::json& list = fieldOf(j, path, "", "trees");
   if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string where = "trees[" + std::to_string(k) + "]";
@@ -94,12 +99,8 @@ BlockingModel loadBlockingModel(const std::string& path) {
     if (std::find(blockingFeatureNames().begin(), blockingFeatureNames().end(), f) == blockingFeatureNames().end())
       throw InputError(path, "features", "takes " + f + ", a pair feature this pilepick does not compute; train it again");
   const Eigen::Index n = static_cast<Eigen::Index>(features.size());
-  auto field = [&](const nlohmann::json& o, const std::string& where, const char* name) -> const nlohmann::json& {
-    if (!o.is_object() || !o.contains(name)) throw InputError(path, where + name, "missing");
-    return o[name];
-  };
-  const Eigen::VectorXd mean = vectorOf(field(j, "", "mean"), path, "mean", n);
-  const Eigen::VectorXd scale = vectorOf(field(j, "", "scale"), path, "scale", n);
+  const Eigen::VectorXd mean = vectorOf(fieldOf(j, path, "", "mean"), path, "mean", n);
+  const Eigen::VectorXd scale = vectorOf(fieldOf(j, path, "", "scale"), path, "scale", n);
   if (!(scale.array() > 0).all()) throw InputError(path, "scale", "holds a value that is not positive");
   std::optional<double> exponent;
   if (j.contains("useful_exponent")) {
@@ -114,20 +115,20 @@ BlockingModel loadBlockingModel(const std::string& path) {
     if (hidden < 0 || hidden > 1024) throw InputError(path, where + "hidden", "must be in 0..1024");
     BlockingPerceptron m;
     m.w1.resize(hidden, n);
-    const nlohmann::json& rows = field(o, where, "w1");
+    const nlohmann::json& rows = fieldOf(o, path, where, "w1");
     if (!rows.is_array() || static_cast<int>(rows.size()) != hidden)
       throw InputError(path, where + "w1", "expected " + std::to_string(hidden) + " rows");
     for (int r = 0; r < hidden; ++r) m.w1.row(r) = vectorOf(rows[r], path, where + "w1", n).transpose();
-    m.b1 = vectorOf(field(o, where, "b1"), path, where + "b1", hidden);
-    m.w2 = vectorOf(field(o, where, "w2"), path, where + "w2", hidden ? hidden : n);
-    m.b2 = numberOf(field(o, where, "b2"), path, where + "b2");
+    m.b1 = vectorOf(fieldOf(o, path, where, "b1"), path, where + "b1", hidden);
+    m.w2 = vectorOf(fieldOf(o, path, where, "w2"), path, where + "w2", hidden ? hidden : n);
+    m.b2 = numberOf(fieldOf(o, path, where, "b2"), path, where + "b2");
     return m;
   };
   // The perceptrons of format 1 (one, at the top) or 2 ("members").
   auto members = [&] {
-    std::vector<BlockingPerceptron> out;
     if (format == kFormat) return std::vector<BlockingPerceptron>{perceptron(j, "")};
-    const nlohmann::json& list = field(j, "", "members");
+    std::vector<BlockingPerceptron> out;
+    const nlohmann::json& list = fieldOf(j, path, "", "members");
     if (!list.is_array() || list.empty() || list.size() > 64) throw InputError(path, "members", "expected a list of 1 to 64 perceptrons");
     for (std::size_t k = 0; k < list.size(); ++k) out.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
     return out;

@@ -12,6 +12,7 @@
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
+#include "pilepick/segment/net_segmenter.h"
 
 namespace pilepick {
 
@@ -33,7 +34,7 @@ struct PerceiveJob {
   /// The class the robot came for (0: none). When the net finds none of it, it looks once
   /// more for that class alone, down to `wanted_score`.
   int wanted_class = 0;
-  float wanted_score = kWantedScore;
+  float wanted_score = NetDecode{}.wanted_score;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.
@@ -54,8 +55,6 @@ struct Perception {
 
 /// \brief Loads, segments and fuses (no files written). Throws InputError on bad input.
 Perception perceive(const PerceiveJob& job, const Catalog& catalog);
-
-class NetSegmenter;
 
 /// \brief The second half of perceive: segments `p.cloud` (and `p.rgb`, `p.frame`) with
 /// `p.segmenter`, fuses, and sets the bounds. `net` may hold a loaded model to reuse.

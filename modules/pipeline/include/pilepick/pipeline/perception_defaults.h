@@ -14,9 +14,4 @@ constexpr int kPredictedMaskMargin = 3;
 /// blocking relation needs it (an occlusion edge is an overlap of full masks).
 constexpr float kPerceptionMaskThreshold = 0.2f;
 
-/// \brief How faint a detection of the target's class perception still takes when the net
-/// found none at its score. Chosen on decisions-val-300: lower, false detections are
-/// grasped where the target is hidden; higher, visible targets are swept over.
-constexpr float kWantedScore = 0.1f;
-
 }  // namespace pilepick

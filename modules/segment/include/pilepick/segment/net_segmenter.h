@@ -28,7 +28,9 @@ struct NetShape {
 struct NetDecode {
   float score_threshold = 0.3f;
   /// \brief Detections of SegmentInput::wanted_class are kept down to this score: when the
-  /// robot knows what it looks for, a faint sign of it is worth more than none.
+  /// robot knows what it looks for, a faint sign of it is worth more than none. Chosen on
+  /// decisions-val-300: lower, false detections are grasped where the target is hidden;
+  /// higher, visible targets are swept over.
   float wanted_score = 0.1f;
   int max_instances = 50;
   float mask_threshold = 0.5f;
