@@ -1,5 +1,4 @@
-// pilepick eval-decisions --config configs/eval/NAME.yaml [--out DIR]
-#include <cstdio>
+// pilepick eval-decisions --config configs/eval/NAME.yaml --out DIR [--scenes] [--piles-from DIR] [--pairs]
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,7 +11,7 @@ namespace pilepick::cli {
 
 void addEvalDecisions(CLI::App& app) {
   struct Args {
-    std::string config, out, catalog = defaultCatalog();
+    std::string config, out, catalog = defaultCatalog(), piles_from;
     int threads = 0;
     bool scenes = false, pairs = false;
   };
@@ -23,21 +22,22 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Piles simulated and decided at once (0: one per core)");
   cmd->add_flag("--scenes", args->scenes, "Also write every pile as piles/pile_NNN.yaml, to replay it with pilepick decide");
+  cmd->add_option("--piles-from", args->piles_from,
+                  "Read the piles from DIR/piles/, where a run of the same config saved them with --scenes, instead of dropping them again")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
   cmd->callback([args] {
-    std::vector<std::string> piles, scenes, pairs;
+    std::vector<std::string> piles, pairs;
+    std::vector<std::pair<std::string, std::string>> scenes;
+    const std::string piles_dir = args->piles_from.empty() ? "" : (std::filesystem::path(args->piles_from) / "piles").string();
     const auto runs = evaluateDecisions(args->config, args->catalog, args->threads,
-                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr});
+                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr}, piles_dir);
     if (args->pairs) {
       std::string csv = blockingPairsHeader() + "\n";
       for (const auto& row : pairs) csv += row + "\n";
       writeFileAtomically(std::filesystem::path(args->out) / "blocking_pairs.csv", csv);
     }
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      char name[32];
-      std::snprintf(name, sizeof name, "pile_%03zu.yaml", i);
-      writeFileAtomically(std::filesystem::path(args->out) / "piles" / name, scenes[i]);
-    }
+    for (const auto& [name, text] : scenes) writeFileAtomically(std::filesystem::path(args->out) / "piles" / name, text);
     std::string lines;
     for (const auto& l : piles) lines += l + "\n";
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_piles.jsonl", lines);

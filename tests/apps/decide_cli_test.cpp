@@ -210,6 +210,60 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
   }
 }
 
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Saved piles stand in for the simulation: the same records, byte for byte; a pile changed
+// in its file is decided as it now is; a pile of another run is refused.
+TEST(EvalDecisionsCli, SavedPilesGiveTheRecordsOfTheSimulatedOnes) {
+  const TempDir dir;
+  const std::string config =
+      dir.write("saved.yaml", "name: saved\npiles: 2\nfirst_pile: 3\nobjects: 8\nseed: 5\nsegmenters: [oracle]\n");
+  auto run = [&](const std::string& name, const std::string& extra) {
+    const fs::path out = dir.path() / name;
+    const CliResult r = runPilepick("eval-decisions --config " + config + " --pairs --out " + out.string() + extra, dir);
+    return std::make_pair(out, r);
+  };
+  const auto [first, r1] = run("first", " --scenes");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  ASSERT_TRUE(fs::exists(first / "piles" / "pile_003.yaml"));  // named by the pile's index
+  ASSERT_TRUE(fs::exists(first / "piles" / "pile_004.yaml"));
+  const auto [again, r2] = run("again", " --scenes --piles-from " + first.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  for (const char* file : {"decisions_piles.jsonl", "blocking_pairs.csv", "decisions_eval.json", "piles/pile_004.yaml"}) {
+    EXPECT_FALSE(readAll(first / file).empty()) << file;
+    EXPECT_EQ(readAll(first / file), readAll(again / file)) << file;
+  }
+  // Pile 4 without its last object: the run decides that pile, not a dropped one.
+  std::string text = readAll(first / "piles" / "pile_004.yaml");
+  text.erase(text.rfind("  - class:"));
+  std::ofstream(first / "piles" / "pile_004.yaml", std::ios::binary) << text;
+  const auto [changed, r3] = run("changed", " --piles-from " + first.string());
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  std::ifstream lines(changed / "decisions_piles.jsonl");
+  std::vector<json> piles;
+  for (std::string line; std::getline(lines, line);) piles.push_back(json::parse(line));
+  ASSERT_EQ(piles.size(), 2u);
+  EXPECT_EQ(piles[0]["truth"]["object_classes"].size(), 8u);
+  EXPECT_EQ(piles[1]["truth"]["object_classes"].size(), 7u);
+  // Another run's pile, or none: one line naming the file, nothing written.
+  std::string other = readAll(first / "piles" / "pile_003.yaml");
+  other.replace(0, other.find('\n'), "seed: 12345");
+  std::ofstream(first / "piles" / "pile_003.yaml", std::ios::binary) << other;
+  const auto [refused, r4] = run("refused", " --piles-from " + first.string());
+  EXPECT_EQ(r4.exit_code, 2);
+  EXPECT_NE(r4.err.find("pile_003.yaml: seed: 12345, but pile 3 of saved has seed"), std::string::npos) << r4.err;
+  EXPECT_EQ(r4.err.find('\n'), r4.err.size() - 1) << r4.err;
+  EXPECT_FALSE(fs::exists(refused));
+  fs::remove(first / "piles" / "pile_003.yaml");
+  const auto [missing, r5] = run("missing", " --piles-from " + first.string());
+  EXPECT_EQ(r5.exit_code, 2);
+  EXPECT_NE(r5.err.find("pile_003.yaml: missing: pile 3 of saved was not saved there"), std::string::npos) << r5.err;
+  EXPECT_FALSE(fs::exists(missing));
+}
+
 // Jaws of 80 mm span no cereal box lying flat: the decision names one and has no action.
 // Such piles are counted apart, since the valid-grasp rate counts only piles that grasp.
 TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {

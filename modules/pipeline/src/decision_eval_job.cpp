@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
@@ -38,6 +41,7 @@ std::vector<int> objectsOfSegments(const Perception& p) {
 }
 
 struct Pile {
+  std::string scene_text;  // the scene file: what the pile is, to the last digit
   Scene scene;
   Frame frame;
   std::vector<TriangleMesh> meshes;
@@ -48,13 +52,44 @@ struct Pile {
   std::string target;
 };
 
-Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index) {
+std::string pileFileName(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "pile_%03d.yaml", index);
+  return name;
+}
+
+std::string readText(const std::filesystem::path& path, const std::string& missing) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", missing);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Pile `index` is dropped, or read from `piles_dir` where an earlier run saved it. Either
+// way it is what its scene file says, to the last digit, so a replay sees the same pile.
+Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, const std::string& piles_dir) {
   Pile pile;
   const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
-  const DropReport drop = dropPile(pile.scene.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed);
-  pile.scene.seed = static_cast<unsigned>(seed);
-  pile.scene.camera = defaultCamera(pile.scene.bin);
-  pile.scene.objects = drop.objects;
+  std::string origin = "pile " + std::to_string(index);
+  if (piles_dir.empty()) {
+    Scene dropped;
+    const DropReport drop = dropPile(dropped.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed);
+    dropped.seed = static_cast<unsigned>(seed);
+    dropped.camera = defaultCamera(dropped.bin);
+    dropped.objects = drop.objects;
+    pile.scene_text = encodeScene(dropped);
+  } else {
+    const std::filesystem::path file = std::filesystem::path(piles_dir) / pileFileName(index);
+    origin = file.string();
+    pile.scene_text = readText(file, "missing: pile " + std::to_string(index) + " of " + cfg.name +
+                                         " was not saved there (eval-decisions --scenes saves every pile)");
+  }
+  pile.scene = parseScene(pile.scene_text, origin, catalog);
+  if (pile.scene.seed != static_cast<unsigned>(seed))
+    throw InputError(origin, "seed",
+                     std::to_string(pile.scene.seed) + ", but pile " + std::to_string(index) + " of " + cfg.name +
+                         " has seed " + std::to_string(static_cast<unsigned>(seed)) + ": a pile of another run");
   pile.frame = renderScene(pile.scene, catalog);
   for (const auto& o : pile.scene.objects) pile.meshes.push_back(objectMesh(o, catalog));
   pile.obstacles.push_back(binMesh(pile.scene.bin));
@@ -246,7 +281,8 @@ std::string blockingPairsHeader() {
 
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads,
-                                                                     const DecisionEvalRecords& records) {
+                                                                     const DecisionEvalRecords& records,
+                                                                     const std::string& piles_dir) {
   const Catalog catalog = Catalog::load(catalog_path);
   const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
@@ -280,8 +316,8 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   forEachIndex(done.size(), threads, [&](std::size_t k) {
     const int i = cfg.first_pile + static_cast<int>(k);
     PileRecords& out = done[k];
-    const Pile pile = makePile(cfg, catalog, i);
-    if (records.scenes) out.scene = encodeScene(pile.scene);
+    const Pile pile = makePile(cfg, catalog, i, piles_dir);
+    if (records.scenes) out.scene = pile.scene_text;
     const TargetSpec target = targetOf(catalog, pile.target);
     const BinGeometry bin = binGeometry(pile.scene.bin);
     for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -321,9 +357,10 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     }
     progress.tick();
   });
-  for (PileRecords& pile : done) {
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    PileRecords& pile = done[k];
     for (std::size_t r = 0; r < runs.size(); ++r) runs[r].second += pile.tallies[r];
-    if (records.scenes) records.scenes->push_back(std::move(pile.scene));
+    if (records.scenes) records.scenes->emplace_back(pileFileName(cfg.first_pile + static_cast<int>(k)), std::move(pile.scene));
     if (records.piles) records.piles->insert(records.piles->end(), pile.lines.begin(), pile.lines.end());
     if (records.pairs) records.pairs->insert(records.pairs->end(), pile.pairs.begin(), pile.pairs.end());
   }

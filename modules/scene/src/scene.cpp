@@ -178,15 +178,16 @@ CameraModel loadCamera(const std::string& path) {
   return readCamera(yaml::Field::load(path), Bin{});
 }
 
-Scene loadScene(const std::string& path, const Catalog& catalog) {
-  const yaml::Field root = yaml::Field::load(path);
+namespace {
+
+Scene readScene(const yaml::Field& root, const Catalog& catalog) {
   root.requireMapWith({"seed", "bin", "camera", "objects"});
   Scene scene;
   const long seed = root.getInt("seed", 0);
   if (seed < 0) root["seed"].fail("must not be negative");
   scene.seed = static_cast<unsigned>(seed);
   if (root.has("bin")) scene.bin = readBin(root["bin"]);
-  scene.camera = readCamera(root.has("camera") ? root["camera"] : yaml::Field(YAML::Node(YAML::NodeType::Map), path, "camera"), scene.bin);
+  scene.camera = readCamera(root.has("camera") ? root["camera"] : yaml::Field(YAML::Node(YAML::NodeType::Map), root.file(), "camera"), scene.bin);
   const yaml::Field objects = root.require("objects");
   objects.requireSequence();
   if (objects.size() > 65535) objects.fail("more than 65535 objects");
@@ -211,6 +212,16 @@ Scene loadScene(const std::string& path, const Catalog& catalog) {
     scene.objects.push_back(std::move(obj));
   }
   return scene;
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path, const Catalog& catalog) {
+  return readScene(yaml::Field::load(path), catalog);
+}
+
+Scene parseScene(const std::string& text, const std::string& origin, const Catalog& catalog) {
+  return readScene(yaml::Field::parse(text, origin), catalog);
 }
 
 std::string encodeScene(const Scene& scene) {

@@ -13,8 +13,12 @@ Field Field::load(const std::string& file) {
   if (!in) throw InputError(file, "", std::string("cannot open file (") + std::strerror(errno) + ")");
   std::stringstream text;
   text << in.rdbuf();
+  return parse(text.str(), file);
+}
+
+Field Field::parse(const std::string& text, const std::string& file) {
   try {
-    YAML::Node root = YAML::Load(text.str());
+    YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) throw InputError(file, "", "empty document");
     return Field(root, file, "");
   } catch (const YAML::Exception& e) {

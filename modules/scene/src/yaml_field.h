@@ -19,6 +19,9 @@ public:
 
   /// Parses a whole file; throws InputError when it is missing or not YAML.
   static Field load(const std::string& file);
+  /// Parses a document held in memory, named `file` in errors; throws InputError when it
+  /// is empty or not YAML.
+  static Field parse(const std::string& text, const std::string& file);
 
   const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }

@@ -14,7 +14,8 @@ namespace pilepick {
 /// \brief What evaluateDecisions records beside its tallies; each null is not recorded.
 struct DecisionEvalRecords {
   std::vector<std::string>* piles = nullptr;   ///< one JSON line per pile and segmenter
-  std::vector<std::string>* scenes = nullptr;  ///< each pile as a scene file
+  /// \brief Each pile as a scene file: its name (pile_NNN.yaml, NNN the pile's index) and text.
+  std::vector<std::pair<std::string, std::string>>* scenes = nullptr;
   /// \brief One CSV row per candidate blocking pair of every frame (blockingCandidates),
   /// under blockingPairsHeader(): the segmenter, the pile, the two segments, the true objects
   /// they stand for, whether the first truly blocks the second, then the pair's features.
@@ -45,11 +46,16 @@ std::string blockingPairsHeader();
 /// (so other decision rules can be scored on the same piles), each blocking edge with
 /// whether the true shapes agree, why the top grasps fail when none holds, the target
 /// segment, and the true object each segment stands for (-1: none). `records.scenes`, when given, receives each pile as a scene file
-/// (encodeScene), so `pilepick decide` can replay and draw any pile. `threads` piles are
-/// simulated and decided at once (0: one per core); every record comes out the same whatever
-/// their number.
+/// (encodeScene). The pile decided is the one its scene file holds, to the last digit, so
+/// `pilepick decide` on the file sees what the run saw, and `piles_dir`, when given, the
+/// folder of an earlier run's scene files, stands in for the simulation: the same config
+/// then gives the same records in a fraction of the time (the drop is most of it), for
+/// another model or judge. Throws InputError when a pile's file is missing, unreadable or
+/// has another seed. `threads` piles are simulated and decided at once (0: one per core);
+/// every record comes out the same whatever their number.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
-                                                                     const DecisionEvalRecords& records = {});
+                                                                     const DecisionEvalRecords& records = {},
+                                                                     const std::string& piles_dir = {});
 
 }  // namespace pilepick

@@ -50,6 +50,9 @@ CameraModel defaultCamera(const Bin& bin);
 /// normalised, objects outside the bin, bad intrinsics and missing files.
 Scene loadScene(const std::string& path, const Catalog& catalog);
 
+/// \brief loadScene on a scene file's text held in memory, named `origin` in errors.
+Scene parseScene(const std::string& text, const std::string& origin, const Catalog& catalog);
+
 /// \brief Reads a camera file: a scene's `camera` section on its own (width, height, fx,
 /// fy, cx, cy, near, far, pose, noise). Without a pose the camera is the reference one,
 /// 0.60 m above the world origin looking straight down. Throws InputError.

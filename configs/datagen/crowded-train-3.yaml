@@ -1,0 +1,14 @@
+# 3000 more crowded piles with a third seed, for configs/train/pick-2.yaml to tune the model
+# perception runs on piles it has never seen.
+name: crowded-train-3
+split: train
+piles: 3000
+views_per_pile: 1
+objects: 12
+classes: all
+seed: 2053
+camera: {width: 640, height: 480, fx: 615, fy: 615, cx: 320, cy: 240, near: 0.3, far: 1.5, distance: 0.6, max_tilt_deg: 15, target_jitter: 0.02}
+noise: {enabled: false}
+lighting_jitter: 0.15
+colour_jitter: 0.08
+min_visible_fraction: 0.0075
