@@ -1,5 +1,5 @@
-# 3000 more crowded piles with a third seed, for configs/train/pick-2.yaml to tune the model
-# perception runs on piles it has never seen.
+# 3000 more crowded piles with a third seed, for configs/train/pick-2.yaml: the model
+# perception runs tuned on piles it has never seen.
 name: crowded-train-3
 split: train
 piles: 3000

@@ -1,6 +1,7 @@
-# The model perception runs (datasets/models/pick-2.pt): pick.pt tuned on 3000 crowded piles
-# it has never seen (crowded-train-3, a third seed), so that it learns piles rather than the
-# 3000 it was tuned on. Make the data first:
+# A third round, measured and not adopted: pick.pt tuned on 3000 crowded piles it has never
+# seen (crowded-train-3, a third seed). Its masks score a little better on thesis-test, its
+# decisions worse (README, "Full-shape segmentation"), so perception keeps pick.pt. Make the
+# data first:
 #   pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3
 name: pick-2
 dataset: [data/crowded-train-3/coco_train.json]
@@ -14,5 +15,5 @@ learning_rate: 0.0003
 weight_decay: 0.0001
 seed: 3
 init: datasets/models/pick.pt
-model: datasets/models/pick-2.pt
+model: data/models/pick-2.pt
 checkpoint: data/checkpoints/pick-2.pt
