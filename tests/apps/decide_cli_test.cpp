@@ -248,6 +248,16 @@ TEST(EvalDecisionsCli, SavedPilesGiveTheRecordsOfTheSimulatedOnes) {
   ASSERT_EQ(piles.size(), 2u);
   EXPECT_EQ(piles[0]["truth"]["object_classes"].size(), 8u);
   EXPECT_EQ(piles[1]["truth"]["object_classes"].size(), 7u);
+  // The same seed with other classes: a pile of another config.
+  const std::string sponges = dir.write("sponges.yaml", "name: saved\npiles: 2\nfirst_pile: 3\nobjects: 8\nseed: 5\n"
+                                                      "classes: [sponge]\nsegmenters: [oracle]\n");
+  const CliResult r6 = runPilepick("eval-decisions --threads 1 --config " + sponges + " --piles-from " + first.string() +
+                                       " --out " + (dir.path() / "sponges").string(),
+                                   dir);
+  EXPECT_EQ(r6.exit_code, 2);
+  EXPECT_NE(r6.err.find("pile_003.yaml: objects["), std::string::npos) << r6.err;
+  EXPECT_NE(r6.err.find("is not among the classes pile 3 of saved draws"), std::string::npos) << r6.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "sponges"));
   // Another run's pile, or none: one line naming the file, nothing written.
   std::string other = readAll(first / "piles" / "pile_003.yaml");
   other.replace(0, other.find('\n'), "seed: 12345");

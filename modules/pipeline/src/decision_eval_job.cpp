@@ -72,9 +72,10 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
   Pile pile;
   const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
   std::string origin = "pile " + std::to_string(index);
+  const std::vector<std::string> drawn = drawClasses(cfg.classes, cfg.objects, seed);
   if (piles_dir.empty()) {
     Scene dropped;
-    const DropReport drop = dropPile(dropped.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed);
+    const DropReport drop = dropPile(dropped.bin, catalog, drawn, seed);
     dropped.seed = static_cast<unsigned>(seed);
     dropped.camera = defaultCamera(dropped.bin);
     dropped.objects = drop.objects;
@@ -90,6 +91,16 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
     throw InputError(origin, "seed",
                      std::to_string(pile.scene.seed) + ", but pile " + std::to_string(index) + " of " + cfg.name +
                          " has seed " + std::to_string(static_cast<unsigned>(seed)) + ": a pile of another run");
+  // The drop may lose objects, never add any: a class drawn too few times is another config's pile.
+  std::multiset<std::string> left(drawn.begin(), drawn.end());
+  for (std::size_t k = 0; k < pile.scene.objects.size(); ++k) {
+    const auto at = left.find(pile.scene.objects[k].class_name);
+    if (at == left.end())
+      throw InputError(origin, "objects[" + std::to_string(k) + "].class",
+                       "'" + pile.scene.objects[k].class_name + "' is not among the classes pile " + std::to_string(index) +
+                           " of " + cfg.name + " draws: a pile of another config");
+    left.erase(at);
+  }
   pile.frame = renderScene(pile.scene, catalog);
   for (const auto& o : pile.scene.objects) pile.meshes.push_back(objectMesh(o, catalog));
   pile.obstacles.push_back(binMesh(pile.scene.bin));
