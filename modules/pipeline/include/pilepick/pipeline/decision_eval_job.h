@@ -50,8 +50,8 @@ std::string blockingPairsHeader();
 /// `pilepick decide` on the file sees what the run saw, and `piles_dir`, when given, the
 /// folder of an earlier run's scene files, stands in for the simulation: the same config
 /// then gives the same records in a fraction of the time (the drop is most of it), for
-/// another model or judge. Throws InputError when a pile's file is missing, unreadable or
-/// has another seed. `threads` piles are simulated and decided at once (0: one per core);
+/// another model or judge. Throws InputError when a pile's file is missing or unreadable,
+/// has another seed, or holds a class the config does not draw for it. `threads` piles are simulated and decided at once (0: one per core);
 /// every record comes out the same whatever their number.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
