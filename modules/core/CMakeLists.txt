@@ -13,6 +13,7 @@ pilepick_module(core
   src/parallel.cpp
   src/pcd_writer.cpp
   src/progress.cpp
+  src/read_file.cpp
   src/rle.cpp
 )
 target_link_libraries(pilepick_core PUBLIC Eigen3::Eigen PRIVATE spdlog::spdlog)

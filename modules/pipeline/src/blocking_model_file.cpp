@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
+#include "pilepick/core/read_file.h"
 #include "pilepick/decision/blocking.h"
 
 namespace pilepick {
@@ -79,11 +78,7 @@ BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::In
 }  // namespace
 
 BlockingModel loadBlockingModel(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the blocking model");
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  const nlohmann::json j = nlohmann::json::parse(readWholeFile(path), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not JSON");
   const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
   if (format != kFormat && format != kFormatMembers && format != kFormatTrees)

@@ -3,17 +3,17 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
+#include "pilepick/core/read_file.h"
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/decision/grasp_ways.h"
@@ -58,12 +58,32 @@ std::string pileFileName(int index) {
   return name;
 }
 
-std::string readText(const std::filesystem::path& path, const std::string& missing) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "", missing);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+// Pile `index` as an earlier run saved it in `piles_dir`, refused unless this config
+// would have dropped it: its seed, and no class the config does not draw for it (the drop
+// may lose objects, never add any).
+std::pair<std::string, Scene> savedPile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index,
+                                        std::uint64_t seed, const std::string& piles_dir) {
+  const std::string file = (std::filesystem::path(piles_dir) / pileFileName(index)).string();
+  const std::string run = "pile " + std::to_string(index) + " of " + cfg.name;
+  if (!std::filesystem::exists(file))
+    throw InputError(file, "", "missing: " + run + " was not saved there (eval-decisions --scenes saves every pile)");
+  std::string text = readWholeFile(file);
+  Scene scene = parseScene(text, file, catalog);
+  if (scene.seed != static_cast<unsigned>(seed))
+    throw InputError(file, "seed",
+                     std::to_string(scene.seed) + ", but " + run + " has seed " +
+                         std::to_string(static_cast<unsigned>(seed)) + ": a pile of another run");
+  const std::vector<std::string> drawn = drawClasses(cfg.classes, cfg.objects, seed);
+  std::multiset<std::string> left(drawn.begin(), drawn.end());
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const auto at = left.find(scene.objects[k].class_name);
+    if (at == left.end())
+      throw InputError(file, "objects[" + std::to_string(k) + "].class",
+                       "'" + scene.objects[k].class_name + "' is not among the classes " + run +
+                           " draws: a pile of another config");
+    left.erase(at);
+  }
+  return {std::move(text), std::move(scene)};
 }
 
 // Pile `index` is dropped, or read from `piles_dir` where an earlier run saved it. Either
@@ -71,35 +91,15 @@ std::string readText(const std::filesystem::path& path, const std::string& missi
 Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, const std::string& piles_dir) {
   Pile pile;
   const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
-  std::string origin = "pile " + std::to_string(index);
-  const std::vector<std::string> drawn = drawClasses(cfg.classes, cfg.objects, seed);
   if (piles_dir.empty()) {
     Scene dropped;
-    const DropReport drop = dropPile(dropped.bin, catalog, drawn, seed);
+    dropped.objects = dropPile(dropped.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed).objects;
     dropped.seed = static_cast<unsigned>(seed);
     dropped.camera = defaultCamera(dropped.bin);
-    dropped.objects = drop.objects;
     pile.scene_text = encodeScene(dropped);
+    pile.scene = parseScene(pile.scene_text, "pile " + std::to_string(index), catalog);
   } else {
-    const std::filesystem::path file = std::filesystem::path(piles_dir) / pileFileName(index);
-    origin = file.string();
-    pile.scene_text = readText(file, "missing: pile " + std::to_string(index) + " of " + cfg.name +
-                                         " was not saved there (eval-decisions --scenes saves every pile)");
-  }
-  pile.scene = parseScene(pile.scene_text, origin, catalog);
-  if (pile.scene.seed != static_cast<unsigned>(seed))
-    throw InputError(origin, "seed",
-                     std::to_string(pile.scene.seed) + ", but pile " + std::to_string(index) + " of " + cfg.name +
-                         " has seed " + std::to_string(static_cast<unsigned>(seed)) + ": a pile of another run");
-  // The drop may lose objects, never add any: a class drawn too few times is another config's pile.
-  std::multiset<std::string> left(drawn.begin(), drawn.end());
-  for (std::size_t k = 0; k < pile.scene.objects.size(); ++k) {
-    const auto at = left.find(pile.scene.objects[k].class_name);
-    if (at == left.end())
-      throw InputError(origin, "objects[" + std::to_string(k) + "].class",
-                       "'" + pile.scene.objects[k].class_name + "' is not among the classes pile " + std::to_string(index) +
-                           " of " + cfg.name + " draws: a pile of another config");
-    left.erase(at);
+    std::tie(pile.scene_text, pile.scene) = savedPile(cfg, catalog, index, seed, piles_dir);
   }
   pile.frame = renderScene(pile.scene, catalog);
   for (const auto& o : pile.scene.objects) pile.meshes.push_back(objectMesh(o, catalog));

@@ -4,22 +4,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "pilepick/core/error.h"
+#include "pilepick/core/read_file.h"
 
 namespace pilepick {
 namespace {
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open file (") + std::strerror(errno) + ")");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Checks a finished mesh: finite coordinates, indices in range, something to render.
 void validate(const std::string& path, const TriangleMesh& m) {
@@ -234,7 +226,7 @@ TriangleMesh readMesh(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext != ".obj" && ext != ".ply" && ext != ".stl")
     throw InputError(path, "", "unknown mesh format '" + ext + "' (expected .obj, .ply or .stl)");
-  const std::string bytes = readAll(path);
+  const std::string bytes = readWholeFile(path);
   if (bytes.empty()) throw InputError(path, "", "empty file");
   TriangleMesh m = ext == ".obj" ? readObj(path, bytes) : ext == ".ply" ? readPly(path, bytes) : readStl(path, bytes);
   validate(path, m);

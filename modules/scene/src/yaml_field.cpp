@@ -1,20 +1,12 @@
 #include "yaml_field.h"
 
 #include <algorithm>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "pilepick/core/read_file.h"
 
 namespace pilepick::yaml {
 
-Field Field::load(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", std::string("cannot open file (") + std::strerror(errno) + ")");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file);
-}
+Field Field::load(const std::string& file) { return parse(readWholeFile(file), file); }
 
 Field Field::parse(const std::string& text, const std::string& file) {
   try {
