@@ -4,8 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +12,7 @@
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
+#include "pilepick/core/read_file.h"
 #include "pilepick/core/random.h"
 #include "pilepick/dataset/bop_writer.h"
 #include "pilepick/physics/pile_simulator.h"
@@ -28,13 +27,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kMarker = "scene_coco_amodal.json";  // written last: the scene is complete
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Everything that decides the dataset's bytes; a folder holds one dataset only.
 std::string infoJson(const DatasetConfig& c) {
@@ -125,7 +117,7 @@ void checkOutputFolder(const fs::path& out, const std::string& info, bool may_co
   const fs::path info_path = out / "dataset_info.json";
   if (!fs::exists(info_path))
     throw InputError(out.string(), "", "folder is not empty and holds no pilepick dataset; choose a new folder");
-  if (readText(info_path) != info)
+  if (readWholeFile(info_path.string()) != info)
     throw InputError(info_path.string(), "config", "the folder holds another dataset (its config differs); choose a new folder");
   if (!may_continue)
     throw InputError(out.string(), "", "already holds this dataset; add --resume to continue it");
@@ -175,7 +167,7 @@ GenerateReport generateDataset(const GenerateOptions& o) {
       ++report.missing;
       continue;
     }
-    fragments.push_back(readText(marker));
+    fragments.push_back(readWholeFile(marker.string()));
   }
   if (report.missing == 0) {
     writeBopModels(root, c.camera, catalog, c.classes);
