@@ -13,6 +13,7 @@ pilepick_module(pipeline
   src/render_job.cpp
   src/segment_job.cpp
   src/train_job.cpp
+  src/truth_ablation.cpp
 )
 target_link_libraries(pilepick_pipeline
   PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -207,6 +208,53 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
     const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
     EXPECT_FALSE(sa.empty()) << file;
     EXPECT_EQ(sa, sb) << file;
+  }
+}
+
+// The ablations decide the net's detections with part of them replaced by the truth: the
+// same detections first, then the objects the net missed, and no visible target is missed.
+TEST(EvalDecisionsCli, TheNetsAblationsKeepItsDetectionsAndAddWhatItMissed) {
+  const TempDir dir;
+  const std::string config = dir.write(
+      "ablation.yaml", "name: ablation\npiles: 2\nobjects: 10\nseed: 5\nsegmenters: [net, net+true-masks+missed]\n");
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick("eval-decisions --threads 1 --config " + config + " --out " + out.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream lines(out / "decisions_piles.jsonl");
+  std::map<std::string, std::vector<nlohmann::json>> by_segmenter;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    by_segmenter[j["segmenter"].get<std::string>()].push_back(j);
+  }
+  ASSERT_EQ(by_segmenter["net"].size(), 2u);
+  ASSERT_EQ(by_segmenter["net+true-masks+missed"].size(), 2u);
+  int added = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto net = by_segmenter["net"][i]["segment_objects"].get<std::vector<int>>();
+    const auto both = by_segmenter["net+true-masks+missed"][i]["segment_objects"].get<std::vector<int>>();
+    ASSERT_GE(both.size(), net.size());
+    EXPECT_TRUE(std::equal(net.begin(), net.end(), both.begin()));
+    for (std::size_t k = net.size(); k < both.size(); ++k) {
+      EXPECT_GE(both[k], 0);
+      EXPECT_EQ(std::count(both.begin(), both.end(), both[k]), 1) << "object " << both[k] << " twice";
+    }
+    added += static_cast<int>(both.size() - net.size());
+    if (by_segmenter["net"][i]["target_visible"].get<bool>())
+      EXPECT_TRUE(by_segmenter["net+true-masks+missed"][i]["found"].get<bool>()) << "pile " << i;
+  }
+  EXPECT_GT(added, 0) << "the net found every object of both piles: the test shows nothing";
+}
+
+TEST(EvalDecisionsCli, AnUnknownOrRepeatedSegmenterIsRejectedWithOneLine) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  for (const std::string list : {"[net, net+magic]", "[net, net]"}) {
+    const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: " + list + "\n");
+    const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 2) << list;
+    EXPECT_NE(r.err.find("bad.yaml: segmenters"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << list;
   }
 }
 

@@ -302,7 +302,8 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   job.score_threshold = static_cast<float>(cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
-  if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), "net") != cfg.segmenters.end()) {
+  const auto learned = [](const std::string& s) { return s.rfind("net", 0) == 0; };  // net and its ablations
+  if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), learned)) {
     job.model = inSourceTree(cfg.model);
     net = perceptionNet(job);
   }
@@ -312,7 +313,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
   std::vector<DecisionParams> params;  // by run
   for (const auto& run : runs) {
-    const auto judge = judges.find(run.first);
+    // An ablation of the net is judged as the net is, unless the config names its own judge.
+    auto judge = judges.find(run.first);
+    if (judge == judges.end() && learned(run.first)) judge = judges.find("net");
     params.push_back(decisionParams(catalog, judge != judges.end() ? &judge->second : nullptr));
   }
   const ShapeFitter fitter = shapeFitterOf(catalog);

@@ -16,6 +16,7 @@
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
 #include "pilepick/viz/png.h"
+#include "pilepick/pipeline/truth_ablation.h"
 
 namespace pilepick {
 namespace {
@@ -129,7 +130,8 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   Perception p;
   std::string segmenter = job.segmenter;
   if (segmenter.empty()) segmenter = !job.scene.empty() ? "oracle" : !job.masks.empty() ? "file" : "cluster";
-  if (segmenter != "oracle" && segmenter != "net" && segmenter != "file" && segmenter != "cluster")
+  if (segmenter != "oracle" && segmenter != "net" && segmenter != "file" && segmenter != "cluster" &&
+      !truthAblationOf(segmenter))
     throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (oracle, net, file, cluster)");
   p.segmenter = segmenter;
   if (job.scene.empty() == job.cloud.empty()) throw InputError("perceive", "", "give a scene or --cloud, not both or neither");
@@ -180,6 +182,8 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
 
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net_in) {
   const std::string& segmenter = p.segmenter;
+  const std::optional<TruthAblation> ablation = truthAblationOf(segmenter);
+  const bool learned = segmenter == "net" || ablation;
   const int W = p.cloud.width, H = p.cloud.height;
   if (segmenter == "oracle") {
     if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
@@ -198,7 +202,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     if (!fs::exists(job.masks)) throw InputError(job.masks, "", "does not exist");
     p.instances = fs::is_directory(job.masks) ? instancesFromFolder(job.masks, W, H, catalog)
                                               : instancesFromResults(job.masks, W, H, catalog, job.score_threshold);
-  } else if (segmenter == "net") {
+  } else if (learned) {
     std::unique_ptr<NetSegmenter> own;
     if (!net_in) own = perceptionNet(job);
     NetSegmenter& net = net_in ? *net_in : *own;
@@ -226,6 +230,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
       p.second_look = line;
       if (found != again.end()) p.instances = std::move(again);
     }
+    if (ablation) applyTruth(p, *ablation);
   } else {
     ClusterConfig cfg;
     if (p.bin) {
@@ -244,7 +249,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   for (const auto& c : catalog.classes()) names[c.id] = c.name;
   fcfg.segments.class_size = catalog.sizes();
   if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
-  fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : segmenter == "net" ? kPredictedMaskMargin : 0;
+  fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : learned ? kPredictedMaskMargin : 0;
   try {
     p.fusion = fuse(p.cloud, p.camera, p.instances, names, fcfg);
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,7 @@
 #include "pilepick/scene/decision_eval_config.h"
 
+#include <algorithm>
+
 #include "pilepick/scene/catalog.h"
 #include "class_list.h"
 #include "yaml_field.h"
@@ -28,7 +30,12 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
     c.segmenters.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string s = list[i].asString();
-      if (s != "oracle" && s != "net") list[i].fail("unknown segmenter '" + s + "' (oracle, net)");
+      // The net+ ones are the net with part of its output replaced by the truth (ablations).
+      static const std::vector<std::string> known{"oracle", "net", "net+true-masks", "net+missed", "net+true-masks+missed"};
+      if (std::find(known.begin(), known.end(), s) == known.end())
+        list[i].fail("unknown segmenter '" + s + "' (oracle, net, net+true-masks, net+missed, net+true-masks+missed)");
+      if (std::find(c.segmenters.begin(), c.segmenters.end(), s) != c.segmenters.end())
+        list[i].fail("segmenter '" + s + "' listed twice");
       c.segmenters.push_back(s);
     }
   }

@@ -21,7 +21,7 @@ struct DecisionEvalConfig {
   std::vector<std::string> classes;       ///< drawn from uniformly
   std::uint64_t seed = 0;                 ///< pile i draws everything from (seed, i)
   double hidden_target_share = 0.1;       ///< piles whose target is chosen among fully hidden classes, when there is one
-  std::vector<std::string> segmenters{"oracle"};  ///< oracle and/or net, scored side by side
+  std::vector<std::string> segmenters{"oracle"};  ///< oracle, net, net+true-masks, net+missed, net+true-masks+missed: scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.3;
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default

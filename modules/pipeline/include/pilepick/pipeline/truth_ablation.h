@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// \brief The learned segmenter with one part of its output replaced by the frame's truth,
+/// to tell what better masks or a better recall would be worth to the decisions:
+///  - `net+true-masks`: each detection matched to an object (full masks, IoU >= 0.5) takes
+///    that object's true full mask; class and score stay the net's;
+///  - `net+missed`: every visible object no detection matched joins, with its true full
+///    mask and class;
+///  - `net+true-masks+missed`: both.
+#include <optional>
+#include <string>
+
+#include "pilepick/pipeline/perceive_job.h"
+
+namespace pilepick {
+
+struct TruthAblation {
+  bool true_masks = false;
+  bool add_missed = false;
+};
+
+/// The ablation a segmenter name asks for; nullopt for any other name.
+std::optional<TruthAblation> truthAblationOf(const std::string& segmenter);
+
+/// Applies `ablation` to the net's instances of `p` and records which object each instance
+/// shows (`p.frame_object`). Throws InputError without a rendered frame.
+void applyTruth(Perception& p, TruthAblation ablation);
+
+}  // namespace pilepick
