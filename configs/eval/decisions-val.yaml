@@ -7,6 +7,6 @@ classes: all
 seed: 77
 hidden_target_share: 0.1
 segmenters: [oracle]
-score: 0.3
+score: 0.2
 # Learned blocking judges (train-blocking on configs/eval/blocking-train.yaml piles).
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}

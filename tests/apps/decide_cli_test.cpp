@@ -216,7 +216,7 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
 TEST(EvalDecisionsCli, TheNetsAblationsKeepItsDetectionsAndAddWhatItMissed) {
   const TempDir dir;
   const std::string config = dir.write(
-      "ablation.yaml", "name: ablation\npiles: 2\nobjects: 10\nseed: 5\nsegmenters: [net, net+true-masks+missed]\n");
+      "ablation.yaml", "name: ablation\npiles: 2\nobjects: 12\nseed: 5\nsegmenters: [net, net+true-masks+missed]\n");
   const fs::path out = dir.path() / "out";
   const CliResult r = runPilepick("eval-decisions --threads 1 --config " + config + " --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -239,8 +239,9 @@ TEST(EvalDecisionsCli, TheNetsAblationsKeepItsDetectionsAndAddWhatItMissed) {
       EXPECT_EQ(std::count(both.begin(), both.end(), both[k]), 1) << "object " << both[k] << " twice";
     }
     added += static_cast<int>(both.size() - net.size());
-    if (by_segmenter["net"][i]["target_visible"].get<bool>())
+    if (by_segmenter["net"][i]["target_visible"].get<bool>()) {
       EXPECT_TRUE(by_segmenter["net+true-masks+missed"][i]["found"].get<bool>()) << "pile " << i;
+    }
   }
   EXPECT_GT(added, 0) << "the net found every object of both piles: the test shows nothing";
 }
@@ -351,7 +352,7 @@ TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {
 TEST(EvalDecisionsCli, AThresholdOutOfRangeIsRejectedWithOneLine) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  for (const std::string key : {"mask_threshold: 1.5", "wanted_score: -0.1"}) {
+  for (const std::string key : {"mask_threshold: 1.5", "wanted_score: -0.1", "second_look_below: 1.5"}) {
     const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: [net]\n" + key + "\n");
     const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
     EXPECT_EQ(r.exit_code, 2) << key;

@@ -38,3 +38,18 @@ TEST(WithoutRepeats, EmptyMasksRepeatNothing) {
   const Instances out = withoutRepeats({empty, empty, square(0, 0, 8, 1, 0.5f)}, 0.5f);
   EXPECT_EQ(out.size(), 3u);
 }
+
+TEST(WantedFirst, TheWantedClassBeatsOnlyTheUnsureOthersToTheirPixels) {
+  // 3 echoes 0 (sure, class 1); 2, of the faint wanted class 3, echoes 1 (unsure, class 2).
+  const Instances in = {square(0, 0, 20, 1, 0.4f), square(30, 30, 20, 2, 0.25f), square(31, 31, 20, 3, 0.15f),
+                        square(1, 1, 20, 3, 0.12f)};
+  const Instances by_score = withoutRepeats(in, 0.7f);
+  ASSERT_EQ(by_score.size(), 2u);
+  EXPECT_EQ(by_score[1].class_id, 2);
+  const Instances wanted = withoutRepeats(wantedFirst(in, 3, 0.3f), 0.7f);
+  ASSERT_EQ(wanted.size(), 2u);
+  EXPECT_EQ(wanted[0].class_id, 1);  // sure: it still beats the wanted class's echo of it
+  EXPECT_EQ(wanted[1].class_id, 3);
+  EXPECT_FLOAT_EQ(wanted[1].score, 0.15f);
+  EXPECT_EQ(withoutRepeats(wantedFirst(in, 3, 0.2f), 0.7f)[1].class_id, 2);  // 0.25 is sure enough at 0.2
+}

@@ -302,6 +302,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   job.score_threshold = static_cast<float>(cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
+  if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
   const auto learned = [](const std::string& s) { return s.rfind("net", 0) == 0; };  // net and its ablations
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), learned)) {
     job.model = inSourceTree(cfg.model);

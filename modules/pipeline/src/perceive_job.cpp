@@ -177,6 +177,7 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
   decode.score_threshold = job.score_threshold;
   decode.mask_threshold = job.mask_threshold;
   decode.wanted_score = job.wanted_score;
+  decode.wanted_first_below = job.second_look_below;
   return std::make_unique<NetSegmenter>(job.model, decode);
 }
 
@@ -212,7 +213,8 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     in.depth = &depth;
     p.instances = net.segment(in);
     const auto wanted = [&](const Instance& i) { return i.class_id == job.wanted_class; };
-    if (job.wanted_class > 0 && std::none_of(p.instances.begin(), p.instances.end(), wanted)) {
+    const auto surely_wanted = [&](const Instance& i) { return wanted(i) && i.score >= job.second_look_below; };
+    if (job.wanted_class > 0 && std::none_of(p.instances.begin(), p.instances.end(), surely_wanted)) {
       // What scored above the threshold comes back as before; only the wanted class's
       // fainter detections join it.
       in.wanted_class = job.wanted_class;
@@ -223,10 +225,10 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
       char line[200];
       if (found == again.end())
         std::snprintf(line, sizeof line, "no %s detected at score >= %.2f, nor when looked for alone down to %.2f",
-                      what.c_str(), job.score_threshold, job.wanted_score);
+                      what.c_str(), std::max(job.score_threshold, job.second_look_below), job.wanted_score);
       else
         std::snprintf(line, sizeof line, "no %s detected at score >= %.2f; looked for alone, one shows at %.2f", what.c_str(),
-                      job.score_threshold, found->score);
+                      std::max(job.score_threshold, job.second_look_below), found->score);
       p.second_look = line;
       if (found != again.end()) p.instances = std::move(again);
     }

@@ -161,7 +161,8 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     inst.box = boundingBox(inst.full);
     if (inst.box.width > 0) result.push_back(std::move(inst));
   }
-  return withoutRepeats(std::move(result), d.mask_nms_iou);  // candidates come strongest first
+  if (in.wanted_class > 0 && d.wanted_first_below > 0.f) result = wantedFirst(std::move(result), in.wanted_class, d.wanted_first_below);
+  return withoutRepeats(std::move(result), d.mask_nms_iou);
 }
 
 }  // namespace pilepick

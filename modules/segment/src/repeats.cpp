@@ -34,4 +34,10 @@ Instances withoutRepeats(Instances strongest_first, float max_iou) {
   return kept;
 }
 
+Instances wantedFirst(Instances strongest_first, int wanted_class, float below) {
+  std::stable_partition(strongest_first.begin(), strongest_first.end(),
+                        [&](const Instance& i) { return i.class_id == wanted_class || i.score >= below; });
+  return strongest_first;
+}
+
 }  // namespace pilepick

@@ -27,7 +27,7 @@ struct PerceiveJob {
   std::string model;      ///< net backend's model file
   std::string catalog;
   std::string out;
-  float score_threshold = 0.3f;
+  float score_threshold = kPerceptionScoreThreshold;
   float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
   double resolution = 0.005;  ///< occupancy voxel edge, metres
   int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
@@ -35,6 +35,10 @@ struct PerceiveJob {
   /// more for that class alone, down to `wanted_score`.
   int wanted_class = 0;
   float wanted_score = NetDecode{}.wanted_score;
+  /// The second look runs when no detection of the wanted class scores at least this (at
+  /// or below score_threshold: no other effect); its wanted-class detections then go before
+  /// the other classes' below it (NetDecode::wanted_first_below).
+  float second_look_below = kSecondLookBelow;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.

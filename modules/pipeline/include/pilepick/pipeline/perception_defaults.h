@@ -14,4 +14,12 @@ constexpr int kPredictedMaskMargin = 3;
 /// blocking relation needs it (an occlusion edge is an overlap of full masks).
 constexpr float kPerceptionMaskThreshold = 0.2f;
 
+/// \brief The lowest detection score perception keeps. Lower than the segmenter's 0.3: a
+/// faint blocker missed is a wrong pick, and the judge weighs a faint false one's pairs.
+/// Chosen on decisions-val-300: 90.0 % correct picks against 88.3 % at 0.3.
+constexpr float kPerceptionScoreThreshold = 0.2f;
+
+/// \brief The second look for the target runs when no detection of its class scores this.
+constexpr float kSecondLookBelow = 0.3f;
+
 }  // namespace pilepick

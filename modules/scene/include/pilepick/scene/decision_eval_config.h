@@ -23,9 +23,10 @@ struct DecisionEvalConfig {
   double hidden_target_share = 0.1;       ///< piles whose target is chosen among fully hidden classes, when there is one
   std::vector<std::string> segmenters{"oracle"};  ///< oracle, net, net+true-masks, net+missed, net+true-masks+missed: scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
-  double score_threshold = 0.3;
+  double score_threshold = 0.2;           ///< the lowest detection score kept: perception's (kPerceptionScoreThreshold)
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
   std::optional<double> wanted_score;     ///< the net's second look for a target it missed; unset: perception's default
+  std::optional<double> second_look_below;  ///< the second look runs when no target scores this; unset: perception's default
   /// \brief Learned blocking judges by segmenter (relative paths: to the source tree); a
   /// segmenter without one is judged by the thresholds of BlockingParams.
   std::map<std::string, std::string> blocking_models;

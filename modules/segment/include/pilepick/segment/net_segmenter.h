@@ -32,6 +32,10 @@ struct NetDecode {
   /// decisions-val-300: lower, false detections are grasped where the target is hidden;
   /// higher, visible targets are swept over.
   float wanted_score = 0.1f;
+  /// \brief When looking for SegmentInput::wanted_class, its detections go before the other
+  /// classes' that score below this in the mask NMS (mask_nms_iou): on pixels the net is
+  /// unsure of, the class the robot looks for wins. 0: score order alone.
+  float wanted_first_below = 0.f;
   int max_instances = 50;
   float mask_threshold = 0.5f;
   /// \brief Above mask_threshold, the probability above which a full mask is sure (see

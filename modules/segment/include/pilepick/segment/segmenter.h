@@ -41,4 +41,9 @@ Instances oracleInstances(const Frame& frame);
 /// would otherwise give fusion two surfaces fighting over one. Instances keep their order.
 Instances withoutRepeats(Instances strongest_first, float max_iou);
 
+/// \brief `strongest_first` reordered for a search of `wanted_class`: its instances go
+/// before the other classes' that score below `below`, each group in its order, so that
+/// withoutRepeats keeps the wanted one where the net is unsure what it sees.
+Instances wantedFirst(Instances strongest_first, int wanted_class, float below);
+
 }  // namespace pilepick
