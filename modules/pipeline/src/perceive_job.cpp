@@ -13,10 +13,10 @@
 #include "pilepick/dataset/coco_results.h"
 #include "pilepick/fusion/cluster_segmenter.h"
 #include "pilepick/fusion/pcd_reader.h"
+#include "pilepick/pipeline/truth_ablation.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
 #include "pilepick/viz/png.h"
-#include "pilepick/pipeline/truth_ablation.h"
 
 namespace pilepick {
 namespace {
