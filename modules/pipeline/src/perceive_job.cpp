@@ -132,7 +132,8 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   if (segmenter.empty()) segmenter = !job.scene.empty() ? "oracle" : !job.masks.empty() ? "file" : "cluster";
   if (segmenter != "oracle" && segmenter != "net" && segmenter != "file" && segmenter != "cluster" &&
       !truthAblationOf(segmenter))
-    throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (oracle, net, file, cluster)");
+    throw InputError("--segmenter", "", "unknown segmenter '" + segmenter +
+                                            "' (oracle, net, file, cluster, net+true-masks, net+missed, net+true-masks+missed)");
   p.segmenter = segmenter;
   if (job.scene.empty() == job.cloud.empty()) throw InputError("perceive", "", "give a scene or --cloud, not both or neither");
 
