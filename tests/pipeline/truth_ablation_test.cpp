@@ -45,6 +45,10 @@ TEST(TruthAblation, NamesTheThreeAblationsAndNothingElse) {
   EXPECT_TRUE(truthAblationOf("net+true-masks+missed")->add_missed);
   EXPECT_FALSE(truthAblationOf("net"));
   EXPECT_FALSE(truthAblationOf("oracle"));
+  EXPECT_TRUE(runsTheNet("net"));
+  EXPECT_TRUE(runsTheNet("net+missed"));
+  EXPECT_FALSE(runsTheNet("oracle"));
+  EXPECT_FALSE(runsTheNet("network"));
 }
 
 TEST(TruthAblation, TrueMasksReplaceTheMatchedMaskOnlyAndKeepTheNetsClass) {

@@ -22,6 +22,7 @@
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perceive_job.h"
+#include "pilepick/pipeline/truth_ablation.h"
 #include "pilepick/scene/decision_eval_config.h"
 #include "pilepick/scene/gripper_config.h"
 #include "pilepick/scene/scene.h"
@@ -303,8 +304,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
-  const auto learned = [](const std::string& s) { return s.rfind("net", 0) == 0; };  // net and its ablations
-  if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), learned)) {
+  if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
     job.model = inSourceTree(cfg.model);
     net = perceptionNet(job);
   }
@@ -316,7 +316,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   for (const auto& run : runs) {
     // An ablation of the net is judged as the net is, unless the config names its own judge.
     auto judge = judges.find(run.first);
-    if (judge == judges.end() && learned(run.first)) judge = judges.find("net");
+    if (judge == judges.end() && runsTheNet(run.first)) judge = judges.find("net");
     params.push_back(decisionParams(catalog, judge != judges.end() ? &judge->second : nullptr));
   }
   const ShapeFitter fitter = shapeFitterOf(catalog);

@@ -130,8 +130,7 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   Perception p;
   std::string segmenter = job.segmenter;
   if (segmenter.empty()) segmenter = !job.scene.empty() ? "oracle" : !job.masks.empty() ? "file" : "cluster";
-  if (segmenter != "oracle" && segmenter != "net" && segmenter != "file" && segmenter != "cluster" &&
-      !truthAblationOf(segmenter))
+  if (segmenter != "oracle" && segmenter != "file" && segmenter != "cluster" && !runsTheNet(segmenter))
     throw InputError("--segmenter", "", "unknown segmenter '" + segmenter +
                                             "' (oracle, net, file, cluster, net+true-masks, net+missed, net+true-masks+missed)");
   p.segmenter = segmenter;
@@ -185,7 +184,7 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
 void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter* net_in) {
   const std::string& segmenter = p.segmenter;
   const std::optional<TruthAblation> ablation = truthAblationOf(segmenter);
-  const bool learned = segmenter == "net" || ablation;
+  const bool learned = runsTheNet(segmenter);
   const int W = p.cloud.width, H = p.cloud.height;
   if (segmenter == "oracle") {
     if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
@@ -223,13 +222,14 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
       const auto found = std::find_if(again.begin(), again.end(), wanted);
       const ObjectClass* c = catalog.findId(job.wanted_class);
       const std::string what = c ? c->name : "class " + std::to_string(job.wanted_class);
+      const float sure = std::max(job.score_threshold, job.second_look_below);
       char line[200];
       if (found == again.end())
         std::snprintf(line, sizeof line, "no %s detected at score >= %.2f, nor when looked for alone down to %.2f",
-                      what.c_str(), std::max(job.score_threshold, job.second_look_below), job.wanted_score);
+                      what.c_str(), sure, job.wanted_score);
       else
         std::snprintf(line, sizeof line, "no %s detected at score >= %.2f; looked for alone, one shows at %.2f", what.c_str(),
-                      std::max(job.score_threshold, job.second_look_below), found->score);
+                      sure, found->score);
       p.second_look = line;
       if (found != again.end()) p.instances = std::move(again);
     }

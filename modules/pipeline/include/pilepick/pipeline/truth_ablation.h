@@ -22,6 +22,9 @@ struct TruthAblation {
 /// The ablation a segmenter name asks for; nullopt for any other name.
 std::optional<TruthAblation> truthAblationOf(const std::string& segmenter);
 
+/// True for the net and its ablations: the segmenters that run the learned model.
+inline bool runsTheNet(const std::string& segmenter) { return segmenter == "net" || truthAblationOf(segmenter); }
+
 /// Applies `ablation` to the net's instances of `p` and records which object each instance
 /// shows (`p.frame_object`). Throws InputError without a rendered frame.
 void applyTruth(Perception& p, TruthAblation ablation);
