@@ -126,6 +126,30 @@ TEST(TrainCli, ListedDatasetsAreTrainedOnTogether) {
   EXPECT_FALSE(fs::exists(model));
 }
 
+// The occluded pixels' weight reaches the trainer with the owners of the seen pixels (it
+// refuses samples without them) and the log says so; a weight under 1 is bad input.
+TEST(TrainCli, TheOccludedMaskWeightTrainsFromTheDatasetsVisibleMasks) {
+  TempDir dir;
+  const std::string model = (dir.path() / "m.pt").string();
+  auto config = [&](const std::string& weight) {
+    return dir.write("t.yaml", "name: t\ndataset: " + (smoke() / "coco_train.json").string() +
+                                   "\ninput_size: [64, 48]\nwidth: 8\nepochs: 1\nbatch: 2\nseed: 1\nmask_occluded_weight: " +
+                                   weight + "\nmodel: " + model + "\n");
+  };
+  const CliResult r = runPilepick("train --threads 1 --config " + config("4"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream log(model + ".log");
+  std::string first;
+  std::getline(log, first);
+  EXPECT_NE(first.find("occluded mask weight 4"), std::string::npos) << first;
+
+  fs::remove(model);
+  const CliResult low = runPilepick("train --config " + config("0.5"), dir);
+  EXPECT_EQ(low.exit_code, 2);
+  EXPECT_NE(low.err.find("t.yaml: mask_occluded_weight: must be in 1..100"), std::string::npos) << low.err;
+  EXPECT_FALSE(fs::exists(model));
+}
+
 // The true full masks give back the true occlusion graph; the learned model is scored
 // against the same truth; parallel images change no count.
 TEST(EvalOcclusionCli, TrueMasksGiveTheTrueGraphWhateverTheThreads) {

@@ -86,6 +86,79 @@ TEST(Net, TrainingFromAModelStartsWhereItLeftOff) {
   EXPECT_THROW(trainNet(samples, s, (dir.path() / "wide.pt").string()), InputError);
 }
 
+namespace {
+
+// The demo sample with which object is seen at each pixel, as weighing the occluded pixels needs.
+TrainSample demoSampleWithOwners() {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  TrainSample t = demoSample();
+  t.seen_owner = Image<std::uint8_t>(128, 96, 1, 0);
+  for (std::size_t i = 0; i < f.objects.size(); ++i) {
+    const Mask seen = resizeMask(f.visibleMask(i), 128, 96);
+    for (std::size_t p = 0; p < seen.data.size(); ++p)
+      if (seen.data[p]) t.seen_owner.data[p] = static_cast<std::uint8_t>(i + 1);
+  }
+  return t;
+}
+
+// The model's mean mask loss over the pixels of the true boxes where another object is seen
+// (hidden parts and occluders), against the true full masks.
+double occludedMaskLoss(const std::string& model_path, const TrainSample& s) {
+  torch::NoGradGuard no_grad;
+  net::CenterMaskNet model = net::loadModel(model_path);
+  model->eval();
+  const auto out = model->forward(net::inputTensor(model->shape, &s.rgb, &s.depth));
+  std::vector<float> boxes;
+  std::vector<int64_t> classes;
+  std::vector<torch::Tensor> full, occluded;
+  const torch::Tensor owner = torch::from_blob(const_cast<std::uint8_t*>(s.seen_owner.data.data()), {96, 128}, torch::kUInt8);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const PixelBox b = boundingBox(s.objects[i].mask);
+    if (b.width < 2 || b.height < 2) continue;
+    boxes.insert(boxes.end(), {float(b.x), float(b.y), float(b.x + b.width), float(b.y + b.height)});
+    classes.push_back(s.objects[i].class_id - 1);
+    full.push_back(torch::from_blob(const_cast<std::uint8_t*>(s.objects[i].mask.data.data()), {96, 128}, torch::kUInt8)
+                       .to(torch::kFloat32));
+    occluded.push_back((owner.ne(0) & owner.ne(static_cast<int>(i + 1))).to(torch::kFloat32));
+  }
+  const auto n = static_cast<int64_t>(classes.size());
+  const torch::Tensor rois = torch::tensor(boxes).view({n, 4});
+  const torch::Tensor logits = model->masks(out.features, rois, torch::zeros({n}, torch::kLong))
+                                   .gather(1, torch::tensor(classes).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi}));
+  const torch::Tensor grid = net::roiGrid(rois, 128, 96);
+  auto sampled = [&](const std::vector<torch::Tensor>& m) {
+    return torch::nn::functional::grid_sample(torch::stack(m).unsqueeze(1), grid,
+                                              torch::nn::functional::GridSampleFuncOptions().align_corners(false))
+        .gt(0.5)
+        .to(torch::kFloat32);
+  };
+  const torch::Tensor where = sampled(occluded);
+  const torch::Tensor loss = torch::nn::functional::binary_cross_entropy_with_logits(
+      logits, sampled(full), torch::nn::functional::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kNone));
+  return ((loss * where).sum() / where.sum().clamp_min(1)).item<double>();
+}
+
+}  // namespace
+
+// Weighing the mask loss where another object is seen trains the part of a full mask that
+// must be inferred: after the same training, the loss there is lower than without the weight.
+// A sample without its owners is refused rather than trained on unweighted.
+TEST(Net, WeighingOccludedPixelsTrainsTheHiddenPartsHarder) {
+  TempDir dir;
+  const std::vector<TrainSample> samples(4, demoSampleWithOwners());
+  TrainSettings s = tinyTraining();
+  s.epochs = 30;  // the hidden parts are a small share of the demo's pixels: their loss settles late
+  const std::string plain = (dir.path() / "plain.pt").string(), weighed = (dir.path() / "weighed.pt").string();
+  trainNet(samples, s, plain);
+  s.mask_occluded_weight = 4;
+  trainNet(samples, s, weighed);
+  const double a = occludedMaskLoss(plain, samples[0]), b = occludedMaskLoss(weighed, samples[0]);
+  EXPECT_LT(b, 0.88 * a) << "occluded mask loss " << a << " unweighted, " << b << " weighed";
+
+  EXPECT_THROW(trainNet(std::vector<TrainSample>(2, demoSample()), s, (dir.path() / "x.pt").string()), std::invalid_argument);
+}
+
 TEST(Net, SaveThenLoadGivesIdenticalOutputs) {
   TempDir dir;
   torch::manual_seed(0);

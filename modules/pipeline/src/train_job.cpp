@@ -42,6 +42,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.threads = threads;
   s.checkpoint = c.checkpoint;
   s.resume = resume;
+  s.mask_occluded_weight = c.mask_occluded_weight;
   s.init = c.init;  // like the dataset and the model, relative to where training runs
   if (!s.init.empty() && !std::filesystem::exists(s.init))
     throw InputError(config_path, "init", "model file '" + c.init + "' does not exist");
@@ -54,11 +55,16 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
     t.rgb = resizeRgb(loadRgb(im, root), c.input_width, c.input_height);
     const Image<float> depth = loadDepth(im, root);
     t.depth = depth.empty() ? Image<float>(c.input_width, c.input_height, 1, 0.f) : resizeDepth(depth, c.input_width, c.input_height);
+    if (c.mask_occluded_weight != 1) t.seen_owner = Image<std::uint8_t>(c.input_width, c.input_height, 1, 0);
     for (const GtObject& o : im.objects) {
       if (o.ignore && c.annotation == "visible") continue;  // nothing worth learning is visible
       const Rle& r = c.annotation == "full" ? o.full : o.visible;
       if (r.counts.empty()) continue;
       t.objects.push_back({o.class_id, resizeMask(decodeRle(r), c.input_width, c.input_height)});
+      if (t.seen_owner.empty() || o.visible.counts.empty() || t.objects.size() > 255) continue;
+      const Mask seen = resizeMask(decodeRle(o.visible), c.input_width, c.input_height);
+      for (std::size_t p = 0; p < seen.data.size(); ++p)
+        if (seen.data[p]) t.seen_owner.data[p] = static_cast<std::uint8_t>(t.objects.size());
     }
     samples.push_back(std::move(t));
     if ((i + 1) % 100 == 0 || i + 1 == n) std::fprintf(stderr, "\rloading %zu/%zu images", i + 1, n);
@@ -71,7 +77,9 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   log << "# pilepick train " << config_path << ": " << n << " images, annotation " << c.annotation << ", input "
       << c.input << " " << c.input_width << "x" << c.input_height << ", width " << c.width << ", " << c.epochs
       << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed
-      << (c.init.empty() ? "" : ", from " + c.init) << "\n";
+      << (c.init.empty() ? "" : ", from " + c.init);
+  if (c.mask_occluded_weight != 1) log << ", occluded mask weight " << c.mask_occluded_weight;
+  log << "\n";
   const double loss = trainNet(std::move(samples), s, c.model, [&](const TrainStep& st) {
     char line[256];
     std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f  %.1f img/s", st.epoch,

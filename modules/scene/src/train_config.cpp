@@ -7,7 +7,8 @@ namespace pilepick {
 TrainConfig loadTrainConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "dataset", "annotation", "input", "input_size", "width", "epochs", "batch",
-                       "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init"});
+                       "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init",
+                       "mask_occluded_weight"});
   TrainConfig c;
   c.name = root.require("name").asString();
   // One COCO file, or a list of them trained on as one set.
@@ -42,6 +43,8 @@ TrainConfig loadTrainConfig(const std::string& path) {
   if (c.learning_rate <= 0 || c.learning_rate > 1) root["learning_rate"].fail("must be in (0, 1]");
   c.weight_decay = root.getDouble("weight_decay", c.weight_decay);
   if (c.weight_decay < 0) root["weight_decay"].fail("must not be negative");
+  c.mask_occluded_weight = root.getDouble("mask_occluded_weight", c.mask_occluded_weight);
+  if (!(c.mask_occluded_weight >= 1 && c.mask_occluded_weight <= 100)) root["mask_occluded_weight"].fail("must be in 1..100");
   c.seed = static_cast<std::uint64_t>(bounded("seed", 0, 0, 2147483647));
   c.model = root.require("model").asString();
   c.checkpoint = root.getString("checkpoint", c.model + ".ckpt");

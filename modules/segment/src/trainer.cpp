@@ -22,23 +22,31 @@ struct Target {
   int k;                       // output channel
   std::array<float, 4> box;    // x0, y0, x1, y1 in input pixels of the mask's bounding box
   torch::Tensor mask;          // [H, W] uint8: a quarter of float's memory, made float per batch
+  int owner;                   // its id in Prepared::seen_owner
 };
 
 struct Prepared {
   torch::Tensor input;         // [C, H, W]
   std::vector<Target> targets;
+  torch::Tensor seen_owner;    // [H, W] uint8, TrainSample::seen_owner; undefined when unused
 };
 
 Prepared prepare(const TrainSample& s, const NetShape& shape) {
   Prepared p;
   p.input = net::inputTensor(shape, &s.rgb, &s.depth)[0].clone();
-  for (const auto& o : s.objects) {
+  if (!s.seen_owner.empty())
+    p.seen_owner = torch::from_blob(const_cast<std::uint8_t*>(s.seen_owner.data.data()), {s.seen_owner.height, s.seen_owner.width},
+                                    torch::kUInt8)
+                       .clone();
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const auto& o = s.objects[i];
     const auto it = std::find(shape.class_ids.begin(), shape.class_ids.end(), o.class_id);
     if (it == shape.class_ids.end()) continue;
     const PixelBox b = boundingBox(o.mask);
     if (b.width < 2 || b.height < 2) continue;
     Target t;
     t.k = static_cast<int>(it - shape.class_ids.begin());
+    t.owner = static_cast<int>(i + 1);
     t.box = {float(b.x), float(b.y), float(b.x + b.width), float(b.y + b.height)};
     t.mask = torch::from_blob(const_cast<std::uint8_t*>(o.mask.data.data()), {o.mask.height, o.mask.width}, torch::kUInt8)
                  .clone();
@@ -125,7 +133,8 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       std::vector<float> box_target;        // log(l, t, r, b)
       std::vector<float> roi;               // x0 y0 x1 y1 of jittered boxes
       std::vector<int64_t> roi_batch, roi_class;
-      std::vector<torch::Tensor> roi_masks;
+      std::vector<torch::Tensor> roi_masks, roi_occluded;
+      const bool weigh_occluded = cfg.mask_occluded_weight != 1;
       const int begin = step * cfg.batch, end = std::min<int>(begin + cfg.batch, static_cast<int>(data.size()));
       for (int b = 0; b < end - begin; ++b) {
         const Prepared& p = data[order[begin + b]];
@@ -171,6 +180,13 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
           if (flip_x) m = m.flip({1});
           if (flip_y) m = m.flip({0});
           roi_masks.push_back(m);
+          if (weigh_occluded) {
+            if (!p.seen_owner.defined()) throw std::invalid_argument("trainNet: a sample without seen_owner");
+            torch::Tensor occluded = (p.seen_owner.ne(0) & p.seen_owner.ne(t.owner)).to(torch::kFloat32);
+            if (flip_x) occluded = occluded.flip({1});
+            if (flip_y) occluded = occluded.flip({0});
+            roi_occluded.push_back(occluded);
+          }
         }
         heat_targets.push_back(heat);
       }
@@ -188,15 +204,24 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
         const torch::Tensor rois = torch::tensor(roi).view({n, 4});
         const torch::Tensor logits = model->masks(out.features, rois, torch::tensor(roi_batch));  // [n, K, R, R]
         const torch::Tensor chosen = logits.gather(1, torch::tensor(roi_class).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi}));
-        torch::Tensor gt;
+        torch::Tensor gt, weight;
         {
           torch::NoGradGuard no_grad;
-          gt = F::grid_sample(torch::stack(roi_masks).unsqueeze(1), net::roiGrid(rois, W, H),
-                              F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false))
-                   .gt(0.5)
-                   .to(torch::kFloat32);
+          const torch::Tensor grid = net::roiGrid(rois, W, H);
+          auto sampled = [&](const std::vector<torch::Tensor>& masks) {
+            return F::grid_sample(torch::stack(masks).unsqueeze(1), grid,
+                                  F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false))
+                .gt(0.5)
+                .to(torch::kFloat32);
+          };
+          gt = sampled(roi_masks);
+          if (weigh_occluded) weight = 1 + (cfg.mask_occluded_weight - 1) * sampled(roi_occluded);
         }
-        loss_mask = F::binary_cross_entropy_with_logits(chosen, gt);
+        if (weigh_occluded)  // a weighted mean: the mask loss keeps its scale beside the others
+          loss_mask = (F::binary_cross_entropy_with_logits(chosen, gt, F::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kNone)) *
+                       weight).sum() / weight.sum();
+        else
+          loss_mask = F::binary_cross_entropy_with_logits(chosen, gt);
       }
       const torch::Tensor loss = loss_heat + loss_box + loss_mask;
       optimizer.zero_grad();

@@ -24,6 +24,9 @@ struct TrainConfig {
   std::string checkpoint;           ///< written every epoch, for --resume
   std::string init;                 ///< model whose weights training starts from; empty: random
   int max_images = 0;               ///< 0: all
+  /// Weight of the mask loss where another object is seen inside the box: there the full
+  /// mask must be inferred, not read off the image. 1: every pixel alike.
+  double mask_occluded_weight = 1;
 };
 
 /// \brief Reads and validates a training config. Throws InputError.

@@ -20,6 +20,9 @@ struct TrainSample {
     Mask mask;  ///< the mask to learn (full or visible), input size
   };
   std::vector<Object> objects;
+  /// Which object is seen at each pixel (1 + its index in `objects`, 0: none), input size;
+  /// needed only when `TrainSettings::mask_occluded_weight` is not 1.
+  Image<std::uint8_t> seen_owner;
 };
 
 /// \brief Optimisation settings.
@@ -36,6 +39,10 @@ struct TrainSettings {
   /// Model file whose weights the training starts from (fine-tuning); its shape must be
   /// `shape`. Empty: random weights. A checkpoint read back by resume takes precedence.
   std::string init;
+  /// Weight of the mask loss on the pixels of an object's box where another object is seen
+  /// (TrainSample::seen_owner): the hidden parts a full mask must infer, and the occluder's
+  /// pixels beyond the object. 1: every pixel alike.
+  double mask_occluded_weight = 1;
 };
 
 /// \brief Progress of one logged step.
