@@ -1,7 +1,8 @@
 # pick.pt tuned with the mask loss weighed where another object is seen inside an object's
 # box (mask_occluded_weight): there a full mask must be inferred, not read off the image, and
 # the decisions need masks that reach under what lies on an object. Same data and schedule
-# as configs/train/pick.yaml:
+# as configs/train/pick.yaml. Not adopted: its masks blur the edges of the objects in plain
+# sight and reach no further under occluders (README, "Full-shape segmentation"). Data:
 #   pilepick dataset generate --config configs/datagen/crowded-train.yaml --out data/crowded-train
 #   pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out data/crowded-train-2
 name: pick-occluded
