@@ -69,6 +69,9 @@ torch::Tensor focalLoss(const torch::Tensor& logits, const torch::Tensor& target
 double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, const std::string& model_path,
                 const std::function<void(const TrainStep&)>& log) {
   if (samples.empty()) throw std::invalid_argument("trainNet: no samples");
+  const bool weigh_occluded = cfg.mask_occluded_weight != 1;
+  if (weigh_occluded && std::any_of(samples.begin(), samples.end(), [](const TrainSample& s) { return s.seen_owner.empty(); }))
+    throw std::invalid_argument("trainNet: mask_occluded_weight needs every sample's seen_owner");
   torch::set_num_threads(cfg.threads > 0 ? cfg.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   torch::manual_seed(cfg.seed);
   const NetShape& shape = cfg.shape;
@@ -134,7 +137,6 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       std::vector<float> roi;               // x0 y0 x1 y1 of jittered boxes
       std::vector<int64_t> roi_batch, roi_class;
       std::vector<torch::Tensor> roi_masks, roi_occluded;
-      const bool weigh_occluded = cfg.mask_occluded_weight != 1;
       const int begin = step * cfg.batch, end = std::min<int>(begin + cfg.batch, static_cast<int>(data.size()));
       for (int b = 0; b < end - begin; ++b) {
         const Prepared& p = data[order[begin + b]];
@@ -181,7 +183,6 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
           if (flip_y) m = m.flip({0});
           roi_masks.push_back(m);
           if (weigh_occluded) {
-            if (!p.seen_owner.defined()) throw std::invalid_argument("trainNet: a sample without seen_owner");
             torch::Tensor occluded = (p.seen_owner.ne(0) & p.seen_owner.ne(t.owner)).to(torch::kFloat32);
             if (flip_x) occluded = occluded.flip({1});
             if (flip_y) occluded = occluded.flip({0});
