@@ -49,6 +49,8 @@ TEST(TruthAblation, NamesTheThreeAblationsAndNothingElse) {
   EXPECT_TRUE(runsTheNet("net+missed"));
   EXPECT_FALSE(runsTheNet("oracle"));
   EXPECT_FALSE(runsTheNet("network"));
+  EXPECT_EQ(truthAblationNames(), (std::vector<std::string>{"net+true-masks", "net+missed", "net+true-masks+missed"}));
+  for (const auto& name : truthAblationNames()) EXPECT_TRUE(runsTheNet(name)) << name;
 }
 
 TEST(TruthAblation, TrueMasksReplaceTheMatchedMaskOnlyAndKeepTheNetsClass) {

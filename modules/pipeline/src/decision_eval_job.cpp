@@ -296,7 +296,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
                                                                      const DecisionEvalRecords& records,
                                                                      const std::string& piles_dir) {
   const Catalog catalog = Catalog::load(catalog_path);
-  const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog);
+  std::vector<std::string> segmenters{"oracle", "net"};
+  segmenters.insert(segmenters.end(), truthAblationNames().begin(), truthAblationNames().end());
+  const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog, segmenters);
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;

@@ -130,9 +130,11 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
   Perception p;
   std::string segmenter = job.segmenter;
   if (segmenter.empty()) segmenter = !job.scene.empty() ? "oracle" : !job.masks.empty() ? "file" : "cluster";
-  if (segmenter != "oracle" && segmenter != "file" && segmenter != "cluster" && !runsTheNet(segmenter))
-    throw InputError("--segmenter", "", "unknown segmenter '" + segmenter +
-                                            "' (oracle, net, file, cluster, net+true-masks, net+missed, net+true-masks+missed)");
+  if (segmenter != "oracle" && segmenter != "file" && segmenter != "cluster" && !runsTheNet(segmenter)) {
+    std::string names = "oracle, net, file, cluster";
+    for (const auto& n : truthAblationNames()) names += ", " + n;
+    throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (" + names + ")");
+  }
   p.segmenter = segmenter;
   if (job.scene.empty() == job.cloud.empty()) throw InputError("perceive", "", "give a scene or --cloud, not both or neither");
 

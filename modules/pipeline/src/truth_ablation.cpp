@@ -5,11 +5,29 @@
 
 namespace pilepick {
 
+namespace {
+
+const std::vector<std::pair<std::string, TruthAblation>>& ablations() {
+  static const std::vector<std::pair<std::string, TruthAblation>> table{
+      {"net+true-masks", {true, false}}, {"net+missed", {false, true}}, {"net+true-masks+missed", {true, true}}};
+  return table;
+}
+
+}  // namespace
+
 std::optional<TruthAblation> truthAblationOf(const std::string& segmenter) {
-  if (segmenter == "net+true-masks") return TruthAblation{true, false};
-  if (segmenter == "net+missed") return TruthAblation{false, true};
-  if (segmenter == "net+true-masks+missed") return TruthAblation{true, true};
+  for (const auto& [name, ablation] : ablations())
+    if (name == segmenter) return ablation;
   return std::nullopt;
+}
+
+const std::vector<std::string>& truthAblationNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& entry : ablations()) out.push_back(entry.first);
+    return out;
+  }();
+  return names;
 }
 
 void applyTruth(Perception& p, TruthAblation ablation) {

@@ -8,7 +8,8 @@
 
 namespace pilepick {
 
-DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog) {
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
+                                          const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold", "wanted_score", "second_look_below", "blocking_models"});
   DecisionEvalConfig c;
@@ -31,10 +32,11 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
     c.segmenters.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string s = list[i].asString();
-      // The net+ ones are the net with part of its output replaced by the truth (ablations).
-      static const std::vector<std::string> known{"oracle", "net", "net+true-masks", "net+missed", "net+true-masks+missed"};
-      if (std::find(known.begin(), known.end(), s) == known.end())
-        list[i].fail("unknown segmenter '" + s + "' (oracle, net, net+true-masks, net+missed, net+true-masks+missed)");
+      if (std::find(segmenters.begin(), segmenters.end(), s) == segmenters.end()) {
+        std::string names;
+        for (const auto& n : segmenters) names += (names.empty() ? "" : ", ") + n;
+        list[i].fail("unknown segmenter '" + s + "' (" + names + ")");
+      }
       if (std::find(c.segmenters.begin(), c.segmenters.end(), s) != c.segmenters.end())
         list[i].fail("segmenter '" + s + "' listed twice");
       c.segmenters.push_back(s);

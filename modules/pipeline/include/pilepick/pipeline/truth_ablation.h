@@ -9,6 +9,7 @@
 ///  - `net+true-masks+missed`: both.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pilepick/pipeline/perceive_job.h"
 
@@ -21,6 +22,9 @@ struct TruthAblation {
 
 /// The ablation a segmenter name asks for; nullopt for any other name.
 std::optional<TruthAblation> truthAblationOf(const std::string& segmenter);
+
+/// The ablations' segmenter names, in the order above.
+const std::vector<std::string>& truthAblationNames();
 
 /// True for the net and its ablations: the segmenters that run the learned model.
 inline bool runsTheNet(const std::string& segmenter) { return segmenter == "net" || truthAblationOf(segmenter); }

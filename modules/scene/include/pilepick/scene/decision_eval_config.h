@@ -21,7 +21,7 @@ struct DecisionEvalConfig {
   std::vector<std::string> classes;       ///< drawn from uniformly
   std::uint64_t seed = 0;                 ///< pile i draws everything from (seed, i)
   double hidden_target_share = 0.1;       ///< piles whose target is chosen among fully hidden classes, when there is one
-  std::vector<std::string> segmenters{"oracle"};  ///< oracle, net, net+true-masks, net+missed, net+true-masks+missed: scored side by side
+  std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.2;           ///< the lowest detection score kept: perception's (kPerceptionScoreThreshold)
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
@@ -32,7 +32,9 @@ struct DecisionEvalConfig {
   std::map<std::string, std::string> blocking_models;
 };
 
-/// \brief Reads and validates a config. Throws InputError ("file: field: problem").
-DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog);
+/// \brief Reads and validates a config; `segmenters` lists the names the caller can run.
+/// Throws InputError ("file: field: problem").
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
+                                          const std::vector<std::string>& segmenters);
 
 }  // namespace pilepick
