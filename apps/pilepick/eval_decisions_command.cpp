@@ -1,17 +1,22 @@
 // pilepick eval-decisions --config configs/eval/NAME.yaml --out DIR [--scenes] [--piles-from DIR] [--pairs]
+//   [--model FILE] [--blocking-model SEGMENTER=FILE|none]...
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "pilepick/core/atomic_file.h"
+#include "pilepick/core/error.h"
 #include "pilepick/pipeline/decision_eval_job.h"
 
 namespace pilepick::cli {
 
 void addEvalDecisions(CLI::App& app) {
   struct Args {
-    std::string config, out, catalog = defaultCatalog(), piles_from;
+    std::string config, out, catalog = defaultCatalog(), piles_from, model;
+    std::vector<std::string> judges;
     int threads = 0;
     bool scenes = false, pairs = false;
   };
@@ -26,12 +31,32 @@ void addEvalDecisions(CLI::App& app) {
                   "Read the piles from DIR/piles/, where a run of the same config saved them with --scenes, instead of dropping them again")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
+  cmd->add_option("--model", args->model, "The net's model file instead of the config's");
+  cmd->add_option("--blocking-model", args->judges,
+                  "SEGMENTER=FILE: that segmenter's learned blocking judge instead of the config's (FILE \"none\": the thresholds); repeatable");
   cmd->callback([args] {
+    DecisionEvalOverrides overrides;
+    // Paths on the command line are the caller's, not the source tree's.
+    if (!args->model.empty()) {
+      if (!std::filesystem::is_regular_file(args->model)) throw InputError("--model", "", "file '" + args->model + "' does not exist");
+      overrides.model = std::filesystem::absolute(args->model).string();
+    }
+    for (const std::string& j : args->judges) {
+      const auto eq = j.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == j.size())
+        throw InputError("--blocking-model", "", "'" + j + "' is not SEGMENTER=FILE");
+      const std::string segmenter = j.substr(0, eq), file = j.substr(eq + 1);
+      if (overrides.blocking_models.count(segmenter)) throw InputError("--blocking-model", segmenter, "given twice");
+      if (file != "none" && !std::filesystem::is_regular_file(file))
+        throw InputError("--blocking-model", segmenter, "file '" + file + "' does not exist");
+      overrides.blocking_models[segmenter] = file == "none" ? file : std::filesystem::absolute(file).string();
+    }
     std::vector<std::string> piles, pairs;
     std::vector<std::pair<std::string, std::string>> scenes;
     const std::string piles_dir = args->piles_from.empty() ? "" : (std::filesystem::path(args->piles_from) / "piles").string();
     const auto runs = evaluateDecisions(args->config, args->catalog, args->threads,
-                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr}, piles_dir);
+                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr}, piles_dir,
+                                        overrides);
     if (args->pairs) {
       std::string csv = blockingPairsHeader() + "\n";
       for (const auto& row : pairs) csv += row + "\n";

@@ -323,6 +323,61 @@ TEST(EvalDecisionsCli, SavedPilesGiveTheRecordsOfTheSimulatedOnes) {
   EXPECT_FALSE(fs::exists(missing));
 }
 
+// Another network or judge on the same piles, from the command line: what a new model is
+// scored with before a config names it.
+TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
+  const TempDir dir;
+  const std::string judged = dir.write("judged.yaml", "name: swap\npiles: 1\nobjects: 8\nseed: 5\nsegmenters: [oracle]\n"
+                                                      "blocking_models: {oracle: datasets/models/blocking-oracle.json}\n");
+  auto run = [&](const std::string& config, const std::string& name, const std::string& extra) {
+    const fs::path out = dir.path() / name;
+    const CliResult r = runPilepick("eval-decisions --threads 1 --config " + config + " --out " + out.string() + extra, dir);
+    return std::make_pair(out, r);
+  };
+  auto learned = [](const fs::path& out) {
+    std::ifstream in(out / "decisions_piles.jsonl");
+    std::string line;
+    std::getline(in, line);
+    return line.find("free with probability") != std::string::npos;
+  };
+  const auto [first, r1] = run(judged, "first", " --scenes");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  EXPECT_TRUE(learned(first));
+  // The same judge from elsewhere decides the same; "none" leaves the thresholds.
+  const fs::path copy = dir.path() / "judge.json";
+  fs::copy_file(sourcePath("datasets/models/blocking-oracle.json"), copy);
+  const auto [same, r2] = run(judged, "same", " --piles-from " + first.string() + " --blocking-model oracle=" + copy.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(readAll(first / "decisions_piles.jsonl"), readAll(same / "decisions_piles.jsonl"));
+  const auto [rules, r3] = run(judged, "rules", " --piles-from " + first.string() + " --blocking-model oracle=none");
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  EXPECT_FALSE(learned(rules));
+
+  // A model the config cannot load, replaced by the committed one.
+  const std::string lost = dir.write("lost.yaml", "name: swap\npiles: 1\nobjects: 8\nseed: 5\nsegmenters: [net]\n"
+                                                  "model: datasets/models/no-such-model.pt\n");
+  const auto [without, r4] = run(lost, "without", " --piles-from " + first.string());
+  EXPECT_NE(r4.exit_code, 0);
+  EXPECT_FALSE(fs::exists(without));
+  const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + sourcePath("datasets/models/pick.pt"));
+  ASSERT_EQ(r5.exit_code, 0) << r5.err;
+  EXPECT_NE(readAll(with / "decisions_piles.jsonl").find("\"segmenter\":\"net\""), std::string::npos);
+
+  // Bad overrides: one line naming the option, nothing written.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {" --blocking-model net=none", "--blocking-model: net: the config"},
+      {" --blocking-model oracle", "'oracle' is not SEGMENTER=FILE"},
+      {" --blocking-model oracle=" + (dir.path() / "missing.json").string(), "--blocking-model: oracle: file '"},
+      {" --model " + (dir.path() / "missing.pt").string(), "--model: file '"}};
+  for (const auto& [extra, message] : bad) {
+    const auto [out, r] = run(judged, "bad", " --piles-from " + first.string() + extra);
+    EXPECT_EQ(r.exit_code, 2) << extra;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << extra;
+  }
+}
+
 // Jaws of 80 mm span no cereal box lying flat: the decision names one and has no action.
 // Such piles are counted apart, since the valid-grasp rate counts only piles that grasp.
 TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {

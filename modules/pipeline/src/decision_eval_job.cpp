@@ -294,11 +294,19 @@ std::string blockingPairsHeader() {
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads,
                                                                      const DecisionEvalRecords& records,
-                                                                     const std::string& piles_dir) {
+                                                                     const std::string& piles_dir,
+                                                                     const DecisionEvalOverrides& overrides) {
   const Catalog catalog = Catalog::load(catalog_path);
   std::vector<std::string> segmenters{"oracle", "net"};
   segmenters.insert(segmenters.end(), truthAblationNames().begin(), truthAblationNames().end());
-  const DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog, segmenters);
+  DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog, segmenters);
+  if (!overrides.model.empty()) cfg.model = overrides.model;
+  for (const auto& [segmenter, file] : overrides.blocking_models) {
+    if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), segmenter) == cfg.segmenters.end())
+      throw InputError("--blocking-model", segmenter, "the config " + config_path + " does not run this segmenter");
+    if (file == "none") cfg.blocking_models.erase(segmenter);
+    else cfg.blocking_models[segmenter] = file;
+  }
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;

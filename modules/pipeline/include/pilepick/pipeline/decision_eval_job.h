@@ -3,6 +3,7 @@
 /// \brief `pilepick eval-decisions`: the Decision-maker Accuracy Tool. Simulated piles with
 /// a random target each, decided on through the whole perception chain, scored against the
 /// simulator's true shapes.
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,15 @@ struct DecisionEvalRecords {
   /// they stand for, whether the first truly blocks the second, then the pair's features.
   /// What `pilepick train-blocking` learns from.
   std::vector<std::string>* pairs = nullptr;
+};
+
+/// \brief What a run takes instead of its config's, so that another network or judge is
+/// scored on the same piles without a config of its own. Empty: the config's.
+struct DecisionEvalOverrides {
+  std::string model;  ///< the net's model file
+  /// \brief Judges by segmenter, over the config's; the file "none" takes the segmenter's
+  /// judge away (the thresholds of BlockingParams decide).
+  std::map<std::string, std::string> blocking_models;
 };
 
 /// \brief The header line of DecisionEvalRecords::pairs.
@@ -50,12 +60,14 @@ std::string blockingPairsHeader();
 /// `pilepick decide` on the file sees what the run saw, and `piles_dir`, when given, the
 /// folder of an earlier run's scene files, stands in for the simulation: the same config
 /// then gives the same records in a fraction of the time (the drop is most of it), for
-/// another model or judge. Throws InputError when a pile's file is missing or unreadable,
-/// has another seed, or holds a class the config does not draw for it. `threads` piles are simulated and decided at once (0: one per core);
+/// another model or judge (`overrides`). Throws InputError when a pile's file is missing or unreadable,
+/// has another seed, or holds a class the config does not draw for it, and when an
+/// override names a segmenter the config does not run. `threads` piles are simulated and decided at once (0: one per core);
 /// every record comes out the same whatever their number.
 std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::string& config_path,
                                                                      const std::string& catalog_path, int threads = 0,
                                                                      const DecisionEvalRecords& records = {},
-                                                                     const std::string& piles_dir = {});
+                                                                     const std::string& piles_dir = {},
+                                                                     const DecisionEvalOverrides& overrides = {});
 
 }  // namespace pilepick
