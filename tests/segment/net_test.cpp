@@ -25,14 +25,14 @@ NetShape tinyShape() {
   return s;
 }
 
-// The demo scene rendered and shrunk to the tiny network's input.
-TrainSample demoSample() {
+// The demo scene rendered and shrunk to the tiny network's input (or another size).
+TrainSample demoSample(int width = 128, int height = 96) {
   const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
   const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
   TrainSample t;
-  t.rgb = resizeRgb(f.rgb, 128, 96);
-  t.depth = resizeDepth(f.depth, 128, 96);
-  for (const auto& o : f.objects) t.objects.push_back({o.class_id, resizeMask(o.full, 128, 96)});
+  t.rgb = resizeRgb(f.rgb, width, height);
+  t.depth = resizeDepth(f.depth, width, height);
+  for (const auto& o : f.objects) t.objects.push_back({o.class_id, resizeMask(o.full, width, height)});
   return t;
 }
 
@@ -81,6 +81,17 @@ TEST(Net, TrainingFromAModelStartsWhereItLeftOff) {
            [&](const TrainStep& st) { tuned.push_back(st.heatmap_loss + st.box_loss + st.mask_loss); });
   ASSERT_FALSE(tuned.empty());
   EXPECT_LT(tuned.front(), 0.6 * scratch.front()) << scratch.front() << " from scratch vs " << tuned.front();
+
+  // The network is fully convolutional: a model of another input size starts a finer one.
+  TrainSettings finer = s;
+  finer.shape.input_width += 32;
+  finer.shape.input_height += 32;
+  std::vector<double> at_finer;
+  trainNet(std::vector<TrainSample>(4, demoSample(finer.shape.input_width, finer.shape.input_height)), finer,
+           (dir.path() / "finer.pt").string(),
+           [&](const TrainStep& st) { at_finer.push_back(st.heatmap_loss + st.box_loss + st.mask_loss); });
+  ASSERT_FALSE(at_finer.empty());
+  EXPECT_LT(at_finer.front(), 0.8 * scratch.front()) << scratch.front() << " from scratch vs " << at_finer.front();
 
   s.shape.width = 16;
   EXPECT_THROW(trainNet(samples, s, (dir.path() / "wide.pt").string()), InputError);

@@ -79,12 +79,13 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
   torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
   int start_epoch = 0;
   const std::string optim_path = cfg.checkpoint + ".optim", epoch_path = cfg.checkpoint + ".epoch";
+  // The network is fully convolutional: a model of another input size starts one of this
+  // size (a checkpoint to resume has this size anyway).
   auto copyWeights = [&](const std::string& path) {
     net::CenterMaskNet saved = net::loadModel(path);
     const NetShape& o = saved->shape;
-    if (o.input != shape.input || o.input_width != shape.input_width || o.input_height != shape.input_height ||
-        o.width != shape.width || o.class_ids != shape.class_ids)
-      throw InputError(path, "shape", "differs from the model being trained (input, input size, width or classes)");
+    if (o.input != shape.input || o.width != shape.width || o.class_ids != shape.class_ids)
+      throw InputError(path, "shape", "differs from the model being trained (input, width or classes)");
     torch::NoGradGuard no_grad;
     auto from = saved->named_parameters(), to = model->named_parameters();
     for (auto& item : to) item.value().copy_(from[item.key()]);
