@@ -357,7 +357,8 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
   const std::string lost = dir.write("lost.yaml", "name: swap\npiles: 1\nobjects: 8\nseed: 5\nsegmenters: [net]\n"
                                                   "model: datasets/models/no-such-model.pt\n");
   const auto [without, r4] = run(lost, "without", " --piles-from " + first.string());
-  EXPECT_NE(r4.exit_code, 0);
+  EXPECT_EQ(r4.exit_code, 2);
+  EXPECT_NE(r4.err.find("no-such-model.pt: no such model file"), std::string::npos) << r4.err;
   EXPECT_FALSE(fs::exists(without));
   const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + sourcePath("datasets/models/pick.pt"));
   ASSERT_EQ(r5.exit_code, 0) << r5.err;

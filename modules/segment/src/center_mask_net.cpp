@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include "pilepick/core/error.h"
@@ -138,6 +139,7 @@ void saveModel(CenterMaskNet& model, const std::string& path) {
 }
 
 CenterMaskNet loadModel(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "", "no such model file");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
