@@ -10,6 +10,7 @@
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/pipeline/decision_eval_job.h"
+#include "pilepick/segment/net_segmenter.h"
 
 namespace pilepick::cli {
 
@@ -31,15 +32,15 @@ void addEvalDecisions(CLI::App& app) {
                   "Read the piles from DIR/piles/, where a run of the same config saved them with --scenes, instead of dropping them again")
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
-  cmd->add_option("--model", args->model, "The net's model file instead of the config's");
+  cmd->add_option("--model", args->model, "The net's model file instead of the config's (FILE,FILE...: an ensemble)");
   cmd->add_option("--blocking-model", args->judges,
                   "SEGMENTER=FILE: that segmenter's learned blocking judge instead of the config's (FILE \"none\": the thresholds); repeatable");
   cmd->callback([args] {
     DecisionEvalOverrides overrides;
     // Paths on the command line are the caller's, not the source tree's.
-    if (!args->model.empty()) {
-      if (!std::filesystem::is_regular_file(args->model)) throw InputError("--model", "", "file '" + args->model + "' does not exist");
-      overrides.model = std::filesystem::absolute(args->model).string();
+    for (const std::string& file : args->model.empty() ? std::vector<std::string>{} : modelFiles(args->model)) {
+      if (!std::filesystem::is_regular_file(file)) throw InputError("--model", "", "file '" + file + "' does not exist");
+      overrides.model += (overrides.model.empty() ? "" : ",") + std::filesystem::absolute(file).string();
     }
     for (const std::string& j : args->judges) {
       const auto eq = j.find('=');

@@ -363,13 +363,19 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
   const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + sourcePath("datasets/models/pick.pt"));
   ASSERT_EQ(r5.exit_code, 0) << r5.err;
   EXPECT_NE(readAll(with / "decisions_piles.jsonl").find("\"segmenter\":\"net\""), std::string::npos);
+  // An ensemble of the model with itself averages to the model: the same records.
+  const std::string pick = sourcePath("datasets/models/pick.pt");
+  const auto [twice, r6] = run(lost, "twice", " --piles-from " + first.string() + " --model " + pick + "," + pick);
+  ASSERT_EQ(r6.exit_code, 0) << r6.err;
+  EXPECT_EQ(readAll(twice / "decisions_piles.jsonl"), readAll(with / "decisions_piles.jsonl"));
 
   // Bad overrides: one line naming the option, nothing written.
   const std::vector<std::pair<std::string, std::string>> bad = {
       {" --blocking-model net=none", "--blocking-model: net: the config"},
       {" --blocking-model oracle", "'oracle' is not SEGMENTER=FILE"},
       {" --blocking-model oracle=" + (dir.path() / "missing.json").string(), "--blocking-model: oracle: file '"},
-      {" --model " + (dir.path() / "missing.pt").string(), "--model: file '"}};
+      {" --model " + (dir.path() / "missing.pt").string(), "--model: file '"},
+      {" --model " + sourcePath("datasets/models/pick.pt") + "," + (dir.path() / "second.pt").string(), "second.pt' does not exist"}};
   for (const auto& [extra, message] : bad) {
     const auto [out, r] = run(judged, "bad", " --piles-from " + first.string() + extra);
     EXPECT_EQ(r.exit_code, 2) << extra;

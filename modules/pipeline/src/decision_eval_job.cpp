@@ -315,7 +315,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
-    job.model = inSourceTree(cfg.model);
+    for (const std::string& file : modelFiles(cfg.model)) job.model += (job.model.empty() ? "" : ",") + inSourceTree(file);
     net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;

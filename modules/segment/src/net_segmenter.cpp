@@ -16,14 +16,33 @@ namespace {
 constexpr int kInferenceThreads = 2;
 }  // namespace
 
+std::vector<std::string> modelFiles(const std::string& models) {
+  std::vector<std::string> files;
+  for (std::size_t from = 0; from <= models.size();) {
+    const std::size_t comma = std::min(models.find(',', from), models.size());
+    files.push_back(models.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return files;
+}
+
 struct NetSegmenter::Impl {
-  net::CenterMaskNet model{nullptr};
+  std::vector<net::CenterMaskNet> models;  // the first one's grid is the ensemble's
   NetDecode decode;
 };
 
-NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decode) : impl_(std::make_unique<Impl>()) {
+NetSegmenter::NetSegmenter(const std::string& model_paths, const NetDecode& decode) : impl_(std::make_unique<Impl>()) {
   torch::set_num_threads(kInferenceThreads);  // here, before any thread segments with it
-  impl_->model = net::loadModel(model_path);
+  for (const std::string& file : modelFiles(model_paths)) impl_->models.push_back(net::loadModel(file));
+  const NetShape& first = impl_->models.front()->shape;
+  for (const net::CenterMaskNet& m : impl_->models) {
+    const NetShape& s = m->shape;
+    if (s.input != first.input || s.class_ids != first.class_ids)
+      throw InputError(model_paths, "", "the models of an ensemble must see the same channels and detect the same classes");
+    // Equal aspect ratios keep one box scale for both image axes.
+    if (s.input_width * first.input_height != s.input_height * first.input_width)
+      throw InputError(model_paths, "", "the models of an ensemble must have inputs of one aspect ratio");
+  }
   impl_->decode = decode;
   if (decode.views != 1 && decode.views != 2 && decode.views != 4)
     throw std::invalid_argument("net segmenter: views must be 1, 2 or 4, not " + std::to_string(decode.views));
@@ -31,7 +50,7 @@ NetSegmenter::NetSegmenter(const std::string& model_path, const NetDecode& decod
 
 NetSegmenter::~NetSegmenter() = default;
 
-const NetShape& NetSegmenter::shape() const { return impl_->model->shape; }
+const NetShape& NetSegmenter::shape() const { return impl_->models.front()->shape; }
 
 namespace {
 
@@ -46,20 +65,17 @@ float boxIou(const std::array<float, 4>& a, const std::array<float, 4>& b) {
 }  // namespace
 
 Instances NetSegmenter::segment(const SegmentInput& in) {
-  const NetShape& s = impl_->model->shape;
+  const NetShape& s = shape();
   const NetDecode& d = impl_->decode;
   const Image<std::uint8_t>* rgb = in.rgb && !in.rgb->empty() ? in.rgb : nullptr;
   const Image<float>* depth = in.depth && !in.depth->empty() ? in.depth : nullptr;
   if (s.input != NetInput::Depth && !rgb) throw std::invalid_argument("net segmenter: the model needs an RGB image");
   if (s.input != NetInput::Rgb && !depth) throw std::invalid_argument("net segmenter: the model needs a depth image");
   const int out_w = rgb ? rgb->width : depth->width, out_h = rgb ? rgb->height : depth->height;
-  const Image<std::uint8_t> small_rgb = rgb ? resizeRgb(*rgb, s.input_width, s.input_height) : Image<std::uint8_t>();
-  const Image<float> small_depth = depth ? resizeDepth(*depth, s.input_width, s.input_height) : Image<float>();
 
   torch::NoGradGuard no_grad;
   // OpenMP keeps the count per calling thread, and others may have changed it: see the header.
   if (torch::get_num_threads() != kInferenceThreads) torch::set_num_threads(kInferenceThreads);
-  const torch::Tensor x = net::inputTensor(s, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
   // View v mirrors the image left-right when bit 0 is set, top-bottom when bit 1 is.
   const int views = d.views;
   auto unflip = [](const torch::Tensor& t, int v, int64_t x_dim, int64_t y_dim) {
@@ -68,19 +84,39 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     if (v & 2) dims.push_back(y_dim);
     return dims.empty() ? t : t.flip(dims);
   };
-  std::vector<torch::Tensor> batch;
-  for (int v = 0; v < views; ++v) batch.push_back(unflip(x, v, 3, 2));
-  const auto out = impl_->model->forward(torch::cat(batch, 0));
-  torch::Tensor heat = torch::zeros_like(out.heatmap[0]);  // [K, h, w]
-  torch::Tensor boxes = torch::zeros_like(out.boxes[0]);   // [4, h, w] log distances l, t, r, b
-  for (int v = 0; v < views; ++v) {
-    // A mirrored view's left distance is the right one here, its top the bottom.
-    const torch::Tensor order = torch::tensor({v & 1 ? 2 : 0, v & 2 ? 3 : 1, v & 1 ? 0 : 2, v & 2 ? 1 : 3}, torch::kInt64);
-    heat += unflip(torch::sigmoid(out.heatmap[v]), v, 2, 1);
-    boxes += unflip(out.boxes[v], v, 2, 1).index_select(0, order);
+  // Each model of an ensemble sees the image at its own input size; its heatmap and boxes
+  // are brought to the first model's grid (cell centres align under align_corners = false),
+  // its box distances to the first model's pixels.
+  auto& models = impl_->models;
+  std::vector<torch::Tensor> features(models.size());
+  torch::Tensor heat, boxes;  // [K, h, w], [4, h, w] log distances l, t, r, b
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    const NetShape& ms = models[m]->shape;
+    const Image<std::uint8_t> small_rgb = rgb ? resizeRgb(*rgb, ms.input_width, ms.input_height) : Image<std::uint8_t>();
+    const Image<float> small_depth = depth ? resizeDepth(*depth, ms.input_width, ms.input_height) : Image<float>();
+    const torch::Tensor x = net::inputTensor(ms, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
+    std::vector<torch::Tensor> batch;
+    for (int v = 0; v < views; ++v) batch.push_back(unflip(x, v, 3, 2));
+    const auto out = models[m]->forward(torch::cat(batch, 0));
+    torch::Tensor h = torch::zeros_like(out.heatmap[0]), b = torch::zeros_like(out.boxes[0]);
+    for (int v = 0; v < views; ++v) {
+      // A mirrored view's left distance is the right one here, its top the bottom.
+      const torch::Tensor order = torch::tensor({v & 1 ? 2 : 0, v & 2 ? 3 : 1, v & 1 ? 0 : 2, v & 2 ? 1 : 3}, torch::kInt64);
+      h += unflip(torch::sigmoid(out.heatmap[v]), v, 2, 1);
+      b += unflip(out.boxes[v], v, 2, 1).index_select(0, order);
+    }
+    if (m > 0) {
+      const auto grid = F::InterpolateFuncOptions().size(std::vector<int64_t>{heat.size(1), heat.size(2)})
+                            .mode(torch::kBilinear).align_corners(false);
+      h = F::interpolate(h.unsqueeze(0), grid)[0];
+      b = F::interpolate(b.unsqueeze(0), grid)[0] + views * std::log(double(s.input_width) / ms.input_width);
+    }
+    heat = m ? heat + h : h;
+    boxes = m ? boxes + b : b;
+    features[m] = out.features;
   }
-  heat /= views;
-  boxes /= views;
+  heat /= views * static_cast<double>(models.size());
+  boxes /= views * static_cast<double>(models.size());
   const torch::Tensor peaks = heat * (heat == F::max_pool2d(heat.unsqueeze(0), F::MaxPool2dFuncOptions(3).stride(1).padding(1))[0]);
   const auto k = std::min<int64_t>(d.max_instances * 2, peaks.numel());
   const auto [scores, flat] = peaks.flatten().topk(k);
@@ -122,13 +158,19 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   const auto n_kept = box_t.size(0);
   const float W = static_cast<float>(s.input_width), H = static_cast<float>(s.input_height);
   torch::Tensor logits;
-  for (int v = 0; v < views; ++v) {
-    const torch::Tensor x0 = box_t.select(1, 0), y0 = box_t.select(1, 1), x1 = box_t.select(1, 2), y1 = box_t.select(1, 3);
-    const torch::Tensor seen = torch::stack({v & 1 ? W - x1 : x0, v & 2 ? H - y1 : y0, v & 1 ? W - x0 : x1, v & 2 ? H - y0 : y1}, 1);
-    const torch::Tensor l = unflip(impl_->model->masks(out.features, seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
-    logits = v ? logits + l : l;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    // The box in this model's input pixels; the mask's RoI frame is the same for all.
+    const float scale = static_cast<float>(models[m]->shape.input_width) / s.input_width;
+    const torch::Tensor x0 = box_t.select(1, 0) * scale, y0 = box_t.select(1, 1) * scale;
+    const torch::Tensor x1 = box_t.select(1, 2) * scale, y1 = box_t.select(1, 3) * scale;
+    const float Wm = W * scale, Hm = H * scale;
+    for (int v = 0; v < views; ++v) {
+      const torch::Tensor seen = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
+      const torch::Tensor l = unflip(models[m]->masks(features[m], seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
+      logits = logits.defined() ? logits + l : l;
+    }
   }
-  logits /= views;
+  logits /= views * static_cast<double>(models.size());
   const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
   for (std::size_t n = 0; n < kept.size(); ++n) {
     const Candidate& c = kept[n];

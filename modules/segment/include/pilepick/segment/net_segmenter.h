@@ -49,14 +49,20 @@ struct NetDecode {
   int views = 2;
 };
 
+/// \brief The files of a model list: one model file, or an ensemble's joined by ','.
+std::vector<std::string> modelFiles(const std::string& models);
+
 /// \brief Runs a trained model file.
 class NetSegmenter : public Segmenter {
 public:
-  /// \brief Loads a model written by trainNet(). Throws InputError when the file is not one.
+  /// \brief Loads a model written by trainNet(), or an ensemble: several model files joined
+  /// by ',' whose heatmaps, boxes and masks are averaged on the first one's grid (each model
+  /// sees the image at its own input size; channels, classes and aspect ratio must agree).
+  /// Throws InputError when a file is not a model, or the models do not agree.
   /// Inference always runs on two libtorch threads, whatever the machine and the callers'
   /// threads: its CPU kernels split their sums by the thread count, so the masks would
   /// differ in their last bits from one count to the next.
-  explicit NetSegmenter(const std::string& model_path, const NetDecode& decode = {});
+  explicit NetSegmenter(const std::string& model_paths, const NetDecode& decode = {});
   ~NetSegmenter() override;
   Instances segment(const SegmentInput& input) override;
   std::string name() const override { return "net"; }
