@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "center_mask_net.h"
@@ -6,9 +8,11 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "mask_iou.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
+using pilepick::testing::maskIou;
 using pilepick::testing::TempDir;
 
 namespace {
@@ -29,15 +33,6 @@ std::string pickAt(const TempDir& dir, int width, int height) {
   const std::string path = (dir.path() / ("pick-" + std::to_string(width) + ".pt")).string();
   net::saveModel(m, path);
   return path;
-}
-
-double maskIou(const Mask& a, const Mask& b) {
-  std::size_t inter = 0, uni = 0;
-  for (std::size_t p = 0; p < a.data.size(); ++p) {
-    inter += a.data[p] && b.data[p];
-    uni += a.data[p] || b.data[p];
-  }
-  return uni ? double(inter) / uni : 1.0;
 }
 
 // The best IoU of `i` with an instance of its class in `v`.

@@ -9,9 +9,11 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/trainer.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "mask_iou.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
+using pilepick::testing::maskIou;
 using pilepick::testing::TempDir;
 
 namespace {
@@ -226,15 +228,6 @@ Image<T> mirrored(const Image<T>& in) {
     for (int u = 0; u < in.width; ++u)
       for (int c = 0; c < in.channels; ++c) out.at(in.width - 1 - u, v, c) = in.at(u, v, c);
   return out;
-}
-
-double maskIou(const Mask& a, const Mask& b) {
-  std::size_t inter = 0, uni = 0;
-  for (std::size_t p = 0; p < a.data.size(); ++p) {
-    inter += a.data[p] && b.data[p];
-    uni += a.data[p] || b.data[p];
-  }
-  return uni ? double(inter) / uni : 1.0;
 }
 
 }  // namespace
