@@ -18,7 +18,7 @@ void addDecide(CLI::App& app) {
   cmd->add_option("--target", job->target, "Class to fetch")->required();
   cmd->add_option("--segmenter", job->perceive.segmenter, "oracle | net | cluster, for a scene (default oracle)")
       ->check(CLI::IsMember({"oracle", "net", "cluster"}));
-  cmd->add_option("--model", job->perceive.model, "Model file of the net segmenter")->capture_default_str();
+  cmd->add_option("--model", job->perceive.model, "Model file of the net segmenter (FILE,FILE...: an ensemble)")->capture_default_str();
   cmd->add_option("--mask-threshold", job->perceive.mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));

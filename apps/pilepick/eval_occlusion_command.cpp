@@ -21,7 +21,7 @@ void addEvalOcclusion(CLI::App& app) {
   cmd->add_option("--gt", args->job.ground_truth, "COCO-amodal JSON of generated piles (with depth)")->required();
   cmd->add_option("--segmenter", args->segmenters, "oracle and/or net; several give a side-by-side table")
       ->capture_default_str()->check(CLI::IsMember({"oracle", "net"}));
-  cmd->add_option("--model", args->job.model, "Model file of the net segmenter")->capture_default_str();
+  cmd->add_option("--model", args->job.model, "Model file of the net segmenter (FILE,FILE...: an ensemble)")->capture_default_str();
   cmd->add_option("--score", args->job.score_threshold, "Lowest score kept")->capture_default_str();
   cmd->add_option("--mask-threshold", args->job.mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()

@@ -19,7 +19,7 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--segmenter", job->segmenter,
                   "oracle | net | file | cluster (default: oracle for scenes, file with --masks, else cluster)")
       ->check(CLI::IsMember({"oracle", "net", "file", "cluster"}));
-  cmd->add_option("--model", job->model, "Model file of the net segmenter")->capture_default_str();
+  cmd->add_option("--model", job->model, "Model file of the net segmenter (FILE,FILE...: an ensemble)")->capture_default_str();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
   cmd->add_option("--mask-threshold", job->mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()

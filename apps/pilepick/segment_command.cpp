@@ -17,7 +17,7 @@ void addSegment(CLI::App& app) {
   job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("segment", "Predict full (amodal) masks with the learned segmenter");
   cmd->add_option("input", job->input, "RGB PNG, scene YAML, COCO-amodal JSON or dataset folder")->required();
-  cmd->add_option("--model", job->model, "Model file")->capture_default_str();
+  cmd->add_option("--model", job->model, "Model file (FILE,FILE...: an ensemble)")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder: predictions.json (COCO results) and overlays/")->required();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
   cmd->add_option("--views", job->views, "Mirror views averaged: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}))->capture_default_str();
