@@ -156,14 +156,14 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   for (const Candidate& c : kept) flat_boxes.insert(flat_boxes.end(), c.box.begin(), c.box.end());
   const torch::Tensor box_t = torch::tensor(flat_boxes).view({static_cast<int64_t>(kept.size()), 4});
   const auto n_kept = box_t.size(0);
-  const float W = static_cast<float>(s.input_width), H = static_cast<float>(s.input_height);
   torch::Tensor logits;
   for (std::size_t m = 0; m < models.size(); ++m) {
     // The box in this model's input pixels; the mask's RoI frame is the same for all.
-    const float scale = static_cast<float>(models[m]->shape.input_width) / s.input_width;
+    const NetShape& ms = models[m]->shape;
+    const float scale = static_cast<float>(ms.input_width) / s.input_width;
     const torch::Tensor x0 = box_t.select(1, 0) * scale, y0 = box_t.select(1, 1) * scale;
     const torch::Tensor x1 = box_t.select(1, 2) * scale, y1 = box_t.select(1, 3) * scale;
-    const float Wm = W * scale, Hm = H * scale;
+    const float Wm = static_cast<float>(ms.input_width), Hm = static_cast<float>(ms.input_height);
     for (int v = 0; v < views; ++v) {
       const torch::Tensor seen = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
       const torch::Tensor l = unflip(models[m]->masks(features[m], seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
