@@ -1,4 +1,4 @@
-// pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N | --trees N] [--held-out TABLE.csv...] --out MODEL.json
+// pilepick train-blocking --pairs TABLE.csv... --segmenter net [--members N | --trees N] [--min-score S] [--held-out TABLE.csv...] --out MODEL.json
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,6 +16,7 @@ void addTrainBlocking(CLI::App& app) {
     BlockingFit fit;
     BoostingFit boosting;
     std::optional<double> useful_exponent;
+    double min_score = 0;
   };
   auto args = std::make_shared<Args>();
   args->boosting.trees = 0;
@@ -53,6 +54,10 @@ void addTrainBlocking(CLI::App& app) {
   cmd->add_option("--useful-exponent", args->useful_exponent,
                   "Stored with the judge: picks decided with it are ranked by P(free) x P(useful) ^ this (unset: 0.5)")
       ->check(CLI::Range(0.01, 4.0));
+  cmd->add_option("--min-score", args->min_score,
+                  "Learn only from pairs whose two segments both score this or more (the held-out pairs all count)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--held-out", args->held_out, "Pair tables the fit does not see; their log loss is reported");
   cmd->callback([args] {
     if (args->boosting.trees > 0) {
@@ -60,7 +65,7 @@ void addTrainBlocking(CLI::App& app) {
       args->fit.boosting = args->boosting;
     }
     BlockingTrainingReport report;
-    BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out);
+    BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out, args->min_score);
     model.setUsefulExponent(args->useful_exponent);
     saveBlockingModel(model, args->out);
     std::cout << "trained on " << report.summary() << "\n";

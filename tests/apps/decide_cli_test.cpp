@@ -33,6 +33,21 @@ fs::path smokePairs(const TempDir& dir) {
   return piles / "blocking_pairs.csv";
 }
 
+std::vector<std::string> csvCells(const std::string& row) {
+  std::vector<std::string> cells(1);
+  for (const char c : row) {
+    if (c == ',') cells.emplace_back();
+    else cells.back().push_back(c);
+  }
+  return cells;
+}
+
+std::string csvRow(const std::vector<std::string>& cells) {
+  std::string row;
+  for (const auto& c : cells) row += (row.empty() ? "" : ",") + c;
+  return row;
+}
+
 }  // namespace
 
 TEST(DecideCli, TheBowlUnderTheCupGivesAGraspOfTheCupFirst) {
@@ -435,11 +450,7 @@ TEST(TrainBlockingCli, PairsFromPilesTrainAJudgeTheDecisionsThenUse) {
   EXPECT_EQ(header.rfind("segmenter,pile,blocker,blocked,blocker_object,blocked_object,blocks,occlusion,", 0), 0u) << header;
   int rows = 0, blocking = 0;
   while (std::getline(table, row)) {
-    std::vector<std::string> cells(1);
-    for (const char c : row) {
-      if (c == ',') cells.emplace_back();
-      else cells.back().push_back(c);
-    }
+    const std::vector<std::string> cells = csvCells(row);
     ASSERT_EQ(cells[0], "oracle");
     ++rows;
     blocking += cells[6] == "1";
@@ -532,6 +543,60 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("negative.json: useful_exponent: must be in (0, 4]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// --min-score learns from the pairs of confident segments alone: the same judge, to the
+// byte, as one fitted on a table that holds only those pairs.
+TEST(TrainBlockingCli, MinScoreLearnsFromThePairsOfConfidentSegmentsOnly) {
+  const TempDir dir;
+  const fs::path pairs = smokePairs(dir);
+  ASSERT_TRUE(fs::exists(pairs));
+  std::ifstream table(pairs);
+  std::string header;
+  ASSERT_TRUE(std::getline(table, header));
+  const std::vector<std::string> names = csvCells(header);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t blocker = column("blocker_score"), blocked = column("blocked_score");
+  ASSERT_LT(blocked, names.size());
+  // Some pairs get a doubtful blocker, others a doubtful blocked segment.
+  std::string scored = header + "\n", confident = header + "\n", doubtful = header + "\n";
+  int rows = 0, kept = 0;
+  for (std::string row; std::getline(table, row); ++rows) {
+    std::vector<std::string> cells = csvCells(row);
+    if (rows % 2 == 1) cells[blocker] = "0.4";
+    if (rows % 3 == 1) cells[blocked] = "0.45";
+    scored += csvRow(cells) + "\n";
+    cells[blocker] = "0.4";
+    doubtful += csvRow(cells) + "\n";
+    if (rows % 2 == 0 && rows % 3 != 1) {
+      confident += row + "\n";
+      ++kept;
+    }
+  }
+  ASSERT_GT(kept, 10);
+  const std::string fit = "train-blocking --segmenter oracle --trees 20 --depth 3 --pairs ";
+  const fs::path filtered = dir.path() / "filtered.json", reference = dir.path() / "reference.json";
+  CliResult r = runPilepick(fit + dir.write("scored.csv", scored) + " --min-score 0.5 --out " + filtered.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("trained on " + std::to_string(kept) + " pairs,", 0), 0u) << r.out;
+  r = runPilepick(fit + dir.write("confident.csv", confident) + " --out " + reference.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load(filtered), load(reference));
+  r = runPilepick(fit + (dir.path() / "scored.csv").string() + " --out " + reference.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("trained on " + std::to_string(rows) + " pairs,", 0), 0u) << r.out;
+
+  // Nothing left to learn from.
+  const fs::path none = dir.path() / "none.json";
+  r = runPilepick(fit + dir.write("doubtful.csv", doubtful) + " --min-score 0.5 --out " + none.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("doubtful.csv: segmenter: no pair of segmenter 'oracle' in the tables whose segments both score 0.5 or more"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(none));
 }
 
 TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {

@@ -22,9 +22,9 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-std::string fixed4(double v) {
+std::string number(const char* format, double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.4f", v);
+  std::snprintf(b, sizeof b, format, v);
   return b;
 }
 
@@ -37,14 +37,19 @@ std::string BlockingTrainingReport::summary() const {
   auto pct = [](int a, int b) { return b ? std::to_string(static_cast<int>(std::lround(100.0 * a / b))) + " %" : std::string("-"); };
   return std::to_string(pairs) + " pairs, " + std::to_string(positives) + " blocking; on them at 0.5: precision " +
          pct(true_positives, true_positives + false_positives) + ", recall " + pct(true_positives, positives) +
-         ", log loss " + fixed4(log_loss) +
-         (held_out_pairs ? "; " + std::to_string(held_out_pairs) + " held-out pairs: log loss " + fixed4(held_out_log_loss)
+         ", log loss " + number("%.4f", log_loss) +
+         (held_out_pairs ? "; " + std::to_string(held_out_pairs) + " held-out pairs: log loss " + number("%.4f", held_out_log_loss)
                          : std::string());
 }
 
-PairRows readPairTables(const std::vector<std::string>& tables, const std::string& segmenter) {
+PairRows readPairTables(const std::vector<std::string>& tables, const std::string& segmenter, double min_score) {
   const std::vector<std::string>& names = blockingFeatureNames();
   const std::size_t columns = 7 + names.size();
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t blocker_score = column("blocker_score"), blocked_score = column("blocked_score");
+  std::vector<double> row(names.size());
   PairRows rows;
   std::vector<double>& values = rows.values;
   std::vector<double>& labels = rows.labels;
@@ -64,27 +69,32 @@ PairRows readPairTables(const std::vector<std::string>& tables, const std::strin
         throw InputError(path, where, std::to_string(cells.size()) + " cells, expected " + std::to_string(columns));
       if (cells[0] != segmenter) continue;
       if (cells[6] != "0" && cells[6] != "1") throw InputError(path, where + ": blocks", "must be 0 or 1");
-      labels.push_back(cells[6] == "1" ? 1.0 : 0.0);
       for (std::size_t k = 7; k < columns; ++k) {
         char* end = nullptr;
         const double v = std::strtod(cells[k].c_str(), &end);
         if (cells[k].empty() || *end != '\0' || !std::isfinite(v))
           throw InputError(path, where + ": " + names[k - 7], "'" + cells[k] + "' is not a finite number");
-        values.push_back(v);
+        row[k - 7] = v;
       }
+      if (row[blocker_score] < min_score || row[blocked_score] < min_score) continue;
+      labels.push_back(cells[6] == "1" ? 1.0 : 0.0);
+      values.insert(values.end(), row.begin(), row.end());
     }
   }
   return rows;
 }
 
 BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::string& segmenter, const BlockingFit& fit,
-                            BlockingTrainingReport* report, const std::vector<std::string>& held_out) {
+                            BlockingTrainingReport* report, const std::vector<std::string>& held_out, double min_score) {
   const std::vector<std::string>& names = blockingFeatureNames();
-  const PairRows rows = readPairTables(tables, segmenter);
+  const PairRows rows = readPairTables(tables, segmenter, min_score);
   const std::vector<double>& values = rows.values;
   const std::vector<double>& labels = rows.labels;
   const std::string all = tables.empty() ? std::string("(no table)") : tables.front();
-  if (labels.empty()) throw InputError(all, "segmenter", "no pair of segmenter '" + segmenter + "' in the tables");
+  if (labels.empty())
+    throw InputError(all, "segmenter",
+                     "no pair of segmenter '" + segmenter + "' in the tables" +
+                         (min_score > 0 ? " whose segments both score " + number("%g", min_score) + " or more" : std::string()));
   const Eigen::Index n = static_cast<Eigen::Index>(labels.size()), d = static_cast<Eigen::Index>(names.size());
   const Eigen::MatrixXd x = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), n, d);
   const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(labels.data(), n);

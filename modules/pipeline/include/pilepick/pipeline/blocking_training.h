@@ -27,15 +27,19 @@ struct PairRows {
   std::vector<double> labels;
 };
 
-/// \brief Reads `tables` (see trainBlocking for the errors); rows of other segmenters are skipped.
-PairRows readPairTables(const std::vector<std::string>& tables, const std::string& segmenter);
+/// \brief Reads `tables` (see trainBlocking for the errors); rows of other segmenters are
+/// skipped, and so are pairs where either segment scores under `min_score`.
+PairRows readPairTables(const std::vector<std::string>& tables, const std::string& segmenter, double min_score = 0);
 
 /// \brief Fits a model to the rows of `tables` whose segmenter is `segmenter`. Throws
 /// InputError ("file: line N: problem") on a table that is missing, has another header
 /// than blockingPairsHeader(), or holds a malformed or non-finite row, and when no row (or
 /// only one label) is left for the segmenter. `held_out`, when not empty, are tables the fit
-/// does not see, whose log loss goes into the report.
+/// does not see, whose log loss goes into the report; all their pairs count, whatever
+/// `min_score`. The fit learns only from pairs whose two segments both score `min_score` or
+/// more: a doubtful detection's mask teaches the detector's mistakes, not the pile's geometry.
 BlockingModel trainBlocking(const std::vector<std::string>& tables, const std::string& segmenter, const BlockingFit& fit,
-                            BlockingTrainingReport* report = nullptr, const std::vector<std::string>& held_out = {});
+                            BlockingTrainingReport* report = nullptr, const std::vector<std::string>& held_out = {},
+                            double min_score = 0);
 
 }  // namespace pilepick
