@@ -1,5 +1,7 @@
 // pilepick decide and eval-decisions as a user runs them.
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -10,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
 #include "run_cli.h"
 
 using namespace pilepick::testing;
@@ -203,6 +207,56 @@ TEST(EvalDecisionsCli, ARunInPartsDecidesEachPileAsTheWholeRunDoes) {
   }
   ASSERT_LT(expected.size(), all.size());  // pile 0 had lines to leave out
   EXPECT_EQ(tail, expected);
+}
+
+// A tilted camera sees the very piles a straight one does, from within the config's cone,
+// aimed at the bin's centre; the saved piles keep that camera, so a replay decides alike.
+TEST(EvalDecisionsCli, TiltedCamerasSeeTheSamePilesFromWithinTheCone) {
+  const TempDir dir;
+  const std::string common = "piles: 4\nobjects: 8\nseed: 5\nsegmenters: [oracle]\n";
+  const std::string straight = dir.write("straight.yaml", "name: tilt\n" + common);
+  const std::string tilted = dir.write("tilted.yaml", "name: tilt\ncamera_max_tilt_deg: 12\n" + common);
+  auto run = [&](const std::string& config, const std::string& name, const std::string& extra) {
+    const fs::path out = dir.path() / name;
+    const CliResult r = runPilepick("eval-decisions --threads 1 --config " + config + extra + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  };
+  const fs::path flat = run(straight, "straight", " --scenes"), slant = run(tilted, "tilted", " --scenes");
+  const pilepick::Catalog catalog = pilepick::Catalog::load(std::string(std::getenv("PILEPICK_DATA_DIR")) + "/configs/catalog.yaml");
+  std::vector<double> tilts;
+  for (const char* file : {"pile_000.yaml", "pile_001.yaml", "pile_002.yaml", "pile_003.yaml"}) {
+    const pilepick::Scene a = pilepick::loadScene((flat / "piles" / file).string(), catalog);
+    const pilepick::Scene b = pilepick::loadScene((slant / "piles" / file).string(), catalog);
+    ASSERT_EQ(a.objects.size(), b.objects.size()) << file;
+    for (std::size_t k = 0; k < a.objects.size(); ++k) {
+      EXPECT_EQ(a.objects[k].class_name, b.objects[k].class_name);
+      EXPECT_TRUE(a.objects[k].pose.isApprox(b.objects[k].pose, 1e-9)) << file << " object " << k;
+    }
+    auto tiltOf = [](const pilepick::CameraModel& c) {
+      return std::acos(std::clamp(-c.pose.linear().col(2).z(), -1.0, 1.0)) * 180 / M_PI;
+    };
+    EXPECT_NEAR(tiltOf(a.camera), 0, 1e-9) << file;
+    tilts.push_back(tiltOf(b.camera));
+    EXPECT_LE(tilts.back(), 12 + 1e-9) << file;
+    const Eigen::Vector3d eye = b.camera.pose.translation(), axis = b.camera.pose.linear().col(2);
+    EXPECT_NEAR(eye.norm(), a.camera.pose.translation().norm(), 1e-9) << file;
+    EXPECT_LT((eye - eye.dot(axis) * axis).norm(), 1e-9) << file << ": not aimed at the bin's centre";
+  }
+  EXPECT_GT(*std::max_element(tilts.begin(), tilts.end()), 2.0);
+  EXPECT_NE(tilts[0], tilts[1]);
+  auto text = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const fs::path replay = run(tilted, "replay", " --piles-from " + slant.string());
+  EXPECT_EQ(text(replay / "decisions_piles.jsonl"), text(slant / "decisions_piles.jsonl"));
+  EXPECT_NE(text(flat / "decisions_piles.jsonl"), text(slant / "decisions_piles.jsonl"));
+  const std::string steep = dir.write("steep.yaml", "name: tilt\ncamera_max_tilt_deg: 60\n" + common);
+  const CliResult bad = runPilepick("eval-decisions --config " + steep + " --out " + (dir.path() / "steep").string(), dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("camera_max_tilt_deg"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "steep" / "decisions_eval.json"));
 }
 
 // Piles decided in parallel, the learned masks among them, give the bytes of one at a time.

@@ -11,7 +11,7 @@ namespace pilepick {
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
                                           const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "segmenters", "model", "score", "mask_threshold", "wanted_score", "second_look_below", "blocking_models"});
+  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "wanted_score", "second_look_below", "blocking_models"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
@@ -19,6 +19,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
   c.objects = static_cast<int>(yaml::boundedInt(root, "objects", c.objects, 1, 100));
   c.seed = static_cast<std::uint64_t>(yaml::boundedInt(root, "seed", 0, 0, 1L << 62));
   c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);
+  c.camera_max_tilt_deg = yaml::boundedDouble(root, "camera_max_tilt_deg", c.camera_max_tilt_deg, 0, 45);
   c.score_threshold = yaml::boundedDouble(root, "score", c.score_threshold, 0, 1);
   if (root.has("wanted_score")) c.wanted_score = yaml::boundedDouble(root, "wanted_score", 0.15, 0, 1);
   if (root.has("second_look_below")) c.second_look_below = yaml::boundedDouble(root, "second_look_below", 0.3, 0, 1);

@@ -167,6 +167,15 @@ CameraModel defaultCamera(const Bin& bin) {
   return c;
 }
 
+CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, double tilt_rad,
+                         double azimuth_rad, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+  CameraModel c = nominal;
+  const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::sin(tilt_rad) * std::cos(azimuth_rad),
+                                                                  std::sin(tilt_rad) * std::sin(azimuth_rad), std::cos(tilt_rad));
+  c.pose = bin.pose * lookAt(eye, target, up);
+  return c;
+}
+
 std::string encodeCamera(const CameraModel& camera) {
   YAML::Emitter out;
   out.SetDoublePrecision(9);
