@@ -236,12 +236,13 @@ TEST(EvalDecisionsCli, TiltedCamerasSeeTheSamePilesFromWithinTheCone) {
     auto tiltOf = [](const pilepick::CameraModel& c) {
       return std::acos(std::clamp(-c.pose.linear().col(2).z(), -1.0, 1.0)) * 180 / M_PI;
     };
-    EXPECT_NEAR(tiltOf(a.camera), 0, 1e-9) << file;
+    // Scene files hold 9 significant digits.
+    EXPECT_NEAR(tiltOf(a.camera), 0, 1e-6) << file;
     tilts.push_back(tiltOf(b.camera));
-    EXPECT_LE(tilts.back(), 12 + 1e-9) << file;
+    EXPECT_LE(tilts.back(), 12 + 1e-6) << file;
     const Eigen::Vector3d eye = b.camera.pose.translation(), axis = b.camera.pose.linear().col(2);
-    EXPECT_NEAR(eye.norm(), a.camera.pose.translation().norm(), 1e-9) << file;
-    EXPECT_LT((eye - eye.dot(axis) * axis).norm(), 1e-9) << file << ": not aimed at the bin's centre";
+    EXPECT_NEAR(eye.norm(), a.camera.pose.translation().norm(), 1e-6) << file;
+    EXPECT_LT((eye - eye.dot(axis) * axis).norm(), 1e-6) << file << ": not aimed at the bin's centre";
   }
   EXPECT_GT(*std::max_element(tilts.begin(), tilts.end()), 2.0);
   EXPECT_NE(tilts[0], tilts[1]);
