@@ -51,10 +51,11 @@ std::string infoJson(const DatasetConfig& c) {
 // The camera of view `v`: the nominal top-down view at `distance`, tilted up to
 // max_tilt in a random direction, aimed near the bin's centre, turned about its axis.
 CameraModel viewCamera(const DatasetConfig& c, const Bin& bin, Rng& rng) {
-  const double tilt = c.max_tilt_deg * M_PI / 180 * std::sqrt(rng.uniform());
-  const double azimuth = rng.uniform(0, 2 * M_PI), roll = rng.uniform(0, 2 * M_PI);
+  const CameraTilt t = randomTilt(c.max_tilt_deg, rng);
+  const double roll = rng.uniform(0, 2 * M_PI);
   const Eigen::Vector3d target(rng.uniform(-1, 1) * c.target_jitter, rng.uniform(-1, 1) * c.target_jitter, 0);
-  return tiltedCamera(c.camera, bin, c.camera_distance, tilt, azimuth, target, Eigen::Vector3d(std::cos(roll), std::sin(roll), 0));
+  return tiltedCamera(c.camera, bin, c.camera_distance, t.tilt_rad, t.azimuth_rad, target,
+                      Eigen::Vector3d(std::cos(roll), std::sin(roll), 0));
 }
 
 struct Stage {

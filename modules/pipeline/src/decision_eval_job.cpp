@@ -1,7 +1,6 @@
 #include "pilepick/pipeline/decision_eval_job.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -100,9 +99,9 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
     dropped.camera = defaultCamera(dropped.bin);
     if (cfg.camera_max_tilt_deg > 0) {
       Rng rng(seedFor(seed, 0xca3e));
-      const double tilt = cfg.camera_max_tilt_deg * M_PI / 180 * std::sqrt(rng.uniform());
+      const CameraTilt t = randomTilt(cfg.camera_max_tilt_deg, rng);
       const double distance = (dropped.bin.pose.inverse() * dropped.camera.pose.translation()).norm();
-      dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, tilt, rng.uniform(0, 2 * M_PI));
+      dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, t.tilt_rad, t.azimuth_rad);
     }
     pile.scene_text = encodeScene(dropped);
     pile.scene = parseScene(pile.scene_text, "pile " + std::to_string(index), catalog);

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "pilepick/core/error.h"
+#include "pilepick/core/random.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/shapes.h"
 #include "yaml_field.h"
@@ -165,6 +166,13 @@ CameraModel defaultCamera(const Bin& bin) {
   CameraModel c;
   c.pose = bin.pose * lookAt({0, 0, 0.6}, {0, 0, 0});
   return c;
+}
+
+CameraTilt randomTilt(double max_tilt_deg, Rng& rng) {
+  CameraTilt t;
+  t.tilt_rad = max_tilt_deg * M_PI / 180 * std::sqrt(rng.uniform());
+  t.azimuth_rad = rng.uniform(0, 2 * M_PI);
+  return t;
 }
 
 CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, double tilt_rad,

@@ -22,7 +22,7 @@ struct DecisionEvalConfig {
   std::uint64_t seed = 0;                 ///< pile i draws everything from (seed, i)
   double hidden_target_share = 0.1;       ///< piles whose target is chosen among fully hidden classes, when there is one
   /// \brief Each pile is seen from the default camera tilted up to this far from straight
-  /// down, towards a random side (uniform over the cone); 0: straight down.
+  /// down, towards a random side (randomTilt); 0: straight down.
   double camera_max_tilt_deg = 0;
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the source tree)

@@ -48,6 +48,19 @@ CameraModel defaultCamera(const Bin& bin);
 /// \brief `nominal` moved to `distance` from `target` (bin frame), tilted `tilt_rad` from
 /// straight down towards `azimuth_rad` and aimed at `target`, image top turned towards
 /// `up` (bin frame, not parallel to the view): how real cameras stand over a bin.
+class Rng;
+
+/// \brief A direction to tilt a camera in, radians from straight down and about the bin's z.
+struct CameraTilt {
+  double tilt_rad = 0;
+  double azimuth_rad = 0;
+};
+
+/// \brief A tilt of at most `max_tilt_deg` towards a random side, spread evenly over the
+/// disc of tilt and azimuth (nearly the cone's solid angle for small tilts). Draws the
+/// tilt, then the azimuth.
+CameraTilt randomTilt(double max_tilt_deg, Rng& rng);
+
 CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, double tilt_rad,
                          double azimuth_rad, const Eigen::Vector3d& target = Eigen::Vector3d::Zero(),
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
