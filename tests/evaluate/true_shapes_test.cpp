@@ -303,3 +303,20 @@ TEST(TrueShapes, GraspOpeningBeyondGripperIsRejected) {
   EXPECT_FALSE(c.closes);
   EXPECT_THROW(checkGrasp(topDown({0, 0, 0.01}, 0.08), gripper, 1, objects, kFloor), std::out_of_range);
 }
+
+TEST(TrueShapes, RightPickIsFreeAndTheTargetOrInItsWay) {
+  // A box (0, the target class) under a plank (1) whose far end carries a can (2); a cup
+  // (3) stands apart; 4 and 5 interlock, 5 of the target class too.
+  const std::vector<std::string> classes = {"box", "plank", "can", "cup", "staple", "box"};
+  const std::vector<std::vector<int>> direct = {{1}, {2}, {}, {}, {5}, {4}};
+  const auto lift = withoutInterlocks(direct);
+  EXPECT_FALSE(rightPick(0, classes, "box", direct, lift));  // the plank is on it
+  EXPECT_FALSE(rightPick(1, classes, "box", direct, lift));  // the can is on the plank
+  EXPECT_TRUE(rightPick(2, classes, "box", direct, lift));   // free, and in the way through the plank
+  EXPECT_FALSE(rightPick(3, classes, "box", direct, lift));  // free, but in nobody's way
+  EXPECT_TRUE(rightPick(5, classes, "box", direct, lift));   // interlocked: either may go first
+  EXPECT_TRUE(rightPick(4, classes, "box", direct, lift));   // ... and 4 reaches over box 5
+  EXPECT_TRUE(rightPick(3, classes, "cup", direct, lift));
+  EXPECT_FALSE(rightPick(-1, classes, "box", direct, lift));  // no true object
+  EXPECT_THROW(rightPick(6, classes, "box", direct, lift), std::out_of_range);
+}

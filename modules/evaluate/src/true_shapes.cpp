@@ -45,4 +45,18 @@ bool liftable(int i, const std::vector<std::vector<int>>& direct, const std::vec
                      [&](int j) { return j >= 0 && j < static_cast<int>(removed.size()) && removed[j]; });
 }
 
+bool rightPick(int g, const std::vector<std::string>& classes, const std::string& target,
+               const std::vector<std::vector<int>>& direct, const std::vector<std::vector<int>>& lift) {
+  if (g < 0) return false;
+  if (g >= static_cast<int>(classes.size())) throw std::out_of_range("rightPick: object " + std::to_string(g) + " out of range");
+  if (!liftable(g, lift, {})) return false;
+  if (classes[g] == target) return true;
+  for (std::size_t i = 0; i < classes.size(); ++i)
+    if (classes[i] == target) {
+      const std::vector<int> all = allBlockers(direct, static_cast<int>(i));
+      if (std::find(all.begin(), all.end(), g) != all.end()) return true;
+    }
+  return false;
+}
+
 }  // namespace pilepick

@@ -169,15 +169,9 @@ PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const D
   } else {
     // Which object the decision names, whether or not the gripper found a hold on it.
     const int g = objectOf(object_of, d.next_object);
-    if (g >= 0 && liftable(g, pile.lift_blockers, {})) {
-      bool useful = objects[g].class_name == pile.target;
-      for (std::size_t i = 0; i < objects.size() && !useful; ++i)
-        if (objects[i].class_name == pile.target) {
-          const std::vector<int> all = allBlockers(pile.blockers, static_cast<int>(i));
-          useful = std::find(all.begin(), all.end(), g) != all.end();
-        }
-      t.correct_pick = useful;
-    }
+    std::vector<std::string> classes;
+    for (const auto& o : objects) classes.push_back(o.class_name);
+    t.correct_pick = rightPick(g, classes, pile.target, pile.blockers, pile.lift_blockers);
   }
   t.no_grasp = a.kind == ActionKind::None && d.next_object >= 0;
   if (a.kind == ActionKind::Grasp) {

@@ -31,4 +31,11 @@ std::vector<std::vector<int>> withoutInterlocks(const std::vector<std::vector<in
 /// when `i` is outside `direct`.
 bool liftable(int i, const std::vector<std::vector<int>>& direct, const std::vector<char>& removed);
 
+/// \brief True when taking object `g` next is right: nothing in `lift` (direct blockers
+/// without interlocks) lies on it, and it is of the `target` class or among everything
+/// that must go before some object of that class (`direct`). `classes[i]`: object i's
+/// class. False for a negative `g`; throws std::out_of_range for one beyond the objects.
+bool rightPick(int g, const std::vector<std::string>& classes, const std::string& target,
+               const std::vector<std::vector<int>>& direct, const std::vector<std::vector<int>>& lift);
+
 }  // namespace pilepick
