@@ -1,7 +1,8 @@
 // The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores: the
 // whole segment() call (resize, network, decoding, mask pasting) with one view, with the
 // left-right mirror image averaged in (the default) and with all four mirror views, beside
-// one forward pass alone, measured in the same run.
+// one forward pass alone, measured in the same run; and a second look for a wanted class,
+// by running the network again or by decoding its pass again.
 //   build/release/tests/bench/segment_bench
 #include <benchmark/benchmark.h>
 
@@ -47,12 +48,39 @@ void segmentFrame(benchmark::State& state, int views) {
   state.counters["instances"] = static_cast<double>(found);
 }
 
+// Perception looking for a bowl: the plain decode, then the bowl's fainter detections too.
+int bowl() {
+  static const int id = Catalog::load(PILEPICK_SOURCE_DIR "/configs/catalog.yaml").find("bowl")->id;
+  return id;
+}
+
+void secondLookRunAgain(benchmark::State& state) {
+  NetSegmenter net(kModel);
+  net.segment({&frame().rgb, &frame().depth, 0});  // warm-up
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(net.segment({&frame().rgb, &frame().depth, 0}).size());
+    benchmark::DoNotOptimize(net.segment({&frame().rgb, &frame().depth, 0, bowl()}).size());
+  }
+}
+
+void secondLookDecodeAgain(benchmark::State& state) {
+  NetSegmenter net(kModel);
+  net.segment({&frame().rgb, &frame().depth, 0});  // warm-up
+  for (auto _ : state) {
+    const auto pass = net.forward({&frame().rgb, &frame().depth, 0});
+    benchmark::DoNotOptimize(net.decode(*pass, 0).size());
+    benchmark::DoNotOptimize(net.decode(*pass, bowl()).size());
+  }
+}
+
 }  // namespace
 
 BENCHMARK(forwardOnly)->Name("segment/network_forward")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, one, 1)->Name("segment/segment_640x480_one_view")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, two, 2)->Name("segment/segment_640x480_two_views")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, four, 4)->Name("segment/segment_640x480_four_views")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(secondLookRunAgain)->Name("segment/second_look_network_again")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(secondLookDecodeAgain)->Name("segment/second_look_decoded_again")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

@@ -322,3 +322,33 @@ TEST(Net, AWantedClassIsKeptDownToItsOwnScoreAndNothingElseChanges) {
   EXPECT_EQ(k, strong.size());
   EXPECT_GE(added, 1u);
 }
+
+// A second look decodes the first pass again: the same instances, to the last pixel, as
+// running the network once more for the wanted class.
+TEST(Net, DecodingOnePassAgainGivesWhatASecondRunGives) {
+  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  NetDecode d;
+  d.score_threshold = 0.6f;
+  d.wanted_score = 0.2f;
+  d.wanted_first_below = 0.7f;
+  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
+  const auto pass = net.forward({&f.rgb, &f.depth, 0});
+  std::vector<int> wanted = {0};
+  for (const ObjectClass& c : catalog.classes()) wanted.push_back(c.id);
+  const std::size_t plain = net.decode(*pass, 0).size();
+  int more = 0;  // classes whose fainter detections join: the wanted decoding is exercised
+  for (const int id : wanted) {
+    const Instances run = net.segment({&f.rgb, &f.depth, 0, id});
+    const Instances decoded = net.decode(*pass, id);
+    ASSERT_EQ(decoded.size(), run.size()) << "class " << id;
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      EXPECT_EQ(decoded[k].class_id, run[k].class_id);
+      EXPECT_EQ(decoded[k].score, run[k].score);
+      EXPECT_EQ(decoded[k].full.data, run[k].full.data);
+      EXPECT_EQ(decoded[k].sure.data, run[k].sure.data);
+    }
+    more += decoded.size() > plain;
+  }
+  EXPECT_GE(more, 1);
+}

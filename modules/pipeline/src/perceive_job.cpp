@@ -213,14 +213,14 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     SegmentInput in;
     in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
     in.depth = &depth;
-    p.instances = net.segment(in);
+    const std::shared_ptr<const NetForward> seen = net.forward(in);
+    p.instances = net.decode(*seen, 0);
     const auto wanted = [&](const Instance& i) { return i.class_id == job.wanted_class; };
     const auto surely_wanted = [&](const Instance& i) { return wanted(i) && i.score >= job.second_look_below; };
     if (job.wanted_class > 0 && std::none_of(p.instances.begin(), p.instances.end(), surely_wanted)) {
-      // What scored above the threshold comes back as before; only the wanted class's
-      // fainter detections join it.
-      in.wanted_class = job.wanted_class;
-      Instances again = net.segment(in);
+      // The same pass decoded again: what scored above the threshold comes back as before;
+      // only the wanted class's fainter detections join it.
+      Instances again = net.decode(*seen, job.wanted_class);
       const auto found = std::find_if(again.begin(), again.end(), wanted);
       const ObjectClass* c = catalog.findId(job.wanted_class);
       const std::string what = c ? c->name : "class " + std::to_string(job.wanted_class);

@@ -64,7 +64,30 @@ float boxIou(const std::array<float, 4>& a, const std::array<float, 4>& b) {
 
 }  // namespace
 
-Instances NetSegmenter::segment(const SegmentInput& in) {
+// The heatmaps and box maps of the ensemble, averaged over its models and views on the
+// first model's grid, and each model's features for the mask head.
+struct NetForward {
+  torch::Tensor heat;   // [K, h, w]
+  torch::Tensor boxes;  // [4, h, w] log distances l, t, r, b
+  std::vector<torch::Tensor> features;
+  int out_w = 0, out_h = 0;  // the image's size, where the masks are pasted
+};
+
+namespace {
+
+// View v mirrors the image left-right when bit 0 is set, top-bottom when bit 1 is.
+torch::Tensor unflip(const torch::Tensor& t, int v, int64_t x_dim, int64_t y_dim) {
+  std::vector<int64_t> dims;
+  if (v & 1) dims.push_back(x_dim);
+  if (v & 2) dims.push_back(y_dim);
+  return dims.empty() ? t : t.flip(dims);
+}
+
+}  // namespace
+
+Instances NetSegmenter::segment(const SegmentInput& in) { return decode(*forward(in), in.wanted_class); }
+
+std::shared_ptr<const NetForward> NetSegmenter::forward(const SegmentInput& in) {
   const NetShape& s = shape();
   const NetDecode& d = impl_->decode;
   const Image<std::uint8_t>* rgb = in.rgb && !in.rgb->empty() ? in.rgb : nullptr;
@@ -76,14 +99,7 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   torch::NoGradGuard no_grad;
   // OpenMP keeps the count per calling thread, and others may have changed it: see the header.
   if (torch::get_num_threads() != kInferenceThreads) torch::set_num_threads(kInferenceThreads);
-  // View v mirrors the image left-right when bit 0 is set, top-bottom when bit 1 is.
   const int views = d.views;
-  auto unflip = [](const torch::Tensor& t, int v, int64_t x_dim, int64_t y_dim) {
-    std::vector<int64_t> dims;
-    if (v & 1) dims.push_back(x_dim);
-    if (v & 2) dims.push_back(y_dim);
-    return dims.empty() ? t : t.flip(dims);
-  };
   // Each model of an ensemble sees the image at its own input size; its heatmap and boxes
   // are brought to the first model's grid (cell centres align under align_corners = false),
   // its box distances to the first model's pixels.
@@ -117,6 +133,25 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
   }
   heat /= views * static_cast<double>(models.size());
   boxes /= views * static_cast<double>(models.size());
+  auto f = std::make_shared<NetForward>();
+  f->heat = std::move(heat);
+  f->boxes = std::move(boxes);
+  f->features = std::move(features);
+  f->out_w = out_w;
+  f->out_h = out_h;
+  return f;
+}
+
+Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
+  const NetShape& s = shape();
+  const NetDecode& d = impl_->decode;
+  const int views = d.views;
+  const torch::Tensor& heat = f.heat;
+  const torch::Tensor& boxes = f.boxes;
+  const int out_w = f.out_w, out_h = f.out_h;
+  torch::NoGradGuard no_grad;
+  if (torch::get_num_threads() != kInferenceThreads) torch::set_num_threads(kInferenceThreads);
+  auto& models = impl_->models;
   const torch::Tensor peaks = heat * (heat == F::max_pool2d(heat.unsqueeze(0), F::MaxPool2dFuncOptions(3).stride(1).padding(1))[0]);
   const auto k = std::min<int64_t>(d.max_instances * 2, peaks.numel());
   const auto [scores, flat] = peaks.flatten().topk(k);
@@ -128,13 +163,13 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     std::array<float, 4> box;  // input pixels
   };
   std::vector<Candidate> kept;
-  const float lowest = in.wanted_class > 0 ? std::min(d.score_threshold, d.wanted_score) : d.score_threshold;
+  const float lowest = wanted_class > 0 ? std::min(d.score_threshold, d.wanted_score) : d.score_threshold;
   for (int64_t i = 0; i < k && static_cast<int>(kept.size()) < d.max_instances; ++i) {
     const float score = scores[i].item<float>();
     if (score < lowest) break;
     const int64_t idx = flat[i].item<int64_t>();
     const int cls = static_cast<int>(idx / hw);
-    if (score < d.score_threshold && s.class_ids[cls] != in.wanted_class) continue;
+    if (score < d.score_threshold && s.class_ids[cls] != wanted_class) continue;
     const int64_t y = (idx % hw) / w, xx = idx % w;
     const torch::Tensor ltrb = torch::exp(boxes.index({torch::indexing::Slice(), y, xx})) * net::kBoxUnit;
     const float cx = (xx + 0.5f) * net::kStride, cy = (y + 0.5f) * net::kStride;
@@ -166,7 +201,7 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     const float Wm = static_cast<float>(ms.input_width), Hm = static_cast<float>(ms.input_height);
     for (int v = 0; v < views; ++v) {
       const torch::Tensor seen = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
-      const torch::Tensor l = unflip(models[m]->masks(features[m], seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
+      const torch::Tensor l = unflip(models[m]->masks(f.features[m], seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
       logits = logits.defined() ? logits + l : l;
     }
   }
@@ -203,7 +238,7 @@ Instances NetSegmenter::segment(const SegmentInput& in) {
     inst.box = boundingBox(inst.full);
     if (inst.box.width > 0) result.push_back(std::move(inst));
   }
-  if (in.wanted_class > 0 && d.wanted_first_below > 0.f) result = wantedFirst(std::move(result), in.wanted_class, d.wanted_first_below);
+  if (wanted_class > 0 && d.wanted_first_below > 0.f) result = wantedFirst(std::move(result), wanted_class, d.wanted_first_below);
   return withoutRepeats(std::move(result), d.mask_nms_iou);
 }
 

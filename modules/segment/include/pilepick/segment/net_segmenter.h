@@ -52,6 +52,10 @@ struct NetDecode {
 /// \brief The files of a model list: one model file, or an ensemble's joined by ','.
 std::vector<std::string> modelFiles(const std::string& models);
 
+/// \brief What the network computed for one image (NetSegmenter::forward), to decode once
+/// or more: a second look for a wanted class needs no second pass through the network.
+struct NetForward;
+
 /// \brief Runs a trained model file.
 class NetSegmenter : public Segmenter {
 public:
@@ -64,7 +68,14 @@ public:
   /// differ in their last bits from one count to the next.
   explicit NetSegmenter(const std::string& model_paths, const NetDecode& decode = {});
   ~NetSegmenter() override;
+  /// \brief decode(*forward(input), input.wanted_class).
   Instances segment(const SegmentInput& input) override;
+  /// \brief The network's heatmaps, box maps and features for `input`'s images. Throws
+  /// std::invalid_argument when an image the model needs is missing.
+  std::shared_ptr<const NetForward> forward(const SegmentInput& input);
+  /// \brief The instances of a forward pass, those of `wanted_class` (> 0) kept down to
+  /// NetDecode::wanted_score; the same as segment() on the pass's input.
+  Instances decode(const NetForward& forward, int wanted_class);
   std::string name() const override { return "net"; }
   const NetShape& shape() const;
 
