@@ -66,6 +66,14 @@ TEST(DecideCli, TheBowlUnderTheCupGivesAGraspOfTheCupFirst) {
   EXPECT_EQ(d["picking_order"][0]["class"], "cup");
   EXPECT_EQ(d["picking_order"][1]["class"], "bowl");
   EXPECT_TRUE(fs::exists(out / "decision.png"));
+  // The judge's odds for every candidate: the cup, most likely right, before the bowl under it.
+  const json& picks = d["likely_picks"];
+  ASSERT_GE(picks.size(), 2u);
+  EXPECT_EQ(picks[0]["segment"], d["next_action"]["grasp"]["segment"]);
+  const auto bowl = std::find_if(picks.begin(), picks.end(), [](const json& p) { return p["class"] == "bowl"; });
+  ASSERT_NE(bowl, picks.end());
+  EXPECT_DOUBLE_EQ((*bowl)["useful"].get<double>(), 1.0);  // the target itself
+  EXPECT_GT(picks[0]["free"].get<double>(), (*bowl)["free"].get<double>());
 }
 
 TEST(DecideCli, AHiddenTargetGivesASweepInsideTheBin) {
@@ -164,6 +172,14 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
     }
     correct += pile["correct"].get<bool>();
     no_grasp += pile["action"] == "none" && !pile["next_object"].is_null();
+    // The named object is among the judge's candidates, and is right just when the pile is.
+    if (!pile["next_object"].is_null()) {
+      const json& picks = pile["likely_picks"];
+      const auto named = std::find_if(picks.begin(), picks.end(),
+                                      [&](const json& p) { return p["segment"] == pile["next_object"]["segment"]; });
+      ASSERT_NE(named, picks.end()) << line;
+      EXPECT_EQ((*named)["right"], pile["correct"]) << line;
+    }
     if (n == 0) first = pile;
   }
   EXPECT_EQ(n, 4);

@@ -173,6 +173,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +
             text::num("%.2f", picks[k].useful) + (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
   d.evidence.push_back(line);
+  for (const LikelyPick& c : picks) d.likely_picks.push_back({c.segment, c.free, c.useful});
   const int chooser = d.target;
   d.next_object = picks.front().segment;
   d.target = picks.front().toward;

@@ -117,8 +117,11 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
     action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", number(a.sweep.height)},
                        {"direction", vec(a.sweep.direction)}};
   }
-  json order = json::array();
+  json order = json::array(), picks = json::array();
   for (const int s : d.order) order.push_back({{"segment", s}, {"class", segments.at(s).class_name}});
+  for (const PickOdds& c : d.likely_picks)
+    picks.push_back({{"segment", c.segment}, {"class", segments.at(c.segment).class_name}, {"free", number(c.free)},
+                     {"useful", number(c.useful)}});
   const json out = {{"target", {{"class", d.target_class_name}, {"class_id", d.target_class_id}, {"segment", d.target}}},
                     {"next_action", action},
                     {"next_object", d.next_object},
@@ -127,6 +130,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
                     {"target_instances", instances},
                     {"blocking", blocking},
                     {"hiding_places", places},
+                    {"likely_picks", picks},
                     {"evidence", d.evidence},
                     {"summary", headline(d, segments)}};
   return out.dump(1) + "\n";

@@ -49,6 +49,7 @@ struct Pile {
   std::vector<TriangleMesh> obstacles;
   std::vector<std::vector<int>> blockers;
   std::vector<std::vector<int>> lift_blockers;  // blockers without mutual interlocks: what liftability asks
+  std::vector<std::string> classes;             // [i]: object i's class
   std::vector<double> visible_fraction;
   std::string target;
 };
@@ -113,6 +114,7 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
   pile.obstacles.push_back(binMesh(pile.scene.bin));
   pile.blockers = directBlockers(pile.meshes);
   pile.lift_blockers = withoutInterlocks(pile.blockers);
+  for (const auto& o : pile.scene.objects) pile.classes.push_back(o.class_name);
   for (std::size_t i = 0; i < pile.frame.objects.size(); ++i) {
     const std::size_t full = countPixels(pile.frame.objects[i].full);
     pile.visible_fraction.push_back(full ? static_cast<double>(countPixels(pile.frame.visibleMask(i))) / full : 0.0);
@@ -169,9 +171,7 @@ PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const D
   } else {
     // Which object the decision names, whether or not the gripper found a hold on it.
     const int g = objectOf(object_of, d.next_object);
-    std::vector<std::string> classes;
-    for (const auto& o : objects) classes.push_back(o.class_name);
-    t.correct_pick = rightPick(g, classes, pile.target, pile.blockers, pile.lift_blockers);
+    t.correct_pick = rightPick(g, pile.classes, pile.target, pile.blockers, pile.lift_blockers);
   }
   t.no_grasp = a.kind == ActionKind::None && d.next_object >= 0;
   if (a.kind == ActionKind::Grasp) {
@@ -224,8 +224,17 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
     if (s < 0 || s >= static_cast<int>(p.fusion.segments.size())) return nullptr;
     return {{"segment", s}, {"class", p.fusion.segments[s].class_name}, {"true_object", objectOf(object_of, s)}};
   };
-  nlohmann::json order = nlohmann::json::array();
+  nlohmann::json order = nlohmann::json::array(), picks = nlohmann::json::array();
   for (const int s : d.order) order.push_back(nameOf(s));
+  // Each candidate pick with whether taking it would have been right: where the right
+  // picks stood among the judge's odds.
+  for (const PickOdds& c : d.likely_picks) {
+    nlohmann::json pick = nameOf(c.segment);
+    pick["free"] = c.free;
+    pick["useful"] = c.useful;
+    pick["right"] = rightPick(objectOf(object_of, c.segment), pile.classes, pile.target, pile.blockers, pile.lift_blockers);
+    picks.push_back(std::move(pick));
+  }
   // The truth beside the decision, in true object indices: what blocks the target (the
   // one perception found, else the first of its class) and what blocks the named object.
   int target = objectOf(object_of, d.target);
@@ -235,9 +244,7 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
   if (target >= 0) {
     truth = {{"target_object", target}, {"target_blockers", pile.blockers[target]},
              {"target_all_blockers", allBlockers(pile.blockers, target)}};
-    nlohmann::json classes = nlohmann::json::array();
-    for (const auto& o : pile.scene.objects) classes.push_back(o.class_name);
-    truth["object_classes"] = classes;
+    truth["object_classes"] = pile.classes;
     truth["object_blockers"] = pile.blockers;
     truth["object_lift_blockers"] = pile.lift_blockers;
     const int named = objectOf(object_of, d.next_object);
@@ -257,7 +264,7 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
                          {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", score.grasp_failures},
-                         {"target_segment", d.target}, {"segment_objects", object_of}})
+                         {"target_segment", d.target}, {"segment_objects", object_of}, {"likely_picks", picks}})
       .dump();
 }
 

@@ -109,6 +109,13 @@ struct TargetInstance {
   double rank = 0;             ///< score * (1 - hidden_fraction): higher is chosen
 };
 
+/// \brief A segment as a candidate for the next pick, as a learned blocking judge weighs it.
+struct PickOdds {
+  int segment = -1;
+  double free = 1;    ///< P(nothing lies on it)
+  double useful = 0;  ///< P(it is a target or blocks one)
+};
+
 /// \brief Everything the decision-maker concluded for one frame and one target class.
 struct Decision {
   int target_class_id = 0;
@@ -124,6 +131,7 @@ struct Decision {
   /// nothing blocks it, else the preferred unblocked blocker); -1 when it sweeps or none is free.
   int next_object = -1;
   std::vector<HidingPlace> hiding_places;   ///< when the target is not seen, most probable first
+  std::vector<PickOdds> likely_picks;       ///< with a learned judge: every candidate pick, in the order tried
   std::vector<std::string> evidence;        ///< the reasoning, one line per step
 };
 
