@@ -27,10 +27,29 @@ NetShape tinyShape() {
   return s;
 }
 
+const Catalog& demoCatalog() {
+  static const Catalog c = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  return c;
+}
+
+// The demo scene, rendered once for every test that looks at it.
+const Frame& demoFrame() {
+  static const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), demoCatalog()), demoCatalog());
+  return f;
+}
+
+// Detections from 0.6, a wanted class's from 0.2: far enough apart that some class of the
+// demo scene shows only when wanted.
+NetDecode wantedFarBelow() {
+  NetDecode d;
+  d.score_threshold = 0.6f;
+  d.wanted_score = 0.2f;
+  return d;
+}
+
 // The demo scene rendered and shrunk to the tiny network's input (or another size).
 TrainSample demoSample(int width = 128, int height = 96) {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  const Frame& f = demoFrame();
   TrainSample t;
   t.rgb = resizeRgb(f.rgb, width, height);
   t.depth = resizeDepth(f.depth, width, height);
@@ -103,8 +122,7 @@ namespace {
 
 // The demo sample with which object is seen at each pixel, as weighing the occluded pixels needs.
 TrainSample demoSampleWithOwners() {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  const Frame& f = demoFrame();
   TrainSample t = demoSample();
   t.seen_owner = Image<std::uint8_t>(128, 96, 1, 0);
   for (std::size_t i = 0; i < f.objects.size(); ++i) {
@@ -236,8 +254,7 @@ Image<T> mirrored(const Image<T>& in) {
 // the mirrored frame gives the mirrored instances with the same scores. A wrong flip axis or
 // unswapped left/right box distances breaks the symmetry.
 TEST(Net, MirrorAverageIsMirrorSymmetric) {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  const Frame& f = demoFrame();
   for (const int views : {2, 4}) {
     NetDecode d;
     d.score_threshold = 0.1f;
@@ -261,8 +278,7 @@ TEST(Net, MirrorAverageIsMirrorSymmetric) {
 }
 
 TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
+  const Frame& f = demoFrame();
   NetDecode low;
   low.mask_threshold = 0.2f;
   NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), low);
@@ -285,11 +301,8 @@ TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
 // A wanted class is kept down to its own lower score, and nothing else changes: the same
 // detections with the same scores and masks, and only the wanted class's fainter ones more.
 TEST(Net, AWantedClassIsKeptDownToItsOwnScoreAndNothingElseChanges) {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
-  NetDecode d;
-  d.score_threshold = 0.6f;
-  d.wanted_score = 0.2f;
+  const Frame& f = demoFrame();
+  const NetDecode d = wantedFarBelow();
   NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
   const Instances strong = net.segment({&f.rgb, &f.depth, 0});
   // A class the strong detections lack but a 0.2 threshold finds.
@@ -326,16 +339,13 @@ TEST(Net, AWantedClassIsKeptDownToItsOwnScoreAndNothingElseChanges) {
 // A second look decodes the first pass again: the same instances, to the last pixel, as
 // running the network once more for the wanted class.
 TEST(Net, DecodingOnePassAgainGivesWhatASecondRunGives) {
-  const Catalog catalog = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  const Frame f = renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
-  NetDecode d;
-  d.score_threshold = 0.6f;
-  d.wanted_score = 0.2f;
+  const Frame& f = demoFrame();
+  NetDecode d = wantedFarBelow();
   d.wanted_first_below = 0.7f;
   NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
   const auto pass = net.forward({&f.rgb, &f.depth, 0});
   std::vector<int> wanted = {0};
-  for (const ObjectClass& c : catalog.classes()) wanted.push_back(c.id);
+  for (const ObjectClass& c : demoCatalog().classes()) wanted.push_back(c.id);
   const std::size_t plain = net.decode(*pass, 0).size();
   int more = 0;  // classes whose fainter detections join: the wanted decoding is exercised
   for (const int id : wanted) {
