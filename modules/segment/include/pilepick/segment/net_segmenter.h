@@ -73,8 +73,8 @@ public:
   /// \brief The network's heatmaps, box maps and features for `input`'s images. Throws
   /// std::invalid_argument when an image the model needs is missing.
   std::shared_ptr<const NetForward> forward(const SegmentInput& input);
-  /// \brief The instances of a forward pass, those of `wanted_class` (> 0) kept down to
-  /// NetDecode::wanted_score; the same as segment() on the pass's input.
+  /// \brief The instances of a forward pass of this segmenter, those of `wanted_class` (> 0)
+  /// kept down to NetDecode::wanted_score; the same as segment() on the pass's input.
   Instances decode(const NetForward& forward, int wanted_class);
   std::string name() const override { return "net"; }
   const NetShape& shape() const;
