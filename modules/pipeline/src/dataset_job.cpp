@@ -54,7 +54,7 @@ CameraModel viewCamera(const DatasetConfig& c, const Bin& bin, Rng& rng) {
   const CameraTilt t = randomTilt(c.max_tilt_deg, rng);
   const double roll = rng.uniform(0, 2 * M_PI);
   const Eigen::Vector3d target(rng.uniform(-1, 1) * c.target_jitter, rng.uniform(-1, 1) * c.target_jitter, 0);
-  return tiltedCamera(c.camera, bin, c.camera_distance, t.tilt_rad, t.azimuth_rad, target,
+  return tiltedCamera(c.camera, bin, c.camera_distance, t, target,
                       Eigen::Vector3d(std::cos(roll), std::sin(roll), 0));
 }
 

@@ -100,9 +100,8 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
     dropped.camera = defaultCamera(dropped.bin);
     if (cfg.camera_max_tilt_deg > 0) {
       Rng rng(seedFor(seed, 0xca3e));
-      const CameraTilt t = randomTilt(cfg.camera_max_tilt_deg, rng);
       const double distance = (dropped.bin.pose.inverse() * dropped.camera.pose.translation()).norm();
-      dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, t.tilt_rad, t.azimuth_rad);
+      dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, randomTilt(cfg.camera_max_tilt_deg, rng));
     }
     pile.scene_text = encodeScene(dropped);
     pile.scene = parseScene(pile.scene_text, "pile " + std::to_string(index), catalog);

@@ -175,11 +175,11 @@ CameraTilt randomTilt(double max_tilt_deg, Rng& rng) {
   return t;
 }
 
-CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, double tilt_rad,
-                         double azimuth_rad, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
+CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, const CameraTilt& tilt,
+                         const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
   CameraModel c = nominal;
-  const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::sin(tilt_rad) * std::cos(azimuth_rad),
-                                                                  std::sin(tilt_rad) * std::sin(azimuth_rad), std::cos(tilt_rad));
+  const double t = tilt.tilt_rad, a = tilt.azimuth_rad;
+  const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t));
   c.pose = bin.pose * lookAt(eye, target, up);
   return c;
 }

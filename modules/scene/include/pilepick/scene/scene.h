@@ -45,9 +45,6 @@ struct Scene {
 /// straight down, image top towards the bin's +y.
 CameraModel defaultCamera(const Bin& bin);
 
-/// \brief `nominal` moved to `distance` from `target` (bin frame), tilted `tilt_rad` from
-/// straight down towards `azimuth_rad` and aimed at `target`, image top turned towards
-/// `up` (bin frame, not parallel to the view): how real cameras stand over a bin.
 class Rng;
 
 /// \brief A direction to tilt a camera in, radians from straight down and about the bin's z.
@@ -61,8 +58,11 @@ struct CameraTilt {
 /// tilt, then the azimuth.
 CameraTilt randomTilt(double max_tilt_deg, Rng& rng);
 
-CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, double tilt_rad,
-                         double azimuth_rad, const Eigen::Vector3d& target = Eigen::Vector3d::Zero(),
+/// \brief `nominal` moved to `distance` from `target` (bin frame), tilted from straight down
+/// by `tilt` and aimed at `target`, image top turned towards `up` (bin frame, not parallel
+/// to the view): how real cameras stand over a bin.
+CameraModel tiltedCamera(const CameraModel& nominal, const Bin& bin, double distance, const CameraTilt& tilt,
+                         const Eigen::Vector3d& target = Eigen::Vector3d::Zero(),
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
 
 /// \brief Reads and validates a scene YAML file against `catalog`. Throws InputError
