@@ -370,6 +370,38 @@ TEST(BlockingModel, PairFeaturesTellWhoIsInTheWayOfWhoseGrasps) {
     EXPECT_EQ(at(BlockingParams{}, name), 0.0) << name;
 }
 
+// A long box leaning onto the end of the target: its seen part and full box stop 3 cm short
+// of the target's, and no mask overlaps, but the class shapes fitted to both meet.
+TEST(BlockingModel, FittedShapesThatMeetMakeACandidateWhereMasksAndBoxesDoNot) {
+  Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "leaning", {0.11, 0}, 0.06, 0.04, 0.03, 0.06)};
+  const OcclusionGraph graph{2, {}};
+  ShapeFits fits;
+  fits.fits.resize(2);
+  for (auto& f : fits.fits) f.fitted = true;
+  fits.blockers = fits.clear_blockers = {{}, {}};
+  fits.fits[0].mesh = transformed(shapes::box(0.10, 0.04, 0.03), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.015)));
+  auto candidates = [&](double leaning_from) {
+    // The leaning box's shape from x = leaning_from to its seen end at 0.14.
+    const double length = 0.14 - leaning_from;
+    fits.fits[1].mesh = transformed(shapes::box(length, 0.04, 0.03),
+                                    Eigen::Isometry3d(Eigen::Translation3d(leaning_from + 0.5 * length, 0, 0.045)));
+    fits.heights = {shapeHeights(fits.fits[0].mesh), shapeHeights(fits.fits[1].mesh)};
+    BlockingParams p;
+    p.shape_fits = &fits;
+    std::vector<std::pair<int, int>> out;
+    for (const auto& pair : blockingCandidates(segs, graph, p)) out.push_back({pair.blocker, pair.blocked});
+    return out;
+  };
+  EXPECT_TRUE(blockingCandidates(segs, graph, BlockingParams{}).empty());
+  // Its shape reaches 5 mm over the target's end: a candidate, only that way round (the
+  // target's shape is nowhere above the leaning one's).
+  EXPECT_EQ(candidates(0.045), (std::vector<std::pair<int, int>>{{1, 0}}));
+  // Beside it, a centimetre short of the end at the target's top height: still a candidate.
+  EXPECT_EQ(candidates(0.06), (std::vector<std::pair<int, int>>{{1, 0}}));
+  // Three centimetres short: the two do not touch.
+  EXPECT_TRUE(candidates(0.08).empty());
+}
+
 TEST(BlockingModel, PairFeaturesCarryWhatTheFittedShapesSay) {
   Segments segs{boxSegment(1, "target", {0, 0}, 0.10, 0.04, 0, 0.03), boxSegment(2, "on top", {0.0, 0}, 0.03, 0.08, 0.03, 0.06)};
   const OcclusionGraph graph{2, {edge(1, 0)}};

@@ -126,6 +126,12 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
   const Segment& t = segments[i];
   c.occlusion = graphEdge(graph, j, i);
   c.reverse = graphEdge(graph, i, j);
+  // A long object leaning onto the end of another can leave their masks and boxes apart,
+  // cut short where each is hidden; the class shapes fitted to both still meet.
+  const ShapeFits* fits = params.shape_fits;
+  if (fits && fits->heights.size() == segments.size() && !fits->heights[j].empty() && !fits->heights[i].empty())
+    c.shapes_near = shapeOverShape(fits->heights[j], fits->heights[i], kShapeMargin, kShapeElevated, kShapesNear).nearest <
+                    kShapesNear;
   if (!b.hidden() && !t.hidden() && footprint::valid(t.full_box)) {
     const footprint::Polygon area = footprint::ofBox(t.full_box, params.over_margin);
     const double top = topHeight(t);

@@ -27,10 +27,17 @@ struct PairCheck {
   bool box_valid = false;
   bool box_trusted = false;  // not under i by the graph
   double height_above = 0;   // j's top above the corridor's base (m)
+  bool shapes_near = false;  // j's fitted shape reaches above i's, or up beside it within kShapesNear
 
   // Worth a learned judge's look: any evidence at all that the two touch from above.
-  bool candidate() const { return occlusion || reverse || corridor_points > 0 || (box_valid && box_overlap > 0); }
+  bool candidate() const {
+    return occlusion || reverse || corridor_points > 0 || (box_valid && box_overlap > 0) || shapes_near;
+  }
 };
+
+// How near (m) one fitted shape may come beside another, at its top's height, and still be
+// worth the judge's look.
+constexpr double kShapesNear = 0.015;
 
 // The lift corridor: the blocked segment's footprint extruded upwards above its top. A
 // segment nothing of which is seen has no top of its own: whatever is seen over its
