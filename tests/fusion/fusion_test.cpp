@@ -117,8 +117,11 @@ TEST(Fusion, VisibleMasksAreTakenAsGiven) {
   Instances inst = fullMasksOnly(f);
   for (std::size_t i = 0; i < inst.size(); ++i) inst[i].visible = f.visibleMask(i);
   const Image<std::uint16_t> owners = assignSurfaces(depthOfCloud(f.cloud), inst);
-  for (std::size_t p = 0; p < owners.pixels(); ++p)
-    if (std::isfinite(f.depth.data[p]) && f.visible.data[p]) ASSERT_EQ(owners.data[p], f.visible.data[p]) << p;
+  for (std::size_t p = 0; p < owners.pixels(); ++p) {
+    if (std::isfinite(f.depth.data[p]) && f.visible.data[p]) {
+      ASSERT_EQ(owners.data[p], f.visible.data[p]) << p;
+    }
+  }
 }
 
 TEST(Fusion, AnEmptyMaskGivesAHiddenSegmentAndNoEdge) {
