@@ -126,12 +126,6 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
   const Segment& t = segments[i];
   c.occlusion = graphEdge(graph, j, i);
   c.reverse = graphEdge(graph, i, j);
-  // A long object leaning onto the end of another can leave their masks and boxes apart,
-  // cut short where each is hidden; the class shapes fitted to both still meet.
-  const ShapeFits* fits = params.shape_fits;
-  if (fits && fits->heights.size() == segments.size() && !fits->heights[j].empty() && !fits->heights[i].empty())
-    c.shapes_near = shapeOverShape(fits->heights[j], fits->heights[i], kShapeMargin, kShapeElevated, kShapesNear).nearest <
-                    kShapesNear;
   if (!b.hidden() && !t.hidden() && footprint::valid(t.full_box)) {
     const footprint::Polygon area = footprint::ofBox(t.full_box, params.over_margin);
     const double top = topHeight(t);
@@ -146,19 +140,28 @@ PairCheck checkPair(int j, int i, const Segments& segments, const OcclusionGraph
       c.over_rise_high = rise[rise.size() * 9 / 10];
     }
   }
-  if (corridor.area_m2 <= 0) return c;
-  c.corridor_points = pointsOver(b, corridor.area, corridor.floor);
-  // The full box catches the hidden part of an object lying across the target. It is not
-  // trusted when the graph says the target covers it: then it lies below, and its box only
-  // rises above the target's top elsewhere.
-  const OrientedBox& bb = extentBox(b);
-  const footprint::Polygon fb = footprint::ofBox(bb);
-  const double smaller = std::min(footprint::area(fb), corridor.area_m2);
-  if (smaller > 0) c.box_overlap = footprint::area(footprint::intersect(fb, corridor.area)) / smaller;
-  c.box_valid = footprint::valid(bb);
-  c.box_rise = c.box_valid ? footprint::top(bb) - corridor.floor : 0.0;
-  c.box_trusted = !covers(graph, i, j);
-  c.height_above = topHeight(b) - corridor.base;
+  if (corridor.area_m2 > 0) {
+    c.corridor_points = pointsOver(b, corridor.area, corridor.floor);
+    // The full box catches the hidden part of an object lying across the target. It is not
+    // trusted when the graph says the target covers it: then it lies below, and its box only
+    // rises above the target's top elsewhere.
+    const OrientedBox& bb = extentBox(b);
+    const footprint::Polygon fb = footprint::ofBox(bb);
+    const double smaller = std::min(footprint::area(fb), corridor.area_m2);
+    if (smaller > 0) c.box_overlap = footprint::area(footprint::intersect(fb, corridor.area)) / smaller;
+    c.box_valid = footprint::valid(bb);
+    c.box_rise = c.box_valid ? footprint::top(bb) - corridor.floor : 0.0;
+    c.box_trusted = !covers(graph, i, j);
+    c.height_above = topHeight(b) - corridor.base;
+  }
+  // A long object leaning onto the end of another can leave their masks and boxes apart,
+  // cut short where each is hidden; the class shapes fitted to both still meet. Looked at
+  // only when nothing else makes the pair a candidate: the judge measures the shapes anyway.
+  const ShapeFits* fits = params.shape_fits;
+  if (!c.candidate() && fits && fits->heights.size() == segments.size() && !fits->heights[j].empty() &&
+      !fits->heights[i].empty())
+    c.shapes_near = shapeOverShape(fits->heights[j], fits->heights[i], kShapeMargin, kShapeElevated, kShapesNear).nearest <
+                    kShapesNear;
   return c;
 }
 

@@ -27,7 +27,9 @@ struct PairCheck {
   bool box_valid = false;
   bool box_trusted = false;  // not under i by the graph
   double height_above = 0;   // j's top above the corridor's base (m)
-  bool shapes_near = false;  // j's fitted shape reaches above i's, or up beside it within kShapesNear
+  // j's fitted shape reaches above i's, or up beside it within kShapesNear; measured only
+  // when nothing else makes the pair a candidate.
+  bool shapes_near = false;
 
   // Worth a learned judge's look: any evidence at all that the two touch from above.
   bool candidate() const {
