@@ -11,6 +11,7 @@ add_executable(pilepick
   render_command.cpp
   segment_command.cpp
   train_blocking_command.cpp
+  train_picks_command.cpp
   train_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)

@@ -21,6 +21,7 @@ void addPile(CLI::App& app);
 void addDataset(CLI::App& app);
 void addTrain(CLI::App& app);
 void addTrainBlocking(CLI::App& app);
+void addTrainPicks(CLI::App& app);
 void addSegment(CLI::App& app);
 void addEval(CLI::App& app);
 void addPerceive(CLI::App& app);

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addDataset(app);
   pilepick::cli::addTrain(app);
   pilepick::cli::addTrainBlocking(app);
+  pilepick::cli::addTrainPicks(app);
   pilepick::cli::addSegment(app);
   pilepick::cli::addEval(app);
   pilepick::cli::addPerceive(app);

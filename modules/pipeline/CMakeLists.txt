@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 pilepick_module(pipeline
   src/blocking_model_file.cpp
   src/blocking_training.cpp
+  src/pick_ranker_training.cpp
   src/dataset_job.cpp
   src/decision_eval_job.cpp
   src/decide_job.cpp

@@ -722,3 +722,52 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   EXPECT_NE(r.err.find("short.json: members[1].w2: expected a list of 2 numbers"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+// The candidate picks of records train a pick ranker, which travels in the judge's file and
+// then orders the picks of every decision made with that judge.
+TEST(TrainPicksCli, RecordsTrainARankerThatTheJudgeCarriesIntoTheDecisions) {
+  const TempDir dir;
+  const fs::path piles = dir.path() / "piles";
+  CliResult r = runPilepick("eval-decisions --config " + sourcePath("configs/eval/smoke.yaml") + " --out " + piles.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path records = piles / "decisions_piles.jsonl", judge = dir.path() / "ranked.json";
+  const std::string judge_in = sourcePath("datasets/models/blocking-oracle.json");
+  r = runPilepick("train-picks --segmenter oracle --records " + records.string() + " --judge " + judge_in + " --out " + judge.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("candidate picks of 4 piles"), std::string::npos) << r.out;
+  const json saved = load(judge), original = load(judge_in);
+  ASSERT_TRUE(saved.contains("pick_ranker"));
+  EXPECT_EQ(saved["pick_ranker"]["hidden"], 0);
+  EXPECT_EQ(saved["pick_ranker"]["features"].size(), saved["pick_ranker"]["w2"].size());
+  json without = saved;
+  without.erase("pick_ranker");
+  EXPECT_EQ(without, original);  // the judge itself is untouched
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + judge.string() + " --out " + (dir.path() / "d").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(load(dir.path() / "d" / "decision.json").dump().find("then P right by the judge's pick ranker"), std::string::npos);
+
+  // Records that cannot train one, and a ranker that takes what nobody computes.
+  std::ifstream in(records);
+  std::string first;
+  ASSERT_TRUE(std::getline(in, first));
+  json pile = json::parse(first);
+  ASSERT_FALSE(pile["likely_picks"].empty());
+  pile["likely_picks"][0]["features"].erase(0);
+  const fs::path out = dir.path() / "bad.json";
+  auto rejects = [&](const std::string& records_file, const std::string& what) {
+    const CliResult bad = runPilepick("train-picks --segmenter oracle --records " + records_file + " --judge " + judge_in + " --out " + out.string(), dir);
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+    EXPECT_NE(bad.err.find(what), std::string::npos) << bad.err;
+    EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+    EXPECT_FALSE(fs::exists(out));
+  };
+  rejects(dir.write("short.jsonl", pile.dump() + "\n"), "short.jsonl: line 1: likely_picks[0] does not hold the");
+  rejects(dir.write("cut.jsonl", first.substr(0, first.size() / 2) + "\n"), "cut.jsonl: line 1: not JSON");
+  rejects(dir.write("empty.jsonl", ""), "empty.jsonl: likely_picks: no candidate pick of the segmenter oracle");
+  json unknown = saved;
+  unknown["pick_ranker"]["features"][0] = "x_ray";
+  r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("unknown.json", unknown.dump()) + " --out " + out.string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown.json: pick_ranker.features: takes x_ray, a pick feature"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

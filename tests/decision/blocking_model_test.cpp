@@ -526,6 +526,46 @@ TEST(LikelyPicks, TheTopOfAChainIsMostProbablyRight) {
   for (const auto& p : picks) EXPECT_EQ(p.toward, 0);
 }
 
+// A pick ranker over the picks' features orders them by its own probability, which is then
+// each pick's score: here one that trusts targets above all.
+TEST(LikelyPicks, APickRankerOrdersThePicksByItsProbability) {
+  const Segments segs = chainOfThree();
+  const OcclusionGraph graph{3, {edge(2, 1), edge(1, 0)}};
+  BlockingModel judge = occlusionJudge();
+  BlockingParams params;
+  params.model = &judge;
+  const auto plain = likelyPicks({0}, segs, graph, params);
+  ASSERT_EQ(plain.front().segment, 2);
+  const auto& names = pickFeatureNames();
+  auto at = [&](const char* name) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()); };
+  for (const auto& p : plain) {
+    ASSERT_EQ(p.features.size(), names.size());
+    EXPECT_EQ(p.features[at("is_target")], p.segment == 0 ? 1.0 : 0.0);
+    EXPECT_EQ(p.features[at("chain_steps")], p.segment == 0 ? 0.0 : p.segment == 1 ? 1.0 : 2.0);
+    EXPECT_NEAR(p.features[at("log_free")], std::log(p.free), 1e-9);
+    EXPECT_EQ(p.features[at("targets")], 1.0);
+  }
+  const auto n = static_cast<Eigen::Index>(names.size());
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  w[static_cast<Eigen::Index>(at("is_target"))] = 4;
+  judge.setPickRanker(BlockingModel(names, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n), Eigen::MatrixXd(0, n),
+                                    Eigen::VectorXd(), w, -2));
+  const auto ranked = likelyPicks({0}, segs, graph, params);
+  ASSERT_EQ(ranked.size(), 3u);
+  EXPECT_EQ(ranked.front().segment, 0);
+  EXPECT_NEAR(ranked.front().score, 1 / (1 + std::exp(-2.0)), 1e-12);
+  for (const auto& p : ranked) EXPECT_EQ(p.rank, p.score);
+  // Free and useful are still the judge's.
+  for (const auto& p : ranked)
+    for (const auto& q : plain)
+      if (p.segment == q.segment) {
+        EXPECT_EQ(p.free, q.free);
+        EXPECT_EQ(p.useful, q.useful);
+      }
+  judge.setPickRanker(std::nullopt);
+  EXPECT_EQ(likelyPicks({0}, segs, graph, params).front().segment, 2);
+}
+
 TEST(LikelyPicks, AnotherSegmentOfTheClassThatIsFreeIsAsGoodAsTheTarget) {
   // Tuna can on mint box on sponge, and a second sponge (3) lying free beside them.
   Segments segs = chainOfThree();

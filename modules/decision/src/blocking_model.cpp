@@ -137,6 +137,10 @@ void BlockingModel::setUsefulExponent(std::optional<double> exponent) {
   useful_exponent_ = exponent;
 }
 
+void BlockingModel::setPickRanker(std::optional<BlockingModel> ranker) {
+  pick_ranker_ = ranker ? std::make_shared<const BlockingModel>(std::move(*ranker)) : nullptr;
+}
+
 void BlockingModel::readFrom(const std::vector<std::string>& given) {
   std::vector<int> columns;
   for (const auto& f : features_) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pilepick/decision/blocking_model.h"
 #include "pilepick/decision/fitted_grasps.h"
 #include "pilepick/decision/grasp_ways.h"
 #include "pilepick/decision/likely_picks.h"
@@ -167,13 +168,16 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
   for (const TargetInstance& t : d.instances)
     if (targets.empty() || t.rank >= params_.other_target_min_rank_share * d.instances.front().rank) targets.push_back(t.segment);
   const std::vector<LikelyPick> picks = likelyPicks(targets, segments, graph, blocking);
-  std::string line = "most likely to take next (P free x P target or blocking it, ranked with the latter ^ " +
-                     text::num("%.2f", blocking.useful_exponent) + "):";
+  const bool ranked = blocking.model->pickRanker() != nullptr;
+  std::string line = ranked ? std::string("most likely to take next (P free x P target or blocking it, then P right by the judge's pick ranker):")
+                            : "most likely to take next (P free x P target or blocking it, ranked with the latter ^ " +
+                                  text::num("%.2f", blocking.useful_exponent) + "):";
   for (std::size_t k = 0; k < picks.size() && k < 4; ++k)
     line += " " + text::segment(segments, picks[k].segment) + " " + text::num("%.2f", picks[k].free) + " x " +
-            text::num("%.2f", picks[k].useful) + (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
+            text::num("%.2f", picks[k].useful) + (ranked ? " -> " + text::num("%.2f", picks[k].score) : std::string()) +
+            (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
   d.evidence.push_back(line);
-  for (const LikelyPick& c : picks) d.likely_picks.push_back({c.segment, c.free, c.useful});
+  for (const LikelyPick& c : picks) d.likely_picks.push_back({c.segment, c.free, c.useful, c.features});
   const int chooser = d.target;
   d.next_object = picks.front().segment;
   d.target = picks.front().toward;

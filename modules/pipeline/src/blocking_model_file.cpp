@@ -11,6 +11,7 @@
 #include "pilepick/core/error.h"
 #include "pilepick/core/read_file.h"
 #include "pilepick/decision/blocking.h"
+#include "pilepick/decision/likely_picks.h"
 
 namespace pilepick {
 namespace {
@@ -43,13 +44,13 @@ double numberOf(const nlohmann::json& j, const std::string& path, const std::str
 nlohmann::json listOf(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 // The trees of a "pilepick blocking model 3" file over `n` features.
-BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::Index n) {
+BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, const std::string& at, Eigen::Index n) {
   BoostedTrees trees;
-  trees.base = numberOf(fieldOf(j, path, "", "base"), path, "base");
-  const nlohmann::json& list = fieldOf(j, path, "", "trees");
-  if (!list.is_array() || list.size() > 100000) throw InputError(path, "trees", "expected a list of at most 100000 trees");
+  trees.base = numberOf(fieldOf(j, path, at, "base"), path, at + "base");
+  const nlohmann::json& list = fieldOf(j, path, at, "trees");
+  if (!list.is_array() || list.size() > 100000) throw InputError(path, at + "trees", "expected a list of at most 100000 trees");
   for (std::size_t k = 0; k < list.size(); ++k) {
-    const std::string where = "trees[" + std::to_string(k) + "]";
+    const std::string where = at + "trees[" + std::to_string(k) + "]";
     if (!list[k].is_array() || list[k].empty() || list[k].size() > 65536)
       throw InputError(path, where, "expected a list of 1 to 65536 nodes");
     RegressionTree tree;
@@ -70,9 +71,114 @@ BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::In
   try {
     trees.check(static_cast<int>(n));
   } catch (const std::invalid_argument& e) {
-    throw InputError(path, "trees", e.what());
+    throw InputError(path, at + "trees", e.what());
   }
   return trees;
+}
+
+// The model held by object `j` (the whole file, or its "pick_ranker"), over features that
+// must be among `names`; `where` prefixes its fields in errors.
+BlockingModel modelOf(const nlohmann::json& j, const std::string& path, const std::string& where,
+                      const std::vector<std::string>& names, const char* kind) {
+  if (!j.is_object()) throw InputError(path, where, "expected an object");
+  const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
+  if (format != kFormat && format != kFormatMembers && format != kFormatTrees)
+    throw InputError(path, where + "format", std::string("expected \"") + kFormat + "\", \"" + kFormatMembers + "\" or \"" +
+                                                 kFormatTrees + "\"");
+  if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, where + "features", "missing");
+  std::vector<std::string> features;
+  for (const auto& f : j["features"]) {
+    if (!f.is_string()) throw InputError(path, where + "features", "holds a value that is not a name");
+    features.push_back(f.get<std::string>());
+  }
+  for (const auto& f : features)
+    if (std::find(names.begin(), names.end(), f) == names.end())
+      throw InputError(path, where + "features", "takes " + f + ", a " + kind + " feature this pilepick does not compute; train it again");
+  const Eigen::Index n = static_cast<Eigen::Index>(features.size());
+  const Eigen::VectorXd mean = vectorOf(fieldOf(j, path, where, "mean"), path, where + "mean", n);
+  const Eigen::VectorXd scale = vectorOf(fieldOf(j, path, where, "scale"), path, where + "scale", n);
+  if (!(scale.array() > 0).all()) throw InputError(path, where + "scale", "holds a value that is not positive");
+  std::optional<double> exponent;
+  if (j.contains("useful_exponent")) {
+    exponent = numberOf(j["useful_exponent"], path, where + "useful_exponent");
+    if (!isUsefulExponent(*exponent)) throw InputError(path, where + "useful_exponent", "must be in (0, 4]");
+  }
+  // One perceptron's weights, from the top of the object or from one entry of "members".
+  auto perceptron = [&](const nlohmann::json& o, const std::string& at) {
+    const int hidden = o.is_object() && o.contains("hidden") && o["hidden"].is_number_integer()
+                           ? static_cast<int>(std::clamp<long long>(o["hidden"].get<long long>(), -1, 1025))
+                           : -1;
+    if (hidden < 0 || hidden > 1024) throw InputError(path, at + "hidden", "must be in 0..1024");
+    BlockingPerceptron m;
+    m.w1.resize(hidden, n);
+    const nlohmann::json& rows = fieldOf(o, path, at, "w1");
+    if (!rows.is_array() || static_cast<int>(rows.size()) != hidden)
+      throw InputError(path, at + "w1", "expected " + std::to_string(hidden) + " rows");
+    for (int r = 0; r < hidden; ++r) m.w1.row(r) = vectorOf(rows[r], path, at + "w1", n).transpose();
+    m.b1 = vectorOf(fieldOf(o, path, at, "b1"), path, at + "b1", hidden);
+    m.w2 = vectorOf(fieldOf(o, path, at, "w2"), path, at + "w2", hidden ? hidden : n);
+    m.b2 = numberOf(fieldOf(o, path, at, "b2"), path, at + "b2");
+    return m;
+  };
+  // The perceptrons of format 1 (one, at the top) or 2 ("members").
+  auto members = [&] {
+    if (format == kFormat) return std::vector<BlockingPerceptron>{perceptron(j, where)};
+    std::vector<BlockingPerceptron> out;
+    const nlohmann::json& list = fieldOf(j, path, where, "members");
+    if (!list.is_array() || list.empty() || list.size() > 64)
+      throw InputError(path, where + "members", "expected a list of 1 to 64 perceptrons");
+    for (std::size_t k = 0; k < list.size(); ++k)
+      out.push_back(perceptron(list[k], where + "members[" + std::to_string(k) + "]."));
+    return out;
+  };
+  BlockingModel model = format == kFormatTrees ? BlockingModel(features, mean, scale, treesOf(j, path, where, n))
+                                               : BlockingModel(features, mean, scale, members());
+  model.setUsefulExponent(exponent);
+  model.readFrom(names);
+  return model;
+}
+
+nlohmann::json weightsOf(const BlockingPerceptron& m) {
+  nlohmann::json w1 = nlohmann::json::array();
+  for (int r = 0; r < m.hidden(); ++r) w1.push_back(listOf(m.w1.row(r).transpose()));
+  return nlohmann::json{{"hidden", m.hidden()}, {"w1", w1}, {"b1", listOf(m.b1)}, {"w2", listOf(m.w2)}, {"b2", m.b2}};
+}
+
+// A node: [value] (a leaf) or [feature, threshold, left, right] (a split).
+nlohmann::json nodesOf(const RegressionTree& t) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const TreeNode& node : t)
+    nodes.push_back(node.feature < 0 ? nlohmann::json::array({node.value})
+                                     : nlohmann::json::array({node.feature, node.threshold, node.left, node.right}));
+  return nodes;
+}
+
+// A model's file but for a tree model's trees, which saveBlockingModel lays out one per line.
+nlohmann::json headOf(const BlockingModel& model) {
+  nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
+  if (model.usefulExponent()) j["useful_exponent"] = *model.usefulExponent();
+  if (const BoostedTrees* trees = model.trees()) {
+    j["format"] = kFormatTrees;
+    j["base"] = trees->base;
+  } else if (model.members().size() == 1) {
+    j["format"] = kFormat;
+    j.update(weightsOf(model.members().front()));
+  } else {
+    j["format"] = kFormatMembers;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& m : model.members()) list.push_back(weightsOf(m));
+    j["members"] = list;
+  }
+  return j;
+}
+
+nlohmann::json jsonOf(const BlockingModel& model) {
+  nlohmann::json j = headOf(model);
+  if (const BoostedTrees* trees = model.trees()) {
+    j["trees"] = nlohmann::json::array();
+    for (const RegressionTree& t : trees->trees) j["trees"].push_back(nodesOf(t));
+  }
+  return j;
 }
 
 }  // namespace
@@ -80,96 +186,25 @@ BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, Eigen::In
 BlockingModel loadBlockingModel(const std::string& path) {
   const nlohmann::json j = nlohmann::json::parse(readWholeFile(path), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not JSON");
-  const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
-  if (format != kFormat && format != kFormatMembers && format != kFormatTrees)
-    throw InputError(path, "format", std::string("expected \"") + kFormat + "\", \"" + kFormatMembers + "\" or \"" +
-                                         kFormatTrees + "\"");
-  if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, "features", "missing");
-  std::vector<std::string> features;
-  for (const auto& f : j["features"]) {
-    if (!f.is_string()) throw InputError(path, "features", "holds a value that is not a name");
-    features.push_back(f.get<std::string>());
-  }
-  for (const auto& f : features)
-    if (std::find(blockingFeatureNames().begin(), blockingFeatureNames().end(), f) == blockingFeatureNames().end())
-      throw InputError(path, "features", "takes " + f + ", a pair feature this pilepick does not compute; train it again");
-  const Eigen::Index n = static_cast<Eigen::Index>(features.size());
-  const Eigen::VectorXd mean = vectorOf(fieldOf(j, path, "", "mean"), path, "mean", n);
-  const Eigen::VectorXd scale = vectorOf(fieldOf(j, path, "", "scale"), path, "scale", n);
-  if (!(scale.array() > 0).all()) throw InputError(path, "scale", "holds a value that is not positive");
-  std::optional<double> exponent;
-  if (j.contains("useful_exponent")) {
-    exponent = numberOf(j["useful_exponent"], path, "useful_exponent");
-    if (!isUsefulExponent(*exponent)) throw InputError(path, "useful_exponent", "must be in (0, 4]");
-  }
-  // One perceptron's weights, from the top of the file or from one entry of "members".
-  auto perceptron = [&](const nlohmann::json& o, const std::string& where) {
-    const int hidden = o.is_object() && o.contains("hidden") && o["hidden"].is_number_integer()
-                           ? static_cast<int>(std::clamp<long long>(o["hidden"].get<long long>(), -1, 1025))
-                           : -1;
-    if (hidden < 0 || hidden > 1024) throw InputError(path, where + "hidden", "must be in 0..1024");
-    BlockingPerceptron m;
-    m.w1.resize(hidden, n);
-    const nlohmann::json& rows = fieldOf(o, path, where, "w1");
-    if (!rows.is_array() || static_cast<int>(rows.size()) != hidden)
-      throw InputError(path, where + "w1", "expected " + std::to_string(hidden) + " rows");
-    for (int r = 0; r < hidden; ++r) m.w1.row(r) = vectorOf(rows[r], path, where + "w1", n).transpose();
-    m.b1 = vectorOf(fieldOf(o, path, where, "b1"), path, where + "b1", hidden);
-    m.w2 = vectorOf(fieldOf(o, path, where, "w2"), path, where + "w2", hidden ? hidden : n);
-    m.b2 = numberOf(fieldOf(o, path, where, "b2"), path, where + "b2");
-    return m;
-  };
-  // The perceptrons of format 1 (one, at the top) or 2 ("members").
-  auto members = [&] {
-    if (format == kFormat) return std::vector<BlockingPerceptron>{perceptron(j, "")};
-    std::vector<BlockingPerceptron> out;
-    const nlohmann::json& list = fieldOf(j, path, "", "members");
-    if (!list.is_array() || list.empty() || list.size() > 64) throw InputError(path, "members", "expected a list of 1 to 64 perceptrons");
-    for (std::size_t k = 0; k < list.size(); ++k) out.push_back(perceptron(list[k], "members[" + std::to_string(k) + "]."));
-    return out;
-  };
-  BlockingModel model = format == kFormatTrees ? BlockingModel(features, mean, scale, treesOf(j, path, n))
-                                               : BlockingModel(features, mean, scale, members());
-  model.setUsefulExponent(exponent);
-  model.readFrom(blockingFeatureNames());
+  BlockingModel model = modelOf(j, path, "", blockingFeatureNames(), "pair");
+  if (j.contains("pick_ranker")) model.setPickRanker(modelOf(j["pick_ranker"], path, "pick_ranker.", pickFeatureNames(), "pick"));
   return model;
 }
 
 void saveBlockingModel(const BlockingModel& model, const std::string& path) {
-  auto weights = [](const BlockingPerceptron& m) {
-    nlohmann::json w1 = nlohmann::json::array();
-    for (int r = 0; r < m.hidden(); ++r) w1.push_back(listOf(m.w1.row(r).transpose()));
-    return nlohmann::json{{"hidden", m.hidden()}, {"w1", w1}, {"b1", listOf(m.b1)}, {"w2", listOf(m.w2)}, {"b2", m.b2}};
-  };
-  nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
-  if (model.usefulExponent()) j["useful_exponent"] = *model.usefulExponent();
-  if (const BoostedTrees* trees = model.trees()) {
-    j["format"] = kFormatTrees;
-    j["base"] = trees->base;
-    // One tree per line: indenting every number would make the file several times larger.
-    std::string list;
-    for (const RegressionTree& t : trees->trees) {
-      nlohmann::json nodes = nlohmann::json::array();
-      for (const TreeNode& node : t)
-        nodes.push_back(node.feature < 0 ? nlohmann::json::array({node.value})
-                                         : nlohmann::json::array({node.feature, node.threshold, node.left, node.right}));
-      list += (list.empty() ? "\n  " : ",\n  ") + nodes.dump();
-    }
-    std::string text = j.dump(1);
-    text.insert(text.rfind("\n}"), ",\n \"trees\": [" + list + "\n ]");
-    writeFileAtomically(path, text + "\n");
+  nlohmann::json j = headOf(model);
+  if (const BlockingModel* ranker = model.pickRanker()) j["pick_ranker"] = jsonOf(*ranker);
+  const BoostedTrees* trees = model.trees();
+  if (!trees) {
+    writeFileAtomically(path, j.dump(1) + "\n");
     return;
   }
-  if (model.members().size() == 1) {
-    j["format"] = kFormat;
-    j.update(weights(model.members().front()));
-  } else {
-    j["format"] = kFormatMembers;
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& m : model.members()) list.push_back(weights(m));
-    j["members"] = list;
-  }
-  writeFileAtomically(path, j.dump(1) + "\n");
+  // One tree per line: indenting every number would make the file several times larger.
+  std::string list;
+  for (const RegressionTree& t : trees->trees) list += (list.empty() ? "\n  " : ",\n  ") + nodesOf(t).dump();
+  std::string text = j.dump(1);
+  text.insert(text.rfind("\n}"), ",\n \"trees\": [" + list + "\n ]");
+  writeFileAtomically(path, text + "\n");
 }
 
 }  // namespace pilepick

@@ -114,6 +114,7 @@ struct PickOdds {
   int segment = -1;
   double free = 1;    ///< P(nothing lies on it)
   double useful = 0;  ///< P(it is a target or blocks one)
+  std::vector<double> features;  ///< what a pick ranker weighs (pickFeatureNames)
 };
 
 /// \brief Everything the decision-maker concluded for one frame and one target class.

@@ -4,6 +4,7 @@
 /// another, from the evidence BlockingPair carries. Small perceptrons (one tanh layer, or
 /// none: logistic regression) averaged, or boosted trees, trained on simulated piles whose
 /// true shapes say which objects really block which.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,6 +71,12 @@ public:
   /// \brief Throws std::invalid_argument unless isUsefulExponent.
   void setUsefulExponent(std::optional<double> exponent);
 
+  /// \brief The model that ranks the candidate picks of this judge, P(taking it is right) from
+  /// pickFeatureNames(); null when the picks are ranked by P(free) x P(useful) ^ e. It is
+  /// fitted on picks this judge weighed, so it travels in the judge's file.
+  const BlockingModel* pickRanker() const { return pick_ranker_.get(); }
+  void setPickRanker(std::optional<BlockingModel> ranker);
+
 private:
   std::vector<std::string> features_;
   std::vector<int> columns_;  // [k]: where feature k is in the vectors given; empty: in order
@@ -78,6 +85,7 @@ private:
   std::vector<BlockingPerceptron> members_;
   std::optional<BoostedTrees> trees_;
   std::optional<double> useful_exponent_;
+  std::shared_ptr<const BlockingModel> pick_ranker_;
 };
 
 /// \brief How fitBlockingModel trains.

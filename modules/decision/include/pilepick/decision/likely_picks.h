@@ -4,6 +4,7 @@
 /// right to take: free of blockers, and the target or blocking it. Thresholding each pair
 /// first and reasoning on the surviving edges loses what the probabilities say: a target
 /// blocked at 0.51 and a blocker free at 0.49 look alike.
+#include <string>
 #include <vector>
 
 #include "pilepick/core/occlusion_graph.h"
@@ -18,9 +19,13 @@ struct LikelyPick {
   double free = 1;    ///< P(nothing lies on it): the product of 1 - P(j blocks it) over the other segments
   double useful = 0;  ///< P(it is a target or blocks one): 1 for a target, else the most probable chain of blocking pairs to one
   int toward = -1;    ///< the target that chain ends at: the segment itself when it is a target
-  double score = 0;   ///< free x useful: the probability that taking it is right
-  double rank = 0;    ///< free x useful ^ BlockingParams::useful_exponent: what the picks are ordered by
+  double score = 0;   ///< the probability that taking it is right: free x useful, or the judge's pick ranker's
+  double rank = 0;    ///< what the picks are ordered by: free x useful ^ BlockingParams::useful_exponent, or `score` with a pick ranker
+  std::vector<double> features;  ///< in the order of pickFeatureNames(): what a pick ranker weighs
 };
+
+/// \brief The names of LikelyPick::features, in order.
+const std::vector<std::string>& pickFeatureNames();
 
 /// \brief The targets and every segment with a chain of candidate pairs into one of them, by
 /// rank, highest first (ties: a target, then the lower index). The targets are every segment

@@ -1,0 +1,97 @@
+#include "pilepick/pipeline/pick_ranker_training.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/core/error.h"
+#include "pilepick/decision/likely_picks.h"
+
+namespace pilepick {
+
+PickRows readPickRecords(const std::vector<std::string>& records, const std::string& segmenter) {
+  const std::size_t n = pickFeatureNames().size();
+  PickRows rows;
+  for (const auto& path : records) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "", "cannot open the records");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      const std::string where = "line " + std::to_string(number);
+      if (line.empty()) continue;
+      const nlohmann::json r = nlohmann::json::parse(line, nullptr, false);
+      if (r.is_discarded() || !r.is_object()) throw InputError(path, where, "not JSON");
+      if (!r.contains("segmenter") || r["segmenter"] != segmenter) continue;
+      if (!r.contains("likely_picks") || !r["likely_picks"].is_array()) continue;
+      const nlohmann::json& picks = r["likely_picks"];
+      for (std::size_t k = 0; k < picks.size(); ++k) {
+        const nlohmann::json& p = picks[k];
+        if (!p.is_object() || !p.contains("right") || !p["right"].is_boolean())
+          throw InputError(path, where, "likely_picks[" + std::to_string(k) + "] has no right");
+        if (!p.contains("features") || !p["features"].is_array() || p["features"].size() != n)
+          throw InputError(path, where,
+                           "likely_picks[" + std::to_string(k) + "] does not hold the " + std::to_string(n) +
+                               " pick features of this pilepick; decide the piles again");
+        for (const auto& v : p["features"]) {
+          if (!v.is_number() || !std::isfinite(v.get<double>()))
+            throw InputError(path, where, "likely_picks[" + std::to_string(k) + "] holds a feature that is not a finite number");
+          rows.values.push_back(v.get<double>());
+        }
+        rows.labels.push_back(p["right"].get<bool>() ? 1 : 0);
+        if (k == 0 && p["right"].get<bool>()) ++rows.first_right;
+      }
+      if (!picks.empty()) rows.pile_start.push_back(static_cast<int>(rows.labels.size() - picks.size()));
+    }
+  }
+  return rows;
+}
+
+std::string PickTrainingReport::summary() const {
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "%d candidate picks of %d piles, %d right; the first is right in %d piles as the judge ranks them, "
+                "in %d as the ranker does; log loss %.4f",
+                picks, piles, right, first_right, ranker_first_right, log_loss);
+  return b;
+}
+
+BlockingModel trainPickRanker(const std::vector<std::string>& records, const std::string& segmenter, const BlockingFit& fit,
+                              PickTrainingReport* report) {
+  const PickRows rows = readPickRecords(records, segmenter);
+  const std::vector<std::string>& names = pickFeatureNames();
+  const Eigen::Index d = static_cast<Eigen::Index>(names.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(rows.labels.size());
+  const std::string what = records.size() == 1 ? records.front() : records.front() + " and the others";
+  if (n == 0) throw InputError(what, "likely_picks", "no candidate pick of the segmenter " + segmenter);
+  const Eigen::MatrixXd x = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      rows.values.data(), n, d);
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(rows.labels.data(), n);
+  if (y.sum() <= 0 || y.sum() >= static_cast<double>(n)) throw InputError(what, "likely_picks", "the picks hold one label only");
+  BlockingModel ranker = fitBlockingModel(names, x, y, fit);
+  if (report) {
+    *report = {};
+    report->picks = static_cast<int>(n);
+    report->right = static_cast<int>(y.sum());
+    report->piles = static_cast<int>(rows.pile_start.size());
+    report->first_right = rows.first_right;
+    std::vector<double> p(static_cast<std::size_t>(n));
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const auto at = rows.values.begin() + r * d;
+      p[static_cast<std::size_t>(r)] = ranker.probability(std::vector<double>(at, at + d));
+      report->log_loss -= std::log(std::clamp(y[r] > 0.5 ? p[r] : 1 - p[r], 1e-12, 1.0)) / static_cast<double>(n);
+    }
+    // Each pile's picks are consecutive rows.
+    for (std::size_t k = 0; k < rows.pile_start.size(); ++k) {
+      const int begin = rows.pile_start[k];
+      const int end = k + 1 < rows.pile_start.size() ? rows.pile_start[k + 1] : static_cast<int>(n);
+      const int best = static_cast<int>(std::max_element(p.begin() + begin, p.begin() + end) - p.begin());
+      if (y[best] > 0.5) ++report->ranker_first_right;
+    }
+  }
+  return ranker;
+}
+
+}  // namespace pilepick
