@@ -18,7 +18,7 @@ const std::vector<std::string>& pickFeatureNames() {
       "hidden_fraction",   "toward_hidden",     "max_p_into",         "pairs_into",     "chain_steps",
       "toward_log_free",   "log_rank_share",    "targets",            "top_below_highest", "log_full_px",
       "log_visible_px",    "shape_fitted",      "fit_residual_mm",    "fit_outside_mask", "max_p_out",
-      "p_from_toward"};
+      "p_from_toward",     "candidates",        "top_height",         "log_free_weighted"};
   return names;
 }
 
@@ -39,13 +39,15 @@ std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segme
 
   std::vector<LikelyPick> picks(n);
   for (int i = 0; i < n; ++i) picks[i].segment = i;
-  std::vector<double> max_into(n, 0), max_out(n, 0);
+  std::vector<double> max_into(n, 0), max_out(n, 0), log_free_weighted(n, 0);
   std::map<std::pair<int, int>, double> p_of;
   std::vector<int> pairs_into(n, 0), steps(n, 0);
   for (const auto& q : pairs) {
     picks[q.blocked].free *= 1 - q.p;
     max_into[q.blocked] = std::max(max_into[q.blocked], q.p);
     max_out[q.blocker] = std::max(max_out[q.blocker], q.p);
+    // A doubtful blocker is often no object at all: it weighs as much as it is sure.
+    log_free_weighted[q.blocked] += std::log(std::max(1 - static_cast<double>(segments[q.blocker].score) * q.p, 1e-6));
     p_of[{q.blocker, q.blocked}] = q.p;
     if (q.p >= 0.1) ++pairs_into[q.blocked];
   }
@@ -110,7 +112,10 @@ std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segme
                   fit && fit->fitted ? 1000 * fit->residual : 0.0,
                   fit && fit->fitted ? fit->outside_mask : 0.0,
                   max_out[c.segment],
-                  p_of.count({c.toward, c.segment}) ? p_of.at({c.toward, c.segment}) : 0.0};
+                  p_of.count({c.toward, c.segment}) ? p_of.at({c.toward, c.segment}) : 0.0,
+                  static_cast<double>(out.size()),
+                  s.top.z(),
+                  log_free_weighted[c.segment]};
   }
   if (const BlockingModel* ranker = params.model->pickRanker()) {
     for (LikelyPick& c : out) c.score = c.rank = ranker->probability(c.features);
