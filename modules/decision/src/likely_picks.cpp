@@ -79,10 +79,11 @@ std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segme
       c.rank = c.free * std::pow(c.useful, params.useful_exponent);
       out.push_back(c);
     }
-  std::stable_sort(out.begin(), out.end(), [&](const LikelyPick& a, const LikelyPick& b) {
+  auto byRank = [&](const LikelyPick& a, const LikelyPick& b) {
     if (a.rank != b.rank) return a.rank > b.rank;
     return is_target[a.segment] && !is_target[b.segment];
-  });
+  };
+  std::stable_sort(out.begin(), out.end(), byRank);
   double highest = -1e9;
   for (const Segment& s : segments) highest = std::max(highest, s.top.z());
   auto safeLog = [](double v) { return std::log(std::max(v, 1e-6)); };
@@ -119,10 +120,7 @@ std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segme
   }
   if (const BlockingModel* ranker = params.model->pickRanker()) {
     for (LikelyPick& c : out) c.score = c.rank = ranker->probability(c.features);
-    std::stable_sort(out.begin(), out.end(), [&](const LikelyPick& a, const LikelyPick& b) {
-      if (a.rank != b.rank) return a.rank > b.rank;
-      return is_target[a.segment] && !is_target[b.segment];
-    });
+    std::stable_sort(out.begin(), out.end(), byRank);
   }
   return out;
 }
