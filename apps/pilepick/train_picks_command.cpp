@@ -1,4 +1,4 @@
-// pilepick train-picks --records decisions_piles.jsonl... --judge JUDGE.json --out JUDGE.json [--trees N]
+// pilepick train-picks --records decisions_piles.jsonl... --judge JUDGE.json --out JUDGE.json [--trees N] [--held-out RECORDS...]
 #include <iostream>
 #include <memory>
 
@@ -10,7 +10,7 @@ namespace pilepick::cli {
 
 void addTrainPicks(CLI::App& app) {
   struct Args {
-    std::vector<std::string> records;
+    std::vector<std::string> records, held_out;
     std::string judge, segmenter = "net", out;
     BlockingFit fit;
     BoostingFit boosting;
@@ -39,11 +39,18 @@ void addTrainPicks(CLI::App& app) {
   cmd->add_option("--rate", args->boosting.learning_rate, "Trees: what each tree's leaves are shrunk by")
       ->check(CLI::Range(1e-4, 1.0))
       ->capture_default_str();
+  cmd->add_option("--min-leaf", args->boosting.min_leaf_weight, "Trees: least sum of p (1 - p) in a leaf")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--row-share", args->boosting.row_share, "Trees: share of the picks each tree sees")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--held-out", args->held_out, "Records the fit does not see; how the ranker picks on them is reported");
   cmd->callback([args] {
     if (args->boosting.trees > 0) args->fit.boosting = args->boosting;
     BlockingModel judge = loadBlockingModel(args->judge);
     PickTrainingReport report;
-    judge.setPickRanker(trainPickRanker(args->records, args->segmenter, args->fit, &report));
+    judge.setPickRanker(trainPickRanker(args->records, args->segmenter, args->fit, &report, args->held_out));
     saveBlockingModel(judge, args->out);
     std::cout << "pick ranker on " << report.summary() << "\n";
   });

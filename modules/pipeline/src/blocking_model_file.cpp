@@ -172,15 +172,6 @@ nlohmann::json headOf(const BlockingModel& model) {
   return j;
 }
 
-nlohmann::json jsonOf(const BlockingModel& model) {
-  nlohmann::json j = headOf(model);
-  if (const BoostedTrees* trees = model.trees()) {
-    j["trees"] = nlohmann::json::array();
-    for (const RegressionTree& t : trees->trees) j["trees"].push_back(nodesOf(t));
-  }
-  return j;
-}
-
 }  // namespace
 
 BlockingModel loadBlockingModel(const std::string& path) {
@@ -192,18 +183,28 @@ BlockingModel loadBlockingModel(const std::string& path) {
 }
 
 void saveBlockingModel(const BlockingModel& model, const std::string& path) {
+  // Trees go one per line: indenting every number would make the file several times larger.
+  // Their lists stand in the JSON as placeholders, replaced in its text.
+  auto treeList = [](const BoostedTrees& trees) {
+    std::string list;
+    for (const RegressionTree& t : trees.trees) list += (list.empty() ? "\n  " : ",\n  ") + nodesOf(t).dump();
+    return "[" + list + "\n ]";
+  };
+  const std::string own = "@trees@", ranker_own = "@pick_ranker.trees@";
   nlohmann::json j = headOf(model);
-  if (const BlockingModel* ranker = model.pickRanker()) j["pick_ranker"] = jsonOf(*ranker);
-  const BoostedTrees* trees = model.trees();
-  if (!trees) {
-    writeFileAtomically(path, j.dump(1) + "\n");
-    return;
+  if (model.trees()) j["trees"] = own;
+  const BlockingModel* ranker = model.pickRanker();
+  if (ranker) {
+    j["pick_ranker"] = headOf(*ranker);
+    if (ranker->trees()) j["pick_ranker"]["trees"] = ranker_own;
   }
-  // One tree per line: indenting every number would make the file several times larger.
-  std::string list;
-  for (const RegressionTree& t : trees->trees) list += (list.empty() ? "\n  " : ",\n  ") + nodesOf(t).dump();
   std::string text = j.dump(1);
-  text.insert(text.rfind("\n}"), ",\n \"trees\": [" + list + "\n ]");
+  auto fill = [&](const std::string& placeholder, const BoostedTrees& trees) {
+    const std::string quoted = "\"" + placeholder + "\"";
+    text.replace(text.find(quoted), quoted.size(), treeList(trees));
+  };
+  if (model.trees()) fill(own, *model.trees());
+  if (ranker && ranker->trees()) fill(ranker_own, *ranker->trees());
   writeFileAtomically(path, text + "\n");
 }
 

@@ -49,18 +49,50 @@ PickRows readPickRecords(const std::vector<std::string>& records, const std::str
   return rows;
 }
 
-std::string PickTrainingReport::summary() const {
+namespace {
+
+PickTrainingReport::Tally tally(const BlockingModel& ranker, const PickRows& rows) {
+  const std::size_t d = pickFeatureNames().size(), n = rows.labels.size();
+  PickTrainingReport::Tally t;
+  t.picks = static_cast<int>(n);
+  t.piles = static_cast<int>(rows.pile_start.size());
+  t.first_right = rows.first_right;
+  std::vector<double> p(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    const auto at = rows.values.begin() + static_cast<std::ptrdiff_t>(r * d);
+    p[r] = ranker.probability(std::vector<double>(at, at + static_cast<std::ptrdiff_t>(d)));
+    const bool right = rows.labels[r] > 0.5;
+    t.right += right;
+    t.log_loss -= std::log(std::clamp(right ? p[r] : 1 - p[r], 1e-12, 1.0)) / static_cast<double>(n);
+  }
+  // Each pile's picks are consecutive rows.
+  for (std::size_t k = 0; k < rows.pile_start.size(); ++k) {
+    const auto begin = p.begin() + rows.pile_start[k];
+    const auto end = k + 1 < rows.pile_start.size() ? p.begin() + rows.pile_start[k + 1] : p.end();
+    if (rows.labels[static_cast<std::size_t>(std::max_element(begin, end) - p.begin())] > 0.5) ++t.ranker_first_right;
+  }
+  return t;
+}
+
+std::string describe(const PickTrainingReport::Tally& t) {
   char b[256];
   std::snprintf(b, sizeof b,
                 "%d candidate picks of %d piles, %d right; the first is right in %d piles as the judge ranks them, "
                 "in %d as the ranker does; log loss %.4f",
-                picks, piles, right, first_right, ranker_first_right, log_loss);
+                t.picks, t.piles, t.right, t.first_right, t.ranker_first_right, t.log_loss);
   return b;
 }
 
+}  // namespace
+
+std::string PickTrainingReport::summary() const {
+  return describe(own) + (held_out.picks ? "; held out: " + describe(held_out) : std::string());
+}
+
 BlockingModel trainPickRanker(const std::vector<std::string>& records, const std::string& segmenter, const BlockingFit& fit,
-                              PickTrainingReport* report) {
+                              PickTrainingReport* report, const std::vector<std::string>& held_out) {
   const PickRows rows = readPickRecords(records, segmenter);
+  const PickRows unseen = held_out.empty() ? PickRows{} : readPickRecords(held_out, segmenter);
   const std::vector<std::string>& names = pickFeatureNames();
   const Eigen::Index d = static_cast<Eigen::Index>(names.size());
   const Eigen::Index n = static_cast<Eigen::Index>(rows.labels.size());
@@ -72,24 +104,8 @@ BlockingModel trainPickRanker(const std::vector<std::string>& records, const std
   if (y.sum() <= 0 || y.sum() >= static_cast<double>(n)) throw InputError(what, "likely_picks", "the picks hold one label only");
   BlockingModel ranker = fitBlockingModel(names, x, y, fit);
   if (report) {
-    *report = {};
-    report->picks = static_cast<int>(n);
-    report->right = static_cast<int>(y.sum());
-    report->piles = static_cast<int>(rows.pile_start.size());
-    report->first_right = rows.first_right;
-    std::vector<double> p(static_cast<std::size_t>(n));
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const auto at = rows.values.begin() + r * d;
-      p[static_cast<std::size_t>(r)] = ranker.probability(std::vector<double>(at, at + d));
-      report->log_loss -= std::log(std::clamp(y[r] > 0.5 ? p[r] : 1 - p[r], 1e-12, 1.0)) / static_cast<double>(n);
-    }
-    // Each pile's picks are consecutive rows.
-    for (std::size_t k = 0; k < rows.pile_start.size(); ++k) {
-      const int begin = rows.pile_start[k];
-      const int end = k + 1 < rows.pile_start.size() ? rows.pile_start[k + 1] : static_cast<int>(n);
-      const int best = static_cast<int>(std::max_element(p.begin() + begin, p.begin() + end) - p.begin());
-      if (y[best] > 0.5) ++report->ranker_first_right;
-    }
+    report->own = tally(ranker, rows);
+    report->held_out = held_out.empty() ? PickTrainingReport::Tally{} : tally(ranker, unseen);
   }
   return ranker;
 }

@@ -27,17 +27,23 @@ PickRows readPickRecords(const std::vector<std::string>& records, const std::str
 /// \brief What a ranker learned from, and how often its first pick is right on the piles
 /// it learned from, against the first of the judge's own ranking.
 struct PickTrainingReport {
-  int picks = 0, right = 0, piles = 0;
-  int first_right = 0;         ///< piles whose first candidate, as the records ranked them, is right
-  int ranker_first_right = 0;  ///< piles whose most probable candidate under the ranker is right
-  double log_loss = 0;
+  /// \brief How a ranker does on one set of records.
+  struct Tally {
+    int picks = 0, right = 0, piles = 0;
+    int first_right = 0;         ///< piles whose first candidate, as the records ranked them, is right
+    int ranker_first_right = 0;  ///< piles whose most probable candidate under the ranker is right
+    double log_loss = 0;
+  };
+  Tally own;       ///< on the records it learned from
+  Tally held_out;  ///< on records it did not see, when given
   std::string summary() const;
 };
 
 /// \brief Fits a pick ranker (a logistic regression or trees, by `fit`) to the candidate picks
 /// of `records`. Throws InputError as readPickRecords does, and when no pick (or only one
-/// label) is left for the segmenter.
+/// label) is left for the segmenter. `held_out` records, when given, are not learned from:
+/// the report says how the ranker does on them.
 BlockingModel trainPickRanker(const std::vector<std::string>& records, const std::string& segmenter, const BlockingFit& fit,
-                              PickTrainingReport* report = nullptr);
+                              PickTrainingReport* report = nullptr, const std::vector<std::string>& held_out = {});
 
 }  // namespace pilepick
