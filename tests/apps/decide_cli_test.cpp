@@ -74,6 +74,9 @@ TEST(DecideCli, TheBowlUnderTheCupGivesAGraspOfTheCupFirst) {
   ASSERT_NE(bowl, picks.end());
   EXPECT_DOUBLE_EQ((*bowl)["useful"].get<double>(), 1.0);  // the target itself
   EXPECT_GT(picks[0]["free"].get<double>(), (*bowl)["free"].get<double>());
+  // Without a pick ranker, how probably a pick is right is the product of the two.
+  for (const auto& p : picks)
+    EXPECT_NEAR(p["p_right"].get<double>(), p["free"].get<double>() * p["useful"].get<double>(), 1e-6) << p;
 }
 
 TEST(DecideCli, AHiddenTargetGivesASweepInsideTheBin) {
@@ -744,7 +747,11 @@ TEST(TrainPicksCli, RecordsTrainARankerThatTheJudgeCarriesIntoTheDecisions) {
   EXPECT_EQ(without, original);  // the judge itself is untouched
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + judge.string() + " --out " + (dir.path() / "d").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(load(dir.path() / "d" / "decision.json").dump().find("then P right by the judge's pick ranker"), std::string::npos);
+  const json ranked = load(dir.path() / "d" / "decision.json");
+  EXPECT_NE(ranked.dump().find("then P right by the judge's pick ranker"), std::string::npos);
+  // The ranker's probability orders the picks.
+  for (std::size_t k = 1; k < ranked["likely_picks"].size(); ++k)
+    EXPECT_GE(ranked["likely_picks"][k - 1]["p_right"].get<double>(), ranked["likely_picks"][k]["p_right"].get<double>());
 
   // Records that cannot train one, and a ranker that takes what nobody computes.
   std::ifstream in(records);

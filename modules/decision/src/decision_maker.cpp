@@ -177,7 +177,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
             text::num("%.2f", picks[k].useful) + (ranked ? " -> " + text::num("%.2f", picks[k].score) : std::string()) +
             (k + 1 < std::min<std::size_t>(picks.size(), 4) ? ";" : "");
   d.evidence.push_back(line);
-  for (const LikelyPick& c : picks) d.likely_picks.push_back({c.segment, c.free, c.useful, c.features});
+  for (const LikelyPick& c : picks) d.likely_picks.push_back({c.segment, c.free, c.useful, c.score, c.features});
   const int chooser = d.target;
   d.next_object = picks.front().segment;
   d.target = picks.front().toward;

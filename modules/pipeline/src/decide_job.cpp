@@ -121,7 +121,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   for (const int s : d.order) order.push_back({{"segment", s}, {"class", segments.at(s).class_name}});
   for (const PickOdds& c : d.likely_picks)
     picks.push_back({{"segment", c.segment}, {"class", segments.at(c.segment).class_name}, {"free", number(c.free)},
-                     {"useful", number(c.useful)}});
+                     {"useful", number(c.useful)}, {"p_right", number(c.right)}});
   const json out = {{"target", {{"class", d.target_class_name}, {"class_id", d.target_class_id}, {"segment", d.target}}},
                     {"next_action", action},
                     {"next_object", d.next_object},

@@ -231,6 +231,7 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
     nlohmann::json pick = nameOf(c.segment);
     pick["free"] = c.free;
     pick["useful"] = c.useful;
+    pick["p_right"] = c.right;
     pick["features"] = c.features;
     pick["right"] = rightPick(objectOf(object_of, c.segment), pile.classes, pile.target, pile.blockers, pile.lift_blockers);
     picks.push_back(std::move(pick));

@@ -114,6 +114,7 @@ struct PickOdds {
   int segment = -1;
   double free = 1;    ///< P(nothing lies on it)
   double useful = 0;  ///< P(it is a target or blocks one)
+  double right = 0;   ///< P(taking it is right): free x useful, or the judge's pick ranker's
   std::vector<double> features;  ///< what a pick ranker weighs (pickFeatureNames)
 };
 

@@ -3,7 +3,9 @@
 /// \brief With a learned blocking judge, the next object is chosen as the one most probably
 /// right to take: free of blockers, and the target or blocking it. Thresholding each pair
 /// first and reasoning on the surviving edges loses what the probabilities say: a target
-/// blocked at 0.51 and a blocker free at 0.49 look alike.
+/// blocked at 0.51 and a blocker free at 0.49 look alike. A judge may carry a pick ranker,
+/// which then orders the candidates by P(taking it is right) from measurements of each
+/// (pickFeatureNames): the pairs' product treats as independent what was seen in one overlap.
 #include <string>
 #include <vector>
 
