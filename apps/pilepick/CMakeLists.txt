@@ -10,6 +10,7 @@ add_executable(pilepick
   pile_command.cpp
   render_command.cpp
   segment_command.cpp
+  boosting_options.cpp
   train_blocking_command.cpp
   train_picks_command.cpp
   train_command.cpp

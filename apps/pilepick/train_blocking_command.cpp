@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 
+#include "boosting_options.h"
 #include "commands.h"
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/blocking_training.h"
@@ -19,7 +20,6 @@ void addTrainBlocking(CLI::App& app) {
     double min_score = 0;
   };
   auto args = std::make_shared<Args>();
-  args->boosting.trees = 0;
   CLI::App* cmd = app.add_subcommand("train-blocking", "Train the learned blocking judge on pair tables of eval-decisions --pairs");
   cmd->add_option("--pairs", args->tables, "blocking_pairs.csv written by eval-decisions --pairs (several: trained on together)")
       ->required();
@@ -38,19 +38,7 @@ void addTrainBlocking(CLI::App& app) {
   cmd->add_option("--threads", args->fit.threads, "Members trained at once (0: one per core); the model does not depend on it")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  cmd->add_option("--trees", args->boosting.trees, "Boosted trees instead of perceptrons (0: perceptrons)")
-      ->check(CLI::Range(0, 20000))
-      ->capture_default_str();
-  cmd->add_option("--depth", args->boosting.depth, "Trees: splits from the root to a leaf")->check(CLI::Range(1, 16))->capture_default_str();
-  cmd->add_option("--rate", args->boosting.learning_rate, "Trees: what each tree's leaves are shrunk by")
-      ->check(CLI::Range(1e-4, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--min-leaf", args->boosting.min_leaf_weight, "Trees: least sum of p (1 - p) in a leaf")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--row-share", args->boosting.row_share, "Trees: share of the pairs each tree sees, drawn with --seed")
-      ->check(CLI::Range(0.01, 1.0))
-      ->capture_default_str();
+  addBoostingOptions(*cmd, args->boosting, "pairs");
   cmd->add_option("--useful-exponent", args->useful_exponent,
                   "Stored with the judge: picks decided with it are ranked by P(free) x P(useful) ^ this (unset: 0.5)")
       ->check(CLI::Range(0.01, 4.0));

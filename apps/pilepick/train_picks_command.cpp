@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "boosting_options.h"
 #include "commands.h"
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/pick_ranker_training.h"
@@ -17,7 +18,6 @@ void addTrainPicks(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   args->fit.hidden = 0;
-  args->boosting.trees = 0;
   CLI::App* cmd = app.add_subcommand(
       "train-picks", "Fit a judge's pick ranker on the candidate picks of eval-decisions records decided with other judges");
   cmd->add_option("--records", args->records,
@@ -32,22 +32,14 @@ void addTrainPicks(CLI::App& app) {
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   cmd->add_option("--iterations", args->fit.iterations, "Full-batch Adam steps")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--trees", args->boosting.trees, "Boosted trees instead (0: the perceptron)")
-      ->check(CLI::Range(0, 20000))
-      ->capture_default_str();
-  cmd->add_option("--depth", args->boosting.depth, "Trees: splits from the root to a leaf")->check(CLI::Range(1, 16))->capture_default_str();
-  cmd->add_option("--rate", args->boosting.learning_rate, "Trees: what each tree's leaves are shrunk by")
-      ->check(CLI::Range(1e-4, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--min-leaf", args->boosting.min_leaf_weight, "Trees: least sum of p (1 - p) in a leaf")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  cmd->add_option("--row-share", args->boosting.row_share, "Trees: share of the picks each tree sees")
-      ->check(CLI::Range(0.01, 1.0))
-      ->capture_default_str();
+  cmd->add_option("--seed", args->fit.seed, "Initial weights, or the rows each tree sees")->capture_default_str();
+  addBoostingOptions(*cmd, args->boosting, "picks");
   cmd->add_option("--held-out", args->held_out, "Records the fit does not see; how the ranker picks on them is reported");
   cmd->callback([args] {
-    if (args->boosting.trees > 0) args->fit.boosting = args->boosting;
+    if (args->boosting.trees > 0) {
+      args->boosting.seed = args->fit.seed;
+      args->fit.boosting = args->boosting;
+    }
     BlockingModel judge = loadBlockingModel(args->judge);
     PickTrainingReport report;
     judge.setPickRanker(trainPickRanker(args->records, args->segmenter, args->fit, &report, args->held_out));

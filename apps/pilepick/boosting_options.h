@@ -1,0 +1,14 @@
+#pragma once
+// The options of a boosted-trees fit, shared by the commands that train forests.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "pilepick/decision/boosted_trees.h"
+
+namespace pilepick::cli {
+
+/// Adds --trees (0: no trees), --depth, --rate, --min-leaf and --row-share, filling `boosting`.
+void addBoostingOptions(CLI::App& cmd, BoostingFit& boosting, const std::string& rows);
+
+}  // namespace pilepick::cli
