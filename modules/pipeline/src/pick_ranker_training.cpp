@@ -41,7 +41,6 @@ PickRows readPickRecords(const std::vector<std::string>& records, const std::str
           rows.values.push_back(v.get<double>());
         }
         rows.labels.push_back(p["right"].get<bool>() ? 1 : 0);
-        if (k == 0 && p["right"].get<bool>()) ++rows.first_right;
       }
       if (!picks.empty()) rows.pile_start.push_back(static_cast<int>(rows.labels.size() - picks.size()));
     }
@@ -56,7 +55,6 @@ PickTrainingReport::Tally tally(const BlockingModel& ranker, const PickRows& row
   PickTrainingReport::Tally t;
   t.picks = static_cast<int>(n);
   t.piles = static_cast<int>(rows.pile_start.size());
-  t.first_right = rows.first_right;
   std::vector<double> p(n);
   for (std::size_t r = 0; r < n; ++r) {
     const auto at = rows.values.begin() + static_cast<std::ptrdiff_t>(r * d);
@@ -67,6 +65,7 @@ PickTrainingReport::Tally tally(const BlockingModel& ranker, const PickRows& row
   }
   // Each pile's picks are consecutive rows.
   for (std::size_t k = 0; k < rows.pile_start.size(); ++k) {
+    if (rows.labels[static_cast<std::size_t>(rows.pile_start[k])] > 0.5) ++t.first_right;
     const auto begin = p.begin() + rows.pile_start[k];
     const auto end = k + 1 < rows.pile_start.size() ? p.begin() + rows.pile_start[k + 1] : p.end();
     if (rows.labels[static_cast<std::size_t>(std::max_element(begin, end) - p.begin())] > 0.5) ++t.ranker_first_right;

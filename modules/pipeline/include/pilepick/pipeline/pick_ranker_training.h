@@ -15,7 +15,6 @@ struct PickRows {
   std::vector<double> values;  ///< row-major, one row per candidate pick
   std::vector<double> labels;
   std::vector<int> pile_start;  ///< per pile with at least one candidate: its first row
-  int first_right = 0;          ///< piles whose first candidate is right
 };
 
 /// \brief Reads the `likely_picks` of the lines of `records` (decisions_piles.jsonl) whose
