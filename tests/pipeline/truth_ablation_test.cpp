@@ -36,7 +36,7 @@ Perception threeObjects() {
   return p;
 }
 
-TEST(TruthAblation, NamesTheThreeAblationsAndNothingElse) {
+TEST(TruthAblation, NamesTheAblationsAndNothingElse) {
   EXPECT_TRUE(truthAblationOf("net+true-masks")->true_masks);
   EXPECT_FALSE(truthAblationOf("net+true-masks")->add_missed);
   EXPECT_TRUE(truthAblationOf("net+missed")->add_missed);
@@ -49,7 +49,12 @@ TEST(TruthAblation, NamesTheThreeAblationsAndNothingElse) {
   EXPECT_TRUE(runsTheNet("net+missed"));
   EXPECT_FALSE(runsTheNet("oracle"));
   EXPECT_FALSE(runsTheNet("network"));
-  EXPECT_EQ(truthAblationNames(), (std::vector<std::string>{"net+true-masks", "net+missed", "net+true-masks+missed"}));
+  EXPECT_TRUE(truthAblationOf("net+true-seen")->true_seen);
+  EXPECT_FALSE(truthAblationOf("net+true-seen")->true_hidden);
+  EXPECT_TRUE(truthAblationOf("net+true-hidden")->true_hidden);
+  EXPECT_FALSE(truthAblationOf("net+true-hidden")->true_masks);
+  EXPECT_EQ(truthAblationNames(), (std::vector<std::string>{"net+true-masks", "net+missed", "net+true-masks+missed",
+                                                            "net+true-seen", "net+true-hidden"}));
   for (const auto& name : truthAblationNames()) EXPECT_TRUE(runsTheNet(name)) << name;
 }
 
@@ -74,6 +79,39 @@ TEST(TruthAblation, MissedVisibleObjectsJoinWithTheirTrueMaskAndClass) {
   EXPECT_EQ(p.instances[2].class_id, 2);
   EXPECT_EQ(p.instances[2].full.data, p.frame->objects[1].full.data);
   EXPECT_EQ(p.frame_object, (std::vector<int>{0, -1, 1}));
+}
+
+// Object 0's detection falls short where 0 itself is seen; object 2's reaches one column
+// too far, into pixels where 0 is seen.
+Perception withTheHiddenCup() {
+  Perception p = threeObjects();
+  Instance cup;
+  cup.class_id = 3;
+  cup.full = rect(1, 1, 4, 3);
+  p.instances.push_back(cup);
+  return p;
+}
+
+TEST(TruthAblation, TrueSeenFixesTheMaskWhereNoOtherObjectIsSeenOnly) {
+  Perception p = withTheHiddenCup();
+  applyTruth(p, {false, false, true, false});
+  EXPECT_EQ(p.frame_object, (std::vector<int>{0, -1, 2}));
+  EXPECT_EQ(p.instances[0].full.data, p.frame->objects[0].full.data);  // short where 0 is seen
+  EXPECT_EQ(p.instances[0].box, boundingBox(p.frame->objects[0].full));
+  // Where the truth took over, it is sure of what it holds.
+  EXPECT_EQ(p.instances[0].sure.data, p.frame->objects[0].full.data);
+  EXPECT_EQ(p.instances[2].full.data, rect(1, 1, 4, 3).data);  // all of it lies where 0 is seen
+  EXPECT_EQ(p.instances[1].full.data, rect(4, 5, 8, 8).data);
+}
+
+TEST(TruthAblation, TrueHiddenFixesTheMaskWhereAnotherObjectIsSeenOnly) {
+  Perception p = withTheHiddenCup();
+  applyTruth(p, {false, false, false, true});
+  EXPECT_EQ(p.instances[0].full.data, rect(0, 0, 4, 6).data);  // object 1 is seen nowhere near it
+  EXPECT_EQ(p.instances[2].full.data, p.frame->objects[2].full.data);
+  EXPECT_EQ(p.instances[2].box, boundingBox(p.frame->objects[2].full));
+  EXPECT_TRUE(p.instances[2].sure.empty());  // the net said nothing of its sure part
+  EXPECT_EQ(p.instances[2].class_id, 3);
 }
 
 TEST(TruthAblation, NeedsTheRenderedFrame) {

@@ -9,8 +9,24 @@ namespace {
 
 const std::vector<std::pair<std::string, TruthAblation>>& ablations() {
   static const std::vector<std::pair<std::string, TruthAblation>> table{
-      {"net+true-masks", {true, false}}, {"net+missed", {false, true}}, {"net+true-masks+missed", {true, true}}};
+      {"net+true-masks", {true, false, false, false}},
+      {"net+missed", {false, true, false, false}},
+      {"net+true-masks+missed", {true, true, false, false}},
+      {"net+true-seen", {false, false, true, false}},
+      {"net+true-hidden", {false, false, false, true}}};
   return table;
+}
+
+/// The mask that takes `truth` where `take_truth` holds and `net` elsewhere; the sure part
+/// keeps the net's where the net's mask stays and all of the truth's.
+void splice(Instance& inst, const Mask& truth, const std::vector<char>& take_truth) {
+  const bool had_sure = !inst.sure.empty();
+  for (std::size_t p = 0; p < truth.data.size(); ++p) {
+    if (!take_truth[p]) continue;
+    inst.full.data[p] = truth.data[p];
+    if (had_sure) inst.sure.data[p] = truth.data[p];
+  }
+  inst.box = boundingBox(inst.full);
 }
 
 }  // namespace
@@ -40,8 +56,18 @@ void applyTruth(Perception& p, TruthAblation ablation) {
   for (std::size_t k = 0; k < p.instances.size(); ++k) {
     if (object_of[k] < 0) continue;
     found[static_cast<std::size_t>(object_of[k])] = 1;
-    if (!ablation.true_masks) continue;
     Instance& inst = p.instances[k];
+    const auto o = static_cast<std::uint16_t>(object_of[k] + 1);
+    if (ablation.true_seen || ablation.true_hidden) {
+      // Pixels where another object is seen: there the object, if anywhere, is hidden.
+      const auto& seen = p.frame->visible.data;
+      std::vector<char> take(seen.size());
+      for (std::size_t q = 0; q < seen.size(); ++q)
+        take[q] = (seen[q] != 0 && seen[q] != o) == ablation.true_hidden;
+      splice(inst, objects[static_cast<std::size_t>(object_of[k])].full, take);
+      continue;
+    }
+    if (!ablation.true_masks) continue;
     inst.full = objects[static_cast<std::size_t>(object_of[k])].full;
     inst.box = boundingBox(inst.full);
     inst.sure = Mask();  // the truth is sure of all of it

@@ -6,7 +6,11 @@
 ///    that object's true full mask; class and score stay the net's;
 ///  - `net+missed`: every visible object no detection matched joins, with its true full
 ///    mask and class;
-///  - `net+true-masks+missed`: both.
+///  - `net+true-masks+missed`: both;
+///  - `net+true-seen`: a matched detection's mask is right where its object is seen and the
+///    net's where another object is seen (the hidden part stays the net's guess);
+///  - `net+true-hidden`: the other way round: the net's mask where no other object is seen,
+///    the truth where one is. The two split what true full masks are worth.
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +22,8 @@ namespace pilepick {
 struct TruthAblation {
   bool true_masks = false;
   bool add_missed = false;
+  bool true_seen = false;    ///< only the part of the mask outside other objects' seen pixels
+  bool true_hidden = false;  ///< only the part inside them
 };
 
 /// The ablation a segmenter name asks for; nullopt for any other name.
