@@ -22,6 +22,10 @@ void addDecide(CLI::App& app) {
   cmd->add_option("--mask-threshold", job->perceive.mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));
+  cmd->add_option("--mask-reach", job->perceive.mask_reach,
+                  "Net only: pixels beyond its full mask a mask may still own seen surface (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
   for (const char* s : {"oracle", "net"}) job->blocking_models[s] = defaultBlockingModel(s);
   cmd->add_option("--blocking-model", job->blocking_model,
                   "Learned blocking judge (train-blocking); default: the built-in one of the segmenter "

@@ -24,6 +24,10 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--mask-threshold", job->mask_threshold, "Net only: full-mask probability where a mask ends")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 0.99));
+  cmd->add_option("--mask-reach", job->mask_reach,
+                  "Net only: pixels beyond its full mask a mask may still own seen surface (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
   cmd->add_option("--resolution", job->resolution, "Occupancy voxel edge (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
   cmd->add_option("--mask-margin", job->mask_margin,
                   "Pixels shaved off full masks before the occlusion vote (default: 3 for net, 0 otherwise)")

@@ -5,6 +5,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree sample_consens
 pilepick_module(fusion
   src/cluster_segmenter.cpp
   src/fusion.cpp
+  src/mask_reach.cpp
   src/occlusion_builder.cpp
   src/pcd_reader.cpp
   src/principal_box.cpp

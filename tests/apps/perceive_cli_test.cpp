@@ -147,3 +147,42 @@ TEST(PerceiveCli, ALowerMaskThresholdGivesLargerFullMasks) {
   }
   EXPECT_GT(sum_loose, sum_tight * 103 / 100);
 }
+
+TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
+  const TempDir dir;
+  struct Pixels {
+    std::vector<long> full, visible;
+  };
+  auto pixels = [&](const std::string& reach) {
+    const fs::path out = dir.path() / ("r" + reach);
+    const CliResult r = runPilepick(
+        "perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --mask-reach " + reach + " --out " + out.string(),
+        dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "segments.json");
+    const json s = json::parse(in);
+    Pixels px;
+    for (const auto& seg : s["segments"]) {
+      px.full.push_back(seg["full_pixels"].get<long>());
+      px.visible.push_back(seg["visible_pixels"].get<long>());
+    }
+    return px;
+  };
+  const Pixels as_cut = pixels("0"), reaching = pixels("8");
+  ASSERT_EQ(as_cut.full.size(), reaching.full.size());
+  ASSERT_FALSE(as_cut.full.empty());
+  long grown = 0, moved = 0;
+  for (std::size_t i = 0; i < as_cut.full.size(); ++i) {
+    EXPECT_GE(reaching.full[i], as_cut.full[i]) << "segment " << i;  // a mask only takes in what it owns
+    EXPECT_LE(reaching.visible[i], reaching.full[i]) << "segment " << i;
+    grown += reaching.full[i] - as_cut.full[i];
+    moved += std::abs(reaching.visible[i] - as_cut.visible[i]);
+  }
+  EXPECT_GT(grown, 1000);
+  EXPECT_GT(moved, 1000);
+  const CliResult bad = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --mask-reach 60 --out " +
+                                        (dir.path() / "bad").string(),
+                                    dir);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+}

@@ -65,6 +65,22 @@ void fusion(benchmark::State& state) {
   state.counters["instances"] = static_cast<double>(in.instances.size());
 }
 
+// As perceive fuses the learned masks: each may claim 8 pixels beyond its edge, off the
+// floor and the walls (mask_reach.h).
+void fusionReaching(benchmark::State& state) {
+  const Input& in = input();
+  FusionConfig config;
+  config.segments.class_size = in.class_size;
+  config.segments.support_height = in.bin.pose.translation().z();
+  config.mask_reach_px = 8;
+  OrientedBox inside;
+  inside.center = in.bin.pose * Eigen::Vector3d(0, 0, in.bin.wall_height / 2 + 0.05);
+  inside.rotation = Eigen::Quaterniond(in.bin.pose.linear());
+  inside.size = {in.bin.inner_size.x() - 0.006, in.bin.inner_size.y() - 0.006, in.bin.wall_height + 0.1};
+  config.objects_region = inside;
+  for (auto _ : state) benchmark::DoNotOptimize(fuse(in.frame.cloud, in.frame.camera, in.instances, {}, config));
+}
+
 void ownership(benchmark::State& state) {
   const Input& in = input();
   for (auto _ : state) benchmark::DoNotOptimize(assignSurfaces(in.depth, in.instances));
@@ -128,6 +144,7 @@ void pclOutlierRemoval(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(fusion)->Name("fusion/all")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(fusionReaching)->Name("fusion/all_reaching")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ownership)->Name("fusion/ownership")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(parts)->Name("fusion/parts")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(segments)->Name("fusion/segments")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "pilepick/fusion/mask_reach.h"
+
 namespace pilepick {
 
 Image<float> depthOfCloud(const Image<float>& cloud) {
@@ -18,10 +20,21 @@ Fusion fuse(const Image<float>& cloud, const CameraModel& camera, const Instance
                                 std::to_string(cloud.height) + "): masks need one point per pixel");
   Fusion out;
   out.depth = depthOfCloud(cloud);
-  out.owners = assignSurfaces(out.depth, instances, config.ownership);
+  if (config.mask_reach_px <= 0) {  // masks taken as they are
+    out.owners = assignSurfaces(out.depth, instances, config.ownership);
+    dropOversizedParts(out.owners, cloud, instances, config.segments.class_size, config.parts);
+    out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
+    out.graph = buildOcclusionGraph(out.depth, instances, out.owners, config.occlusion);
+    return out;
+  }
+  // Learned masks: each claims a ring beyond its edge, and none the floor or the walls.
+  const Mask claimable = claimableSurface(cloud, camera, config.segments.support_height, config.objects_region,
+                                          config.mask_reach_clearance);
+  out.owners = assignSurfaces(out.depth, reachingMasks(instances, config.mask_reach_px, claimable), config.ownership);
   dropOversizedParts(out.owners, cloud, instances, config.segments.class_size, config.parts);
-  out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
-  out.graph = buildOcclusionGraph(out.depth, instances, out.owners, config.occlusion);
+  const Instances reached = withOwnedSurfaces(instances, out.owners);
+  out.segments = buildSegments(cloud, camera, reached, out.owners, class_names, config.segments);
+  out.graph = buildOcclusionGraph(out.depth, reached, out.owners, config.occlusion);
   return out;
 }
 

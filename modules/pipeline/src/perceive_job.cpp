@@ -97,6 +97,15 @@ Bounds3 binBounds(const Bin& bin) {
   return b;
 }
 
+// The bin's interior up to 10 cm over its walls, `inset` metres in from each wall.
+OrientedBox binInterior(const Bin& bin, double inset) {
+  OrientedBox inside;
+  inside.center = bin.pose * Eigen::Vector3d(0, 0, bin.wall_height / 2 + 0.05);
+  inside.rotation = Eigen::Quaterniond(bin.pose.linear());
+  inside.size = {bin.inner_size.x() - 2 * inset, bin.inner_size.y() - 2 * inset, bin.wall_height + 0.1};
+  return inside;
+}
+
 // For recorded clouds: around the segments' points, or the bulk of the cloud when none.
 Bounds3 recordedBounds(const Perception& p) {
   std::vector<Eigen::Vector3f> pts;
@@ -238,14 +247,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     if (ablation) applyTruth(p, *ablation);
   } else {
     ClusterConfig cfg;
-    if (p.bin) {
-      OrientedBox inside;
-      inside.center = p.bin->pose * Eigen::Vector3d(0, 0, p.bin->wall_height / 2 + 0.05);
-      inside.rotation = Eigen::Quaterniond(p.bin->pose.linear());
-      // Stay clear of the walls so they do not join the objects.
-      inside.size = {p.bin->inner_size.x() - 0.01, p.bin->inner_size.y() - 0.01, p.bin->wall_height + 0.1};
-      cfg.region = inside;
-    }
+    if (p.bin) cfg.region = binInterior(*p.bin, 0.005);  // clear of the walls, so they do not join the objects
     p.instances = clusterInstances(p.cloud, p.camera, cfg);
   }
 
@@ -253,7 +255,11 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   FusionConfig fcfg;
   for (const auto& c : catalog.classes()) names[c.id] = c.name;
   fcfg.segments.class_size = catalog.sizes();
-  if (p.bin) fcfg.segments.support_height = p.bin->pose.translation().z();
+  if (p.bin) {
+    fcfg.segments.support_height = p.bin->pose.translation().z();
+    fcfg.objects_region = binInterior(*p.bin, 0.003);  // a mask's reach takes no wall
+  }
+  fcfg.mask_reach_px = learned ? job.mask_reach : 0;
   fcfg.occlusion.mask_margin_px = job.mask_margin >= 0 ? job.mask_margin : learned ? kPredictedMaskMargin : 0;
   try {
     p.fusion = fuse(p.cloud, p.camera, p.instances, names, fcfg);

@@ -4,6 +4,7 @@
 /// and the occlusion graph. The one call the perceive chain makes.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "pilepick/core/camera.h"
@@ -21,6 +22,13 @@ namespace pilepick {
 /// \brief Every threshold of fusion.
 struct FusionConfig {
   OwnershipConfig ownership;
+  /// Pixels beyond its full mask a learned mask may still own seen surface (mask_reach.h);
+  /// 0: none.
+  int mask_reach_px = 0;
+  /// Metres above the support a pixel's point must lie for a mask's reach to take it.
+  double mask_reach_clearance = 0.003;
+  /// Where objects may be (world frame): a mask's reach takes no point outside it.
+  std::optional<OrientedBox> objects_region;
   SizedPartsConfig parts;
   SegmentConfig segments;
   OcclusionConfig occlusion;
@@ -30,7 +38,7 @@ struct FusionConfig {
 struct Fusion {
   Image<float> depth;           ///< the cloud's Z-depth, as fused (occupancy reads it too)
   Image<std::uint16_t> owners;  ///< segment index + 1 of the surface seen per pixel, 0 = none
-  Segments segments;            ///< one per instance, same order
+  Segments segments;            ///< one per instance, same order; their full masks hold what they own
   OcclusionGraph graph;
 };
 

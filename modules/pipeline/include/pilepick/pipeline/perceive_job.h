@@ -29,6 +29,9 @@ struct PerceiveJob {
   std::string out;
   float score_threshold = kPerceptionScoreThreshold;
   float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
+  /// Net only: pixels beyond its full mask a mask may still own seen surface, off the floor
+  /// and the walls (FusionConfig::mask_reach_px); 0: none.
+  int mask_reach = 0;
   double resolution = 0.005;  ///< occupancy voxel edge, metres
   int mask_margin = -1;       ///< OcclusionConfig::mask_margin_px; -1: kPredictedMaskMargin for net, else 0
   /// The class the robot came for (0: none). When the net finds none of it, it looks once
