@@ -1,12 +1,13 @@
 # decisions-val-300 with the network's output partly replaced by the truth: what better
-# masks (net+true-masks) or a better recall (net+missed) would be worth to the picks.
+# masks (net+true-masks) or a better recall (net+missed) would be worth to the picks, and
+# which part of the masks: where the object is seen (net+true-seen) or hidden (net+true-hidden).
 name: decisions-val-300-ablation
 piles: 300
 objects: 12
 classes: all
 seed: 78
 hidden_target_share: 0.1
-segmenters: [net, net+true-masks, net+missed, net+true-masks+missed, oracle]
+segmenters: [net, net+true-masks, net+missed, net+true-masks+missed, net+true-seen, net+true-hidden, oracle]
 model: datasets/models/pick.pt
 score: 0.2
 # Learned blocking judges (train-blocking on configs/eval/blocking-train.yaml piles).
