@@ -46,6 +46,20 @@ inline Instances fullMasksOnly(const Frame& frame, std::vector<int>* index_of = 
   return out;
 }
 
+/// `m` shaved by `r` pixels (a pixel stays when its (2r+1)^2 neighbourhood is set): a
+/// learned mask that stops short of its object's edge.
+inline Mask shaved(const Mask& m, int r) {
+  Mask out(m.width, m.height, 1, 0);
+  for (int v = r; v < m.height - r; ++v)
+    for (int u = r; u < m.width - r; ++u) {
+      bool all = true;
+      for (int dv = -r; dv <= r && all; ++dv)
+        for (int du = -r; du <= r && all; ++du) all = m.at(u + du, v + dv) != 0;
+      out.at(u, v) = all;
+    }
+  return out;
+}
+
 inline Frame demoFrame() {
   const Catalog catalog = Catalog::load(sourcePath("configs/catalog.yaml"));
   return renderScene(loadScene(sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);

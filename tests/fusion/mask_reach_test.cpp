@@ -26,19 +26,6 @@ Instance learned(const Mask& full) {
   return i;
 }
 
-// `m` shaved by `r` pixels (a pixel stays when its (2r+1)^2 neighbourhood is set).
-Mask shaved(const Mask& m, int r) {
-  Mask out(m.width, m.height, 1, 0);
-  for (int v = r; v < m.height - r; ++v)
-    for (int u = r; u < m.width - r; ++u) {
-      bool all = true;
-      for (int dv = -r; dv <= r && all; ++dv)
-        for (int du = -r; du <= r && all; ++du) all = m.at(u + du, v + dv) != 0;
-      out.at(u, v) = all;
-    }
-  return out;
-}
-
 std::size_t ownedOf(const Image<std::uint16_t>& owners, const Frame& f, std::uint16_t label, int object) {
   std::size_t n = 0;
   for (std::size_t p = 0; p < owners.pixels(); ++p) n += owners.data[p] == label && f.visible.data[p] == object + 1;

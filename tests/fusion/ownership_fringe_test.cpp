@@ -26,19 +26,6 @@ Count ownedBy(const Image<std::uint16_t>& owners, const Frame& f, std::uint16_t 
   return c;
 }
 
-// `m` shaved by `r` pixels (a pixel stays when its (2r+1)^2 neighbourhood is set).
-Mask shaved(const Mask& m, int r) {
-  Mask out(m.width, m.height, 1, 0);
-  for (int v = r; v < m.height - r; ++v)
-    for (int u = r; u < m.width - r; ++u) {
-      bool all = true;
-      for (int dv = -r; dv <= r && all; ++dv)
-        for (int du = -r; du <= r && all; ++du) all = m.at(u + du, v + dv) != 0;
-      out.at(u, v) = all;
-    }
-  return out;
-}
-
 }  // namespace
 
 TEST(OwnershipFringe, AnUnsureSpillOntoAnUndetectedNeighbourTakesNoneOfItsSurface) {
