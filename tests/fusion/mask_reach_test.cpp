@@ -85,6 +85,7 @@ TEST(MaskReach, EachMaskTakesInWhatItsObjectOwns) {
   EXPECT_EQ(out[1].full.data, b_full.data);
   EXPECT_TRUE(out[1].sure.empty());  // b is sure of all of it, as before
   EXPECT_THROW(withOwnedSurfaces({a}, Image<std::uint16_t>(10, 10, 1, 0)), std::invalid_argument);
+  EXPECT_TRUE(withOwnedSurfaces({Instance{}}, owners)[0].full.empty());
 }
 
 TEST(MaskReach, ClaimableSurfaceLiesAboveTheSupportAndInsideTheRegion) {

@@ -66,6 +66,7 @@ Instances withOwnedSurfaces(const Instances& instances, const Image<std::uint16_
   Instances out = instances;
   for (std::size_t i = 0; i < out.size(); ++i) {
     Instance& inst = out[i];
+    if (inst.full.empty()) continue;  // nothing to grow: reachingMasks gave it no ring either
     if (inst.full.width != owners.width || inst.full.height != owners.height)
       throw std::invalid_argument("withOwnedSurfaces: instance " + std::to_string(i) + "'s mask and the owner map differ in size");
     const auto label = static_cast<std::uint16_t>(i + 1);
