@@ -183,6 +183,7 @@ TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
   const CliResult bad = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --mask-reach 60 --out " +
                                         (dir.path() / "bad").string(),
                                     dir);
-  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--mask-reach"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir.path() / "bad"));
 }
