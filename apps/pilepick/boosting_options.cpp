@@ -19,4 +19,10 @@ void addBoostingOptions(CLI::App& cmd, BoostingFit& boosting, const std::string&
       ->capture_default_str();
 }
 
+void useBoosting(BlockingFit& fit, BoostingFit boosting) {
+  if (boosting.trees <= 0) return;
+  boosting.seed = fit.seed;
+  fit.boosting = boosting;
+}
+
 }  // namespace pilepick::cli

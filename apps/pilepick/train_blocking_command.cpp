@@ -48,10 +48,7 @@ void addTrainBlocking(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--held-out", args->held_out, "Pair tables the fit does not see; their log loss is reported");
   cmd->callback([args] {
-    if (args->boosting.trees > 0) {
-      args->boosting.seed = args->fit.seed;
-      args->fit.boosting = args->boosting;
-    }
+    useBoosting(args->fit, args->boosting);
     BlockingTrainingReport report;
     BlockingModel model = trainBlocking(args->tables, args->segmenter, args->fit, &report, args->held_out, args->min_score);
     model.setUsefulExponent(args->useful_exponent);

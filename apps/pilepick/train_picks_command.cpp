@@ -36,10 +36,7 @@ void addTrainPicks(CLI::App& app) {
   addBoostingOptions(*cmd, args->boosting, "picks");
   cmd->add_option("--held-out", args->held_out, "Records the fit does not see; how the ranker picks on them is reported");
   cmd->callback([args] {
-    if (args->boosting.trees > 0) {
-      args->boosting.seed = args->fit.seed;
-      args->fit.boosting = args->boosting;
-    }
+    useBoosting(args->fit, args->boosting);
     BlockingModel judge = loadBlockingModel(args->judge);
     PickTrainingReport report;
     judge.setPickRanker(trainPickRanker(args->records, args->segmenter, args->fit, &report, args->held_out));

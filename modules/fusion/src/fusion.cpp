@@ -20,21 +20,19 @@ Fusion fuse(const Image<float>& cloud, const CameraModel& camera, const Instance
                                 std::to_string(cloud.height) + "): masks need one point per pixel");
   Fusion out;
   out.depth = depthOfCloud(cloud);
-  if (config.mask_reach_px <= 0) {  // masks taken as they are
+  const bool reach = config.mask_reach_px > 0;
+  if (reach) {  // each mask claims a ring beyond its edge, and none the floor or the walls
+    const Mask claimable = claimableSurface(cloud, camera, config.segments.support_height, config.objects_region,
+                                            config.mask_reach_clearance);
+    out.owners = assignSurfaces(out.depth, reachingMasks(instances, config.mask_reach_px, claimable), config.ownership);
+  } else {
     out.owners = assignSurfaces(out.depth, instances, config.ownership);
-    dropOversizedParts(out.owners, cloud, instances, config.segments.class_size, config.parts);
-    out.segments = buildSegments(cloud, camera, instances, out.owners, class_names, config.segments);
-    out.graph = buildOcclusionGraph(out.depth, instances, out.owners, config.occlusion);
-    return out;
   }
-  // Learned masks: each claims a ring beyond its edge, and none the floor or the walls.
-  const Mask claimable = claimableSurface(cloud, camera, config.segments.support_height, config.objects_region,
-                                          config.mask_reach_clearance);
-  out.owners = assignSurfaces(out.depth, reachingMasks(instances, config.mask_reach_px, claimable), config.ownership);
   dropOversizedParts(out.owners, cloud, instances, config.segments.class_size, config.parts);
-  const Instances reached = withOwnedSurfaces(instances, out.owners);
-  out.segments = buildSegments(cloud, camera, reached, out.owners, class_names, config.segments);
-  out.graph = buildOcclusionGraph(out.depth, reached, out.owners, config.occlusion);
+  const Instances reached = reach ? withOwnedSurfaces(instances, out.owners) : Instances();
+  const Instances& masks = reach ? reached : instances;
+  out.segments = buildSegments(cloud, camera, masks, out.owners, class_names, config.segments);
+  out.graph = buildOcclusionGraph(out.depth, masks, out.owners, config.occlusion);
   return out;
 }
 

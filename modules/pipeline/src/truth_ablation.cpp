@@ -57,8 +57,8 @@ void applyTruth(Perception& p, TruthAblation ablation) {
     if (object_of[k] < 0) continue;
     found[static_cast<std::size_t>(object_of[k])] = 1;
     Instance& inst = p.instances[k];
-    const auto o = static_cast<std::uint16_t>(object_of[k] + 1);
     if (ablation.true_seen || ablation.true_hidden) {
+      const auto o = static_cast<std::uint16_t>(object_of[k] + 1);
       // Pixels where another object is seen: there the object, if anywhere, is hidden.
       const auto& seen = p.frame->visible.data;
       std::vector<char> take(seen.size());
