@@ -150,6 +150,36 @@ TEST(TrainCli, TheOccludedMaskWeightTrainsFromTheDatasetsVisibleMasks) {
   EXPECT_FALSE(fs::exists(model));
 }
 
+// A seen head trains alone from a model on the dataset's visible masks and the log says
+// so; asking for it alone without the head, or without a model to start from, is bad input.
+TEST(TrainCli, TheSeenHeadTrainsAloneOnAModelFromTheDatasetsVisibleMasks) {
+  TempDir dir;
+  const std::string base = (dir.path() / "base.pt").string(), model = (dir.path() / "seen.pt").string();
+  auto config = [&](const std::string& extra, const std::string& out) {
+    return dir.write("t.yaml", "name: t\ndataset: " + (smoke() / "coco_train.json").string() +
+                                   "\ninput_size: [64, 48]\nwidth: 8\nepochs: 1\nbatch: 2\nseed: 1\n" + extra + "model: " + out + "\n");
+  };
+  const CliResult first = runPilepick("train --threads 1 --config " + config("", base), dir);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const CliResult r = runPilepick("train --threads 1 --config " + config("seen_head: true\nseen_head_only: true\ninit: " + base + "\n", model), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream log(model + ".log");
+  std::string line;
+  std::getline(log, line);
+  EXPECT_NE(line.find("seen head only"), std::string::npos) << line;
+  std::getline(log, line);
+  EXPECT_NE(line.find("mask 0.0000  seen "), std::string::npos) << line;
+
+  fs::remove(model);
+  const CliResult alone = runPilepick("train --config " + config("seen_head_only: true\ninit: " + base + "\n", model), dir);
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.err.find("t.yaml: seen_head_only: needs seen_head: true"), std::string::npos) << alone.err;
+  const CliResult no_init = runPilepick("train --config " + config("seen_head: true\nseen_head_only: true\n", model), dir);
+  EXPECT_EQ(no_init.exit_code, 2);
+  EXPECT_NE(no_init.err.find("t.yaml: seen_head_only: needs init"), std::string::npos) << no_init.err;
+  EXPECT_FALSE(fs::exists(model));
+}
+
 // The true full masks give back the true occlusion graph; the learned model is scored
 // against the same truth; parallel images change no count.
 TEST(EvalOcclusionCli, TrueMasksGiveTheTrueGraphWhateverTheThreads) {

@@ -187,6 +187,7 @@ std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job) {
   NetDecode decode;
   decode.score_threshold = job.score_threshold;
   decode.mask_threshold = job.mask_threshold;
+  decode.seen_threshold = job.seen_threshold;
   decode.wanted_score = job.wanted_score;
   decode.wanted_first_below = job.second_look_below;
   return std::make_unique<NetSegmenter>(job.model, decode);

@@ -31,6 +31,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.shape.input_width = c.input_width;
   s.shape.input_height = c.input_height;
   s.shape.width = c.width;
+  s.shape.seen_head = c.seen_head;
   // Output channels: the built-in catalog's ids, so that every model speaks the same classes.
   const Catalog catalog = Catalog::load(std::string(PILEPICK_DATA_DIR) + "/configs/catalog.yaml");
   for (const auto& cls : catalog.classes()) s.shape.class_ids.push_back(cls.id);
@@ -43,6 +44,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.checkpoint = c.checkpoint;
   s.resume = resume;
   s.mask_occluded_weight = c.mask_occluded_weight;
+  s.seen_head_only = c.seen_head_only;
   s.init = c.init;  // like the dataset and the model, relative to where training runs
   if (!s.init.empty() && !std::filesystem::exists(s.init))
     throw InputError(config_path, "init", "model file '" + c.init + "' does not exist");
@@ -55,7 +57,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
     t.rgb = resizeRgb(loadRgb(im, root), c.input_width, c.input_height);
     const Image<float> depth = loadDepth(im, root);
     t.depth = depth.empty() ? Image<float>(c.input_width, c.input_height, 1, 0.f) : resizeDepth(depth, c.input_width, c.input_height);
-    if (c.mask_occluded_weight != 1) t.seen_owner = Image<std::uint8_t>(c.input_width, c.input_height, 1, 0);
+    if (c.mask_occluded_weight != 1 || c.seen_head) t.seen_owner = Image<std::uint8_t>(c.input_width, c.input_height, 1, 0);
     for (const GtObject& o : im.objects) {
       if (o.ignore && c.annotation == "visible") continue;  // nothing worth learning is visible
       const Rle& r = c.annotation == "full" ? o.full : o.visible;
@@ -79,11 +81,15 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
       << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed
       << (c.init.empty() ? "" : ", from " + c.init);
   if (c.mask_occluded_weight != 1) log << ", occluded mask weight " << c.mask_occluded_weight;
+  if (c.seen_head) log << (c.seen_head_only ? ", seen head only" : ", seen head");
   log << "\n";
   const double loss = trainNet(std::move(samples), s, c.model, [&](const TrainStep& st) {
     char line[256];
-    std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f  %.1f img/s", st.epoch,
-                  c.epochs, st.step, st.steps_per_epoch, st.heatmap_loss, st.box_loss, st.mask_loss, st.images_per_second);
+    char seen[32] = "";
+    if (c.seen_head) std::snprintf(seen, sizeof seen, "  seen %.4f", st.seen_loss);
+    std::snprintf(line, sizeof line, "epoch %d/%d step %d/%d  heatmap %.4f  box %.4f  mask %.4f%s  %.1f img/s", st.epoch,
+                  c.epochs, st.step, st.steps_per_epoch, st.heatmap_loss, st.box_loss, st.mask_loss, seen,
+                  st.images_per_second);
     std::fprintf(stderr, "\r%s   ", line);
     if (st.step == st.steps_per_epoch) {
       std::fprintf(stderr, "\n");

@@ -8,7 +8,7 @@ TrainConfig loadTrainConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "dataset", "annotation", "input", "input_size", "width", "epochs", "batch",
                        "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init",
-                       "mask_occluded_weight"});
+                       "mask_occluded_weight", "seen_head", "seen_head_only"});
   TrainConfig c;
   c.name = root.require("name").asString();
   // One COCO file, or a list of them trained on as one set.
@@ -45,10 +45,14 @@ TrainConfig loadTrainConfig(const std::string& path) {
   if (c.weight_decay < 0) root["weight_decay"].fail("must not be negative");
   c.mask_occluded_weight = root.getDouble("mask_occluded_weight", c.mask_occluded_weight);
   if (!(c.mask_occluded_weight >= 1 && c.mask_occluded_weight <= 100)) root["mask_occluded_weight"].fail("must be in 1..100");
+  c.seen_head = root.getBool("seen_head", c.seen_head);
+  c.seen_head_only = root.getBool("seen_head_only", c.seen_head_only);
+  if (c.seen_head_only && !c.seen_head) root["seen_head_only"].fail("needs seen_head: true");
   c.seed = static_cast<std::uint64_t>(bounded("seed", 0, 0, 2147483647));
   c.model = root.require("model").asString();
   c.checkpoint = root.getString("checkpoint", c.model + ".ckpt");
   c.init = root.getString("init", "");
+  if (c.seen_head_only && c.init.empty()) root["seen_head_only"].fail("needs init: the model whose seen head it trains");
   return c;
 }
 

@@ -64,6 +64,12 @@ CenterMaskNetImpl::CenterMaskNetImpl(const NetShape& s) : shape(s) {
   // mask per class (Mask R-CNN's layout, narrower).
   mask_in = register_module("mask_in", torch::nn::Sequential(ConvBnRelu(f, hc, 1), ConvBnRelu(hc, hc, 1)));
   mask_out = register_module("mask_out", torch::nn::Sequential(ConvBnRelu(hc, hc, 1), conv(hc, k, 1, 1, true)));
+  // The seen head has the mask head's layout on the same RoI features: a branch of its own,
+  // so that it can be trained beside a detector whose outputs stay as they were.
+  if (s.seen_head) {
+    seen_in = register_module("seen_in", torch::nn::Sequential(ConvBnRelu(f, hc, 1), ConvBnRelu(hc, hc, 1)));
+    seen_out = register_module("seen_out", torch::nn::Sequential(ConvBnRelu(hc, hc, 1), conv(hc, k, 1, 1, true)));
+  }
   // Start the heatmap near the background rate (focal-loss practice).
   torch::NoGradGuard no_grad;
   heat->bias.fill_(-2.19f);
@@ -98,16 +104,42 @@ torch::Tensor roiGrid(const torch::Tensor& boxes, int width, int height, int siz
   return torch::stack({xs.unsqueeze(1).expand({n, size, size}), ys.unsqueeze(2).expand({n, size, size})}, 3);
 }
 
+torch::Tensor CenterMaskNetImpl::rois(const torch::Tensor& features, const torch::Tensor& boxes,
+                                      const torch::Tensor& batch_index) {
+  const torch::Tensor grid = roiGrid(boxes, shape.input_width, shape.input_height, kRoiFeatures);
+  return F::grid_sample(features.index_select(0, batch_index), grid,
+                        F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
+}
+
+namespace {
+
+torch::Tensor maskBranch(torch::nn::Sequential& in, torch::nn::Sequential& out, const torch::Tensor& rois) {
+  const torch::Tensor up = F::interpolate(in->forward(rois), F::InterpolateFuncOptions()
+                                                                 .size(std::vector<int64_t>{kRoi, kRoi})
+                                                                 .mode(torch::kBilinear)
+                                                                 .align_corners(false));
+  return out->forward(up);
+}
+
+}  // namespace
+
+torch::Tensor CenterMaskNetImpl::fullMasks(const torch::Tensor& r) { return maskBranch(mask_in, mask_out, r); }
+
+torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r) {
+  if (!shape.seen_head) throw std::logic_error("seenMasks: the model has no seen head");
+  return maskBranch(seen_in, seen_out, r);
+}
+
 torch::Tensor CenterMaskNetImpl::masks(const torch::Tensor& features, const torch::Tensor& boxes,
                                        const torch::Tensor& batch_index) {
-  const torch::Tensor grid = roiGrid(boxes, shape.input_width, shape.input_height, kRoiFeatures);
-  const torch::Tensor rois = F::grid_sample(features.index_select(0, batch_index), grid,
-                                            F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
-  const torch::Tensor up = F::interpolate(mask_in->forward(rois), F::InterpolateFuncOptions()
-                                                                      .size(std::vector<int64_t>{kRoi, kRoi})
-                                                                      .mode(torch::kBilinear)
-                                                                      .align_corners(false));
-  return mask_out->forward(up);
+  return fullMasks(rois(features, boxes, batch_index));
+}
+
+std::vector<torch::Tensor> CenterMaskNetImpl::seenHeadParameters() {
+  if (!shape.seen_head) return {};
+  std::vector<torch::Tensor> p = seen_in->parameters();
+  for (const torch::Tensor& t : seen_out->parameters()) p.push_back(t);
+  return p;
 }
 
 torch::Tensor inputTensor(const NetShape& s, const Image<std::uint8_t>* rgb, const Image<float>* depth) {
@@ -132,7 +164,10 @@ void saveModel(CenterMaskNet& model, const std::string& path) {
   torch::serialize::OutputArchive archive;
   model->save(archive);
   const NetShape& s = model->shape;
-  std::vector<int64_t> meta = {20201, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
+  // 20201: the detector and full masks; 20202 adds a flag after the width, the seen head. A
+  // model without one is written as before, so that its file reads anywhere it did.
+  std::vector<int64_t> meta = {s.seen_head ? 20202 : 20201, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
+  if (s.seen_head) meta.push_back(1);
   for (int id : s.class_ids) meta.push_back(id);
   archive.write("pilepick_meta", torch::tensor(meta, torch::kInt64));
   archive.save_to(path);
@@ -147,14 +182,17 @@ CenterMaskNet loadModel(const std::string& path) {
     throw InputError(path, "", "not a pilepick model file (cannot be read as a libtorch archive)");
   }
   torch::Tensor meta;
-  if (!archive.try_read("pilepick_meta", meta) || meta.numel() < 6 || meta[0].item<int64_t>() != 20201)
+  const int64_t version = archive.try_read("pilepick_meta", meta) && meta.numel() >= 6 ? meta[0].item<int64_t>() : 0;
+  if (version != 20201 && !(version == 20202 && meta.numel() >= 7))
     throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
   NetShape s;
   s.input = static_cast<NetInput>(meta[1].item<int64_t>());
   s.input_width = static_cast<int>(meta[2].item<int64_t>());
   s.input_height = static_cast<int>(meta[3].item<int64_t>());
   s.width = static_cast<int>(meta[4].item<int64_t>());
-  for (int64_t i = 5; i < meta.numel(); ++i) s.class_ids.push_back(static_cast<int>(meta[i].item<int64_t>()));
+  int64_t first_class = 5;
+  if (version == 20202) s.seen_head = meta[first_class++].item<int64_t>() != 0;
+  for (int64_t i = first_class; i < meta.numel(); ++i) s.class_ids.push_back(static_cast<int>(meta[i].item<int64_t>()));
   CenterMaskNet model(s);
   try {
     model->load(archive);

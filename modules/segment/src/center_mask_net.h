@@ -42,14 +42,24 @@ struct CenterMaskNetImpl : torch::nn::Module {
     torch::Tensor features; // [B, F, H/4, W/4] for the mask head
   };
   Output forward(const torch::Tensor& x);
-  /// Mask logits [N, K, kRoi, kRoi] for boxes [N, 4] (x0, y0, x1, y1 in input pixels) of
-  /// batch images `batch_index` [N].
+  /// RoI-aligned features [N, F, kRoiFeatures, kRoiFeatures] for boxes [N, 4] (x0, y0, x1,
+  /// y1 in input pixels) of batch images `batch_index` [N].
+  torch::Tensor rois(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
+  /// Full-mask logits [N, K, kRoi, kRoi] of RoI features.
+  torch::Tensor fullMasks(const torch::Tensor& rois);
+  /// Seen-mask logits [N, K, kRoi, kRoi] of RoI features: the part of the object the camera
+  /// sees. Only when shape.seen_head.
+  torch::Tensor seenMasks(const torch::Tensor& rois);
+  /// fullMasks(rois(features, boxes, batch_index)).
   torch::Tensor masks(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
+  /// The seen head's parameters (empty without one).
+  std::vector<torch::Tensor> seenHeadParameters();
 
   NetShape shape;
   torch::nn::Sequential stem{nullptr}, s1{nullptr}, s2{nullptr}, s3{nullptr}, s4{nullptr};
   torch::nn::Conv2d l1{nullptr}, l2{nullptr}, l3{nullptr}, l4{nullptr}, smooth{nullptr};
   torch::nn::Sequential head{nullptr}, mask_in{nullptr}, mask_out{nullptr};
+  torch::nn::Sequential seen_in{nullptr}, seen_out{nullptr};  // shape.seen_head only
   torch::nn::Conv2d heat{nullptr}, box{nullptr};
 };
 TORCH_MODULE(CenterMaskNet);

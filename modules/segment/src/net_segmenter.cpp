@@ -191,7 +191,10 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
   for (const Candidate& c : kept) flat_boxes.insert(flat_boxes.end(), c.box.begin(), c.box.end());
   const torch::Tensor box_t = torch::tensor(flat_boxes).view({static_cast<int64_t>(kept.size()), 4});
   const auto n_kept = box_t.size(0);
-  torch::Tensor logits;
+  // Seen masks when every model of the ensemble has a seen head and the decode wants them.
+  bool seen = d.seen_threshold < 1;
+  for (const net::CenterMaskNet& m : models) seen = seen && m->shape.seen_head;
+  torch::Tensor logits, seen_logits;
   for (std::size_t m = 0; m < models.size(); ++m) {
     // The box in this model's input pixels; the mask's RoI frame is the same for all.
     const NetShape& ms = models[m]->shape;
@@ -200,40 +203,56 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     const torch::Tensor x1 = box_t.select(1, 2) * scale, y1 = box_t.select(1, 3) * scale;
     const float Wm = static_cast<float>(ms.input_width), Hm = static_cast<float>(ms.input_height);
     for (int v = 0; v < views; ++v) {
-      const torch::Tensor seen = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
-      const torch::Tensor l = unflip(models[m]->masks(f.features[m], seen, torch::full({n_kept}, v, torch::kInt64)), v, 3, 2);
+      const torch::Tensor in_view = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
+      const torch::Tensor rois = models[m]->rois(f.features[m], in_view, torch::full({n_kept}, v, torch::kInt64));
+      const torch::Tensor l = unflip(models[m]->fullMasks(rois), v, 3, 2);
       logits = logits.defined() ? logits + l : l;
+      if (!seen) continue;
+      const torch::Tensor sl = unflip(models[m]->seenMasks(rois), v, 3, 2);
+      seen_logits = seen_logits.defined() ? seen_logits + sl : sl;
     }
   }
   logits /= views * static_cast<double>(models.size());
+  if (seen) seen_logits /= views * static_cast<double>(models.size());
   const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
   for (std::size_t n = 0; n < kept.size(); ++n) {
     const Candidate& c = kept[n];
-    const torch::Tensor prob = torch::sigmoid(logits[static_cast<int64_t>(n)][c.k]).contiguous();
-    const float* p = prob.data_ptr<float>();
     Instance inst;
     inst.class_id = s.class_ids[c.k];
     inst.score = c.score;
-    inst.full = Mask(out_w, out_h);
     const bool sure = d.sure_threshold > d.mask_threshold;
-    if (sure) inst.sure = Mask(out_w, out_h);
     // Paste: each image pixel inside the box samples the kRoi x kRoi map bilinearly.
     const float bw = c.box[2] - c.box[0], bh = c.box[3] - c.box[1];
     const int u0 = std::max(0, static_cast<int>(std::floor(c.box[0] * sx))), u1 = std::min(out_w, static_cast<int>(std::ceil(c.box[2] * sx)));
     const int v0 = std::max(0, static_cast<int>(std::floor(c.box[1] * sy))), v1 = std::min(out_h, static_cast<int>(std::ceil(c.box[3] * sy)));
-    for (int v = v0; v < v1; ++v) {
-      const float gy = std::clamp(((v + 0.5f) / sy - c.box[1]) / bh * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
-      const int y0 = static_cast<int>(gy), y1 = std::min(y0 + 1, net::kRoi - 1);
-      const float fy = gy - y0;
-      for (int u = u0; u < u1; ++u) {
-        const float gx = std::clamp(((u + 0.5f) / sx - c.box[0]) / bw * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
-        const int x0 = static_cast<int>(gx), x1 = std::min(x0 + 1, net::kRoi - 1);
-        const float fx = gx - x0;
-        const float value = (1 - fy) * ((1 - fx) * p[y0 * net::kRoi + x0] + fx * p[y0 * net::kRoi + x1]) +
-                            fy * ((1 - fx) * p[y1 * net::kRoi + x0] + fx * p[y1 * net::kRoi + x1]);
-        inst.full.at(u, v) = value > d.mask_threshold;
-        if (sure) inst.sure.at(u, v) = value > d.sure_threshold;
+    auto paste = [&](const torch::Tensor& map, const std::vector<std::pair<Mask*, float>>& into) {
+      const torch::Tensor prob = torch::sigmoid(map[static_cast<int64_t>(n)][c.k]).contiguous();
+      const float* p = prob.data_ptr<float>();
+      for (const auto& [mask, threshold] : into) *mask = Mask(out_w, out_h);
+      for (int v = v0; v < v1; ++v) {
+        const float gy = std::clamp(((v + 0.5f) / sy - c.box[1]) / bh * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
+        const int y0 = static_cast<int>(gy), y1 = std::min(y0 + 1, net::kRoi - 1);
+        const float fy = gy - y0;
+        for (int u = u0; u < u1; ++u) {
+          const float gx = std::clamp(((u + 0.5f) / sx - c.box[0]) / bw * net::kRoi - 0.5f, 0.f, net::kRoi - 1.f);
+          const int x0 = static_cast<int>(gx), x1 = std::min(x0 + 1, net::kRoi - 1);
+          const float fx = gx - x0;
+          const float value = (1 - fy) * ((1 - fx) * p[y0 * net::kRoi + x0] + fx * p[y0 * net::kRoi + x1]) +
+                              fy * ((1 - fx) * p[y1 * net::kRoi + x0] + fx * p[y1 * net::kRoi + x1]);
+          for (const auto& [mask, threshold] : into) mask->at(u, v) = value > threshold;
+        }
       }
+    };
+    if (sure) paste(logits, {{&inst.full, d.mask_threshold}, {&inst.sure, d.sure_threshold}});
+    else paste(logits, {{&inst.full, d.mask_threshold}});
+    if (seen) {
+      // What the camera sees of an object is part of its full shape, and sure.
+      paste(seen_logits, {{&inst.visible, d.seen_threshold}});
+      for (std::size_t p = 0; p < inst.visible.data.size(); ++p)
+        if (inst.visible.data[p]) {
+          inst.full.data[p] = 1;
+          if (sure) inst.sure.data[p] = 1;
+        }
     }
     inst.box = boundingBox(inst.full);
     if (inst.box.width > 0) result.push_back(std::move(inst));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "center_mask_net.h"
@@ -69,14 +70,18 @@ torch::Tensor focalLoss(const torch::Tensor& logits, const torch::Tensor& target
 double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, const std::string& model_path,
                 const std::function<void(const TrainStep&)>& log) {
   if (samples.empty()) throw std::invalid_argument("trainNet: no samples");
-  const bool weigh_occluded = cfg.mask_occluded_weight != 1;
-  if (weigh_occluded && std::any_of(samples.begin(), samples.end(), [](const TrainSample& s) { return s.seen_owner.empty(); }))
-    throw std::invalid_argument("trainNet: mask_occluded_weight needs every sample's seen_owner");
+  const bool weigh_occluded = cfg.mask_occluded_weight != 1, seen_head = cfg.shape.seen_head;
+  if ((weigh_occluded || seen_head) &&
+      std::any_of(samples.begin(), samples.end(), [](const TrainSample& s) { return s.seen_owner.empty(); }))
+    throw std::invalid_argument("trainNet: mask_occluded_weight and a seen head need every sample's seen_owner");
+  if (cfg.seen_head_only && (!seen_head || (cfg.init.empty() && !cfg.resume)))
+    throw std::invalid_argument("trainNet: seen_head_only needs a shape with a seen head and a model to start from");
   torch::set_num_threads(cfg.threads > 0 ? cfg.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   torch::manual_seed(cfg.seed);
   const NetShape& shape = cfg.shape;
   net::CenterMaskNet model(shape);
-  torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
+  torch::optim::AdamW optimizer(cfg.seen_head_only ? model->seenHeadParameters() : model->parameters(),
+                                torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
   int start_epoch = 0;
   const std::string optim_path = cfg.checkpoint + ".optim", epoch_path = cfg.checkpoint + ".epoch";
   // The network is fully convolutional: a model of another input size starts one of this
@@ -87,10 +92,18 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
     if (o.input != shape.input || o.width != shape.width || o.class_ids != shape.class_ids)
       throw InputError(path, "shape", "differs from the model being trained (input, width or classes)");
     torch::NoGradGuard no_grad;
+    // A seen head the saved model lacks starts as its full-mask head: an object's seen part
+    // lies inside its full mask.
+    auto source = [](const torch::OrderedDict<std::string, torch::Tensor>& from, const std::string& key) {
+      if (from.contains(key)) return from[key];
+      for (const auto& [head, twin] : {std::pair<std::string, std::string>{"seen_in.", "mask_in."}, {"seen_out.", "mask_out."}})
+        if (key.rfind(head, 0) == 0) return from[twin + key.substr(head.size())];
+      return from[key];  // throws, naming the key
+    };
     auto from = saved->named_parameters(), to = model->named_parameters();
-    for (auto& item : to) item.value().copy_(from[item.key()]);
+    for (auto& item : to) item.value().copy_(source(from, item.key()));
     auto bfrom = saved->named_buffers(), bto = model->named_buffers();
-    for (auto& item : bto) item.value().copy_(bfrom[item.key()]);
+    for (auto& item : bto) item.value().copy_(source(bfrom, item.key()));
   };
   if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
     copyWeights(cfg.checkpoint);
@@ -114,7 +127,13 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
   double last_epoch_loss = 0;
 
   for (int epoch = start_epoch; epoch < cfg.epochs; ++epoch) {
-    model->train();
+    if (cfg.seen_head_only) {  // the rest's batch-norm statistics must stay init's
+      model->eval();
+      model->seen_in->train();
+      model->seen_out->train();
+    } else {
+      model->train();
+    }
     Rng rng(seedFor(cfg.seed, static_cast<std::uint64_t>(epoch)));
     std::vector<std::size_t> order(data.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -137,7 +156,7 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       std::vector<float> box_target;        // log(l, t, r, b)
       std::vector<float> roi;               // x0 y0 x1 y1 of jittered boxes
       std::vector<int64_t> roi_batch, roi_class;
-      std::vector<torch::Tensor> roi_masks, roi_occluded;
+      std::vector<torch::Tensor> roi_masks, roi_occluded, roi_seen;
       const int begin = step * cfg.batch, end = std::min<int>(begin + cfg.batch, static_cast<int>(data.size()));
       for (int b = 0; b < end - begin; ++b) {
         const Prepared& p = data[order[begin + b]];
@@ -183,6 +202,12 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
           if (flip_x) m = m.flip({1});
           if (flip_y) m = m.flip({0});
           roi_masks.push_back(m);
+          if (seen_head) {
+            torch::Tensor seen = p.seen_owner.eq(t.owner).to(torch::kFloat32);
+            if (flip_x) seen = seen.flip({1});
+            if (flip_y) seen = seen.flip({0});
+            roi_seen.push_back(seen);
+          }
           if (weigh_occluded) {
             torch::Tensor occluded = (p.seen_owner.ne(0) & p.seen_owner.ne(t.owner)).to(torch::kFloat32);
             if (flip_x) occluded = occluded.flip({1});
@@ -194,19 +219,20 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       }
       const torch::Tensor x = torch::stack(inputs);
       const torch::Tensor target = torch::stack(heat_targets);
+      std::optional<torch::NoGradGuard> frozen;  // the detector and full masks, when only the seen head learns
+      if (cfg.seen_head_only) frozen.emplace();
       const auto out = model->forward(x);
       const double positives = static_cast<double>(pos_index.size());
-      torch::Tensor loss_heat = focalLoss(out.heatmap, target, positives);
+      torch::Tensor loss_heat = cfg.seen_head_only ? torch::zeros({}) : focalLoss(out.heatmap, target, positives);
       torch::Tensor loss_box = torch::zeros({});
       torch::Tensor loss_mask = torch::zeros({});
+      torch::Tensor loss_seen = torch::zeros({});
       if (!box_index.empty()) {
         const auto n = static_cast<int64_t>(box_index.size());
-        const torch::Tensor pred = out.boxes.permute({0, 2, 3, 1}).reshape({-1, 4}).index_select(0, torch::tensor(box_index));
-        loss_box = F::smooth_l1_loss(pred, torch::tensor(box_target).view({n, 4}));
         const torch::Tensor rois = torch::tensor(roi).view({n, 4});
-        const torch::Tensor logits = model->masks(out.features, rois, torch::tensor(roi_batch));  // [n, K, R, R]
-        const torch::Tensor chosen = logits.gather(1, torch::tensor(roi_class).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi}));
-        torch::Tensor gt, weight;
+        const torch::Tensor roi_features = model->rois(out.features, rois, torch::tensor(roi_batch));
+        const torch::Tensor classes = torch::tensor(roi_class).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi});
+        torch::Tensor gt, weight, seen_gt;
         {
           torch::NoGradGuard no_grad;
           const torch::Tensor grid = net::roiGrid(rois, W, H);
@@ -218,14 +244,26 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
           };
           gt = sampled(roi_masks);
           if (weigh_occluded) weight = 1 + (cfg.mask_occluded_weight - 1) * sampled(roi_occluded);
+          if (seen_head) seen_gt = sampled(roi_seen);
         }
-        if (weigh_occluded)  // a weighted mean: the mask loss keeps its scale beside the others
-          loss_mask = (F::binary_cross_entropy_with_logits(chosen, gt, F::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kNone)) *
-                       weight).sum() / weight.sum();
-        else
-          loss_mask = F::binary_cross_entropy_with_logits(chosen, gt);
+        if (!cfg.seen_head_only) {
+          const torch::Tensor pred = out.boxes.permute({0, 2, 3, 1}).reshape({-1, 4}).index_select(0, torch::tensor(box_index));
+          loss_box = F::smooth_l1_loss(pred, torch::tensor(box_target).view({n, 4}));
+          const torch::Tensor chosen = model->fullMasks(roi_features).gather(1, classes);  // [n, 1, R, R]
+          if (weigh_occluded)  // a weighted mean: the mask loss keeps its scale beside the others
+            loss_mask = (F::binary_cross_entropy_with_logits(chosen, gt, F::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kNone)) *
+                         weight).sum() / weight.sum();
+          else
+            loss_mask = F::binary_cross_entropy_with_logits(chosen, gt);
+        }
+        if (seen_head) {
+          frozen.reset();
+          loss_seen = F::binary_cross_entropy_with_logits(model->seenMasks(roi_features).gather(1, classes), seen_gt);
+        }
       }
-      const torch::Tensor loss = loss_heat + loss_box + loss_mask;
+      frozen.reset();
+      const torch::Tensor loss = loss_heat + loss_box + loss_mask + loss_seen;
+      if (!loss.requires_grad()) continue;  // a seen head with no object in the batch
       optimizer.zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(model->parameters(), 10.0);
@@ -234,7 +272,7 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       if (log && (step % 10 == 0 || step + 1 == steps_per_epoch)) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         log({epoch + 1, step + 1, steps_per_epoch, loss_heat.item<double>(), loss_box.item<double>(),
-             loss_mask.item<double>(), (step + 1) * cfg.batch / std::max(seconds, 1e-9)});
+             loss_mask.item<double>(), loss_seen.item<double>(), (step + 1) * cfg.batch / std::max(seconds, 1e-9)});
       }
     }
     last_epoch_loss = epoch_loss / steps_per_epoch;

@@ -29,6 +29,7 @@ struct PerceiveJob {
   std::string out;
   float score_threshold = kPerceptionScoreThreshold;
   float mask_threshold = kPerceptionMaskThreshold;  ///< net only: full-mask probability cut
+  float seen_threshold = NetDecode{}.seen_threshold;  ///< net only: seen-mask probability cut (NetDecode::seen_threshold)
   /// Net only: pixels beyond its full mask a mask may still own seen surface, off the floor
   /// and the walls (FusionConfig::mask_reach_px); 0: none.
   int mask_reach = 0;

@@ -27,6 +27,8 @@ struct TrainConfig {
   /// Weight of the mask loss where another object is seen inside the box: there the full
   /// mask must be inferred, not read off the image. 1: every pixel alike.
   double mask_occluded_weight = 1;
+  bool seen_head = false;       ///< the network also learns each object's seen mask
+  bool seen_head_only = false;  ///< only the seen head learns; the rest stays init's
 };
 
 /// \brief Reads and validates a training config. Throws InputError.

@@ -22,6 +22,9 @@ struct NetShape {
   int input_height = 240;
   int width = 32;          ///< channels of the first stage; later stages grow from it
   std::vector<int> class_ids;  ///< output channel k detects class class_ids[k]
+  /// \brief Whether the network also predicts each object's seen mask, the part of it the
+  /// camera sees (Instance::visible), beside its full mask.
+  bool seen_head = false;
 };
 
 /// \brief Inference settings.
@@ -44,6 +47,10 @@ struct NetDecode {
   /// \brief A detection whose full mask overlaps a stronger one's (any class) by more than
   /// this IoU is the same object seen twice and is dropped; 1 keeps all.
   float mask_nms_iou = 0.7f;
+  /// \brief A model with a seen head (NetShape::seen_head): the probability above which the
+  /// camera sees its object at a pixel (Instance::visible, added to the full mask and its
+  /// sure part). 1 or more: the seen head is not used.
+  float seen_threshold = 0.5f;
   /// \brief Views averaged (heatmaps, boxes and masks): 1 the image alone, 2 with its
   /// left-right mirror image, 4 with its top-bottom and both-ways mirror images too.
   int views = 2;

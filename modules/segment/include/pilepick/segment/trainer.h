@@ -21,7 +21,8 @@ struct TrainSample {
   };
   std::vector<Object> objects;
   /// Which object is seen at each pixel (1 + its index in `objects`, 0: none), input size;
-  /// needed only when `TrainSettings::mask_occluded_weight` is not 1.
+  /// needed only when `TrainSettings::mask_occluded_weight` is not 1 or the shape has a seen
+  /// head (NetShape::seen_head), which learns it.
   Image<std::uint8_t> seen_owner;
 };
 
@@ -43,12 +44,16 @@ struct TrainSettings {
   /// (TrainSample::seen_owner): the hidden parts a full mask must infer, and the occluder's
   /// pixels beyond the object. 1: every pixel alike.
   double mask_occluded_weight = 1;
+  /// Train the seen head alone (NetShape::seen_head): every other weight and batch-norm
+  /// statistic keeps `init`'s values, so the model detects and masks as `init` does and adds
+  /// what it sees of each object. Needs `init`; a head `init` lacks starts as its mask head.
+  bool seen_head_only = false;
 };
 
 /// \brief Progress of one logged step.
 struct TrainStep {
   int epoch = 0, step = 0, steps_per_epoch = 0;
-  double heatmap_loss = 0, box_loss = 0, mask_loss = 0;
+  double heatmap_loss = 0, box_loss = 0, mask_loss = 0, seen_loss = 0;
   double images_per_second = 0;
 };
 
