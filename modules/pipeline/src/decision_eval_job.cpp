@@ -320,6 +320,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   PerceiveJob job;
   job.score_threshold = static_cast<float>(cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
+  if (cfg.seen_threshold) job.seen_threshold = static_cast<float>(*cfg.seen_threshold);
   job.mask_reach = cfg.mask_reach_px;
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);

@@ -11,7 +11,7 @@ namespace pilepick {
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
                                           const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models"});
+  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
@@ -24,6 +24,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
   if (root.has("wanted_score")) c.wanted_score = yaml::boundedDouble(root, "wanted_score", 0.15, 0, 1);
   if (root.has("second_look_below")) c.second_look_below = yaml::boundedDouble(root, "second_look_below", 0.3, 0, 1);
   if (root.has("mask_threshold")) c.mask_threshold = yaml::boundedDouble(root, "mask_threshold", 0.5, 0.01, 0.99);
+  if (root.has("seen_threshold")) c.seen_threshold = yaml::boundedDouble(root, "seen_threshold", 0.5, 0.01, 1);
   c.mask_reach_px = static_cast<int>(yaml::boundedInt(root, "mask_reach_px", c.mask_reach_px, 0, 50));
   c.model = root.getString("model", "datasets/models/pick.pt");
   c.classes = readClassList(root, catalog);

@@ -28,6 +28,7 @@ struct DecisionEvalConfig {
   std::string model;                      ///< the net's model file (relative paths: to the source tree)
   double score_threshold = 0.2;           ///< the lowest detection score kept: perception's (kPerceptionScoreThreshold)
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
+  std::optional<double> seen_threshold;   ///< a seen head's cut (1: unused); unset: perception's default
   int mask_reach_px = 0;                  ///< PerceiveJob::mask_reach
   std::optional<double> wanted_score;     ///< the net's second look for a target it missed; unset: perception's default
   std::optional<double> second_look_below;  ///< the second look runs when no target scores this; unset: perception's default
