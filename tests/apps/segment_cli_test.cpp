@@ -54,6 +54,25 @@ TEST(EvalCli, GroundTruthAsPredictionsScoresPerfectly) {
   EXPECT_TRUE(fs::exists(dir.path() / "eval.md"));
 }
 
+// Scored against the visible truth, a prediction's own visible mask stands for it: the
+// true full and visible masks together score perfectly, the full masks alone do not.
+TEST(EvalCli, AgainstVisibleMasksAPredictionsOwnVisibleMaskIsScored) {
+  TempDir dir;
+  std::ifstream in(smoke() / "coco_train.json");
+  const json gt = json::parse(in);
+  json with = perfectPredictions();
+  for (std::size_t i = 0; i < with.size(); ++i) with[i]["visible_mask"] = gt["annotations"][i]["visible_mask"];
+  auto ap = [&](const json& pred) {
+    const CliResult r = runPilepick("eval --annotation visible --pred " + dir.write("pred.json", pred.dump()) + " --gt " +
+                                        (smoke() / "coco_train.json").string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream report(dir.path() / "eval.json");
+    return json::parse(report)["mask_ap"].get<double>();
+  };
+  EXPECT_DOUBLE_EQ(ap(with), 1.0);
+  EXPECT_LT(ap(perfectPredictions()), 0.98);  // smoke piles hide little
+}
+
 TEST(EvalCli, MismatchedOrTruncatedPredictionsAreBadInput) {
   TempDir dir;
   const std::string gt = (smoke() / "coco_train.json").string();

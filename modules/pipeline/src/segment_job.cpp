@@ -92,7 +92,7 @@ int runSegmentJob(const SegmentJob& job) {
     }
     std::vector<OverlayInstance> drawn;
     for (const Instance& inst : found) {
-      records.push_back({image.id, inst.class_id, inst.score, encodeRle(inst.full), {}});
+      records.push_back({image.id, inst.class_id, inst.score, encodeRle(inst.full), inst.visible.empty() ? Rle{} : encodeRle(inst.visible)});
       char label[96];
       std::snprintf(label, sizeof label, "%s %.2f", names.count(inst.class_id) ? names[inst.class_id].c_str() : "?", inst.score);
       drawn.push_back({inst.full, Mask(), label});
@@ -137,7 +137,9 @@ SegmentationReport evaluateFiles(const std::string& predictions, const std::stri
       throw InputError(predictions, field + ".segmentation.size",
                        "mask is " + std::to_string(pred[i].mask.height) + "x" + std::to_string(pred[i].mask.width) +
                            ", the image " + std::to_string(it->second->height) + "x" + std::to_string(it->second->width));
-    preds.push_back({pred[i].image_id, pred[i].category_id, pred[i].score, pred[i].mask});
+    // Scored against the visible truth, a prediction's own visible mask stands for it when it has one.
+    const bool own_visible = annotation == "visible" && !pred[i].visible.counts.empty();
+    preds.push_back({pred[i].image_id, pred[i].category_id, pred[i].score, own_visible ? pred[i].visible : pred[i].mask});
   }
   return evaluateSegmentation(truths, preds, min_score);
 }
