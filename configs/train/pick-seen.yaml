@@ -1,7 +1,7 @@
 # pick.pt with a seen head: the part of each object the camera sees, learned beside the
 # frozen detector and full masks, on 3000 crowded piles pick.pt never saw (so the head
 # learns on features as perception meets them). Fusion takes the seen masks as each
-# object's own surface. Make the data first:
+# object's own surface. Measured and not adopted (README, "A seen head"). Make the data first:
 #   pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3
 name: pick-seen
 dataset: [data/crowded-train-3/coco_train.json]
@@ -9,7 +9,7 @@ annotation: full
 input: rgbd
 input_size: [320, 240]
 width: 32
-epochs: 4
+epochs: 3
 batch: 8
 learning_rate: 0.001
 weight_decay: 0.0001
