@@ -19,7 +19,7 @@ std::string dataFile(const char* relative) {
 
 std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
-std::string defaultModel() { return dataFile("datasets/models/pick.pt"); }
+std::string defaultModel() { return dataFile("datasets/models/pick-seen.pt"); }
 
 std::string defaultBlockingModel(const std::string& segmenter) {
   return dataFile(("datasets/models/blocking-" + segmenter + ".json").c_str());

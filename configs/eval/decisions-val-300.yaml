@@ -7,7 +7,7 @@ classes: all
 seed: 78
 hidden_target_share: 0.1
 segmenters: [oracle, net]
-model: datasets/models/pick.pt
+model: datasets/models/pick-seen.pt
 score: 0.2
 # Learned blocking judges (train-blocking on configs/eval/blocking-train.yaml piles).
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}

@@ -155,9 +155,10 @@ TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
   };
   auto pixels = [&](const std::string& reach) {
     const fs::path out = dir.path() / ("r" + reach);
-    const CliResult r = runPilepick(
-        "perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --mask-reach " + reach + " --out " + out.string(),
-        dir);
+    // A model without a seen head: the reach grows only masks that say nothing of what is seen.
+    const CliResult r = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --model " +
+                                        sourcePath("datasets/models/pick.pt") + " --mask-reach " + reach + " --out " + out.string(),
+                                    dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     std::ifstream in(out / "segments.json");
     const json s = json::parse(in);
