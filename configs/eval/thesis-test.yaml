@@ -10,5 +10,5 @@ hidden_target_share: 0.1
 segmenters: [oracle, net]
 model: datasets/models/pick-seen.pt
 score: 0.2
-# Learned blocking judges (train-blocking on configs/eval/blocking-train.yaml piles).
+# Learned blocking judges: the oracle's from the blocking-train*.yaml piles, the net's from blocking-train-seen*.yaml (README).
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}
