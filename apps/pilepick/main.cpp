@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "pilepick/core/error.h"
+#include "pilepick/pipeline/perception_defaults.h"
 
 namespace pilepick::cli {
 
@@ -19,7 +20,7 @@ std::string dataFile(const char* relative) {
 
 std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
-std::string defaultModel() { return dataFile("datasets/models/pick-seen.pt"); }
+std::string defaultModel() { return dataFile(kPerceptionModel); }
 
 std::string defaultBlockingModel(const std::string& segmenter) {
   return dataFile(("datasets/models/blocking-" + segmenter + ".json").c_str());

@@ -21,6 +21,7 @@
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/decide_job.h"
+#include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/pipeline/truth_ablation.h"
 #include "pilepick/scene/decision_eval_config.h"
@@ -325,7 +326,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
-    for (const std::string& file : modelFiles(cfg.model)) job.model += (job.model.empty() ? "" : ",") + inSourceTree(file);
+    for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + inSourceTree(file);
     net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;

@@ -26,7 +26,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
   if (root.has("mask_threshold")) c.mask_threshold = yaml::boundedDouble(root, "mask_threshold", 0.5, 0.01, 0.99);
   if (root.has("seen_threshold")) c.seen_threshold = yaml::boundedDouble(root, "seen_threshold", 0.5, 0.01, 1);
   c.mask_reach_px = static_cast<int>(yaml::boundedInt(root, "mask_reach_px", c.mask_reach_px, 0, 50));
-  c.model = root.getString("model", "datasets/models/pick-seen.pt");
+  c.model = root.getString("model", "");
   c.classes = readClassList(root, catalog);
   if (root.has("segmenters")) {
     const yaml::Field list = root["segmenters"];

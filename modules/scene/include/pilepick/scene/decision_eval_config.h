@@ -25,7 +25,7 @@ struct DecisionEvalConfig {
   /// down, towards a random side (randomTilt); 0: straight down.
   double camera_max_tilt_deg = 0;
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
-  std::string model;                      ///< the net's model file (relative paths: to the source tree)
+  std::string model;                      ///< the net's model file (relative paths: to the source tree); empty: perception's
   double score_threshold = 0.2;           ///< the lowest detection score kept: perception's (kPerceptionScoreThreshold)
   std::optional<double> mask_threshold;   ///< the net's full-mask cut; unset: perception's default
   std::optional<double> seen_threshold;   ///< a seen head's cut (1: unused); unset: perception's default
