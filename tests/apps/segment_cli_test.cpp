@@ -169,8 +169,9 @@ TEST(TrainCli, TheOccludedMaskWeightTrainsFromTheDatasetsVisibleMasks) {
   EXPECT_FALSE(fs::exists(model));
 }
 
-// A seen head trains alone from a model on the dataset's visible masks and the log says
-// so; asking for it alone without the head, or without a model to start from, is bad input.
+// A seen head, with its pixels, trains alone from a model on the dataset's visible masks and
+// the log says so; asking for it alone or for its pixels without the head, or for it alone
+// without a model to start from, is bad input.
 TEST(TrainCli, TheSeenHeadTrainsAloneOnAModelFromTheDatasetsVisibleMasks) {
   TempDir dir;
   const std::string base = (dir.path() / "base.pt").string(), model = (dir.path() / "seen.pt").string();
@@ -180,12 +181,13 @@ TEST(TrainCli, TheSeenHeadTrainsAloneOnAModelFromTheDatasetsVisibleMasks) {
   };
   const CliResult first = runPilepick("train --threads 1 --config " + config("", base), dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const CliResult r = runPilepick("train --threads 1 --config " + config("seen_head: true\nseen_head_only: true\ninit: " + base + "\n", model), dir);
+  const CliResult r = runPilepick(
+      "train --threads 1 --config " + config("seen_head: true\nseen_head_only: true\nseen_pixels: true\ninit: " + base + "\n", model), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream log(model + ".log");
   std::string line;
   std::getline(log, line);
-  EXPECT_NE(line.find("seen head only"), std::string::npos) << line;
+  EXPECT_NE(line.find("seen head only with pixels"), std::string::npos) << line;
   std::getline(log, line);
   EXPECT_NE(line.find("mask 0.0000  seen "), std::string::npos) << line;
 
@@ -193,6 +195,9 @@ TEST(TrainCli, TheSeenHeadTrainsAloneOnAModelFromTheDatasetsVisibleMasks) {
   const CliResult alone = runPilepick("train --config " + config("seen_head_only: true\ninit: " + base + "\n", model), dir);
   EXPECT_EQ(alone.exit_code, 2);
   EXPECT_NE(alone.err.find("t.yaml: seen_head_only: needs seen_head: true"), std::string::npos) << alone.err;
+  const CliResult pixels = runPilepick("train --config " + config("seen_pixels: true\n", model), dir);
+  EXPECT_EQ(pixels.exit_code, 2);
+  EXPECT_NE(pixels.err.find("t.yaml: seen_pixels: needs seen_head: true"), std::string::npos) << pixels.err;
   const CliResult no_init = runPilepick("train --config " + config("seen_head: true\nseen_head_only: true\n", model), dir);
   EXPECT_EQ(no_init.exit_code, 2);
   EXPECT_NE(no_init.err.find("t.yaml: seen_head_only: needs init"), std::string::npos) << no_init.err;

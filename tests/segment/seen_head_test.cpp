@@ -66,8 +66,11 @@ torch::Tensor logitsOnTrueBoxes(net::CenterMaskNet& model, const TrainSample& s,
   const auto n = static_cast<int64_t>(s.objects.size());
   const torch::Tensor rois = torch::tensor(boxes).view({n, 4});
   if (grid_out) *grid_out = net::roiGrid(rois, kW, kH);
-  const torch::Tensor features = model->rois(out.features, rois, torch::zeros({n}, torch::kLong));
-  return seen ? model->seenMasks(features) : model->fullMasks(features);
+  const torch::Tensor batch = torch::zeros({n}, torch::kLong);
+  const torch::Tensor features = model->rois(out.features, rois, batch);
+  if (!seen) return model->fullMasks(features);
+  const torch::Tensor input = net::inputTensor(model->shape, &s.rgb, &s.depth);
+  return model->seenMasks(features, model->shape.seen_pixels ? model->roiPixels(input, rois, batch) : torch::Tensor());
 }
 
 }  // namespace
@@ -180,4 +183,62 @@ TEST(SeenHead, SavedAndLoadedWithItsHeadAndRefusedWithoutWhatItLearns) {
   no_owners.seen_owner = Image<std::uint8_t>();
   EXPECT_THROW(trainNet({no_owners}, s, (dir.path() / "x.pt").string()), std::invalid_argument);
   EXPECT_NO_THROW(trainNet({sample}, s, (dir.path() / "x.pt").string()));
+}
+
+// The seen head's pixels start as a correction of nothing, so that a head trained without
+// them goes on from where it was; trained on, they fit the seen parts closer than the same
+// training without them, and the model reads back with them, through the segmenter too.
+TEST(SeenHead, ItsPixelsStartAtNothingAndFitTheSeenPartsCloser) {
+  TempDir dir;
+  TrainSettings s = tinyTraining();
+  s.shape.seen_head = true;
+  torch::manual_seed(0);
+  net::CenterMaskNet plain(s.shape);
+  s.shape.seen_pixels = true;
+  torch::manual_seed(0);  // the same weights, the pixels' parts registered last
+  net::CenterMaskNet pixels(s.shape);
+  plain->eval();
+  pixels->eval();
+  const TrainSample sample = demoSample();
+  EXPECT_TRUE(torch::equal(logitsOnTrueBoxes(plain, sample, true), logitsOnTrueBoxes(pixels, sample, true)));
+
+  const std::vector<TrainSample> samples(4, sample);
+  s = tinyTraining();
+  const std::string base = (dir.path() / "base.pt").string(), seen = (dir.path() / "seen.pt").string();
+  trainNet(samples, s, base);
+  s.shape.seen_head = true;
+  s.seen_head_only = true;
+  s.init = base;
+  s.epochs = 20;
+  trainNet(samples, s, seen);
+  // From the same head, on the same batches: without pixels, and with them.
+  s.init = seen;
+  s.epochs = 20;
+  struct Run {
+    double first = 0, last_epoch = 0;
+  };
+  auto onFrom = [&](bool with_pixels, const std::string& out) {
+    s.shape.seen_pixels = with_pixels;
+    Run r;
+    bool logged = false;
+    r.last_epoch = trainNet(samples, s, out, [&](const TrainStep& st) {
+      if (!logged) r.first = st.seen_loss;
+      logged = true;
+    });
+    return r;
+  };
+  const std::string px_path = (dir.path() / "px.pt").string();
+  const Run without = onFrom(false, (dir.path() / "more.pt").string()), with = onFrom(true, px_path);
+  EXPECT_NEAR(with.first, without.first, 1e-6);  // the first step is scored before it learns
+  EXPECT_LT(with.last_epoch, 0.8 * without.last_epoch) << "seen loss with pixels " << with.last_epoch << ", without " << without.last_epoch;
+
+  net::CenterMaskNet back = net::loadModel(px_path);
+  ASSERT_TRUE(back->shape.seen_pixels);
+  NetDecode d;
+  d.score_threshold = 0.1f;
+  const Instances found = NetSegmenter(px_path, d).segment({&sample.rgb, &sample.depth, 0});
+  ASSERT_GE(found.size(), 2u);
+  std::size_t seen_pixels = 0;
+  for (const Instance& inst : found) seen_pixels += countPixels(inst.visible);
+  EXPECT_GT(seen_pixels, 0u);
 }

@@ -32,6 +32,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.shape.input_height = c.input_height;
   s.shape.width = c.width;
   s.shape.seen_head = c.seen_head;
+  s.shape.seen_pixels = c.seen_pixels;
   // Output channels: the built-in catalog's ids, so that every model speaks the same classes.
   const Catalog catalog = Catalog::load(std::string(PILEPICK_DATA_DIR) + "/configs/catalog.yaml");
   for (const auto& cls : catalog.classes()) s.shape.class_ids.push_back(cls.id);
@@ -81,7 +82,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
       << " epochs, batch " << c.batch << ", lr " << c.learning_rate << ", seed " << c.seed
       << (c.init.empty() ? "" : ", from " + c.init);
   if (c.mask_occluded_weight != 1) log << ", occluded mask weight " << c.mask_occluded_weight;
-  if (c.seen_head) log << (c.seen_head_only ? ", seen head only" : ", seen head");
+  if (c.seen_head) log << (c.seen_head_only ? ", seen head only" : ", seen head") << (c.seen_pixels ? " with pixels" : "");
   log << "\n";
   const double loss = trainNet(std::move(samples), s, c.model, [&](const TrainStep& st) {
     char line[256];

@@ -8,7 +8,7 @@ TrainConfig loadTrainConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "dataset", "annotation", "input", "input_size", "width", "epochs", "batch",
                        "learning_rate", "weight_decay", "seed", "model", "checkpoint", "max_images", "init",
-                       "mask_occluded_weight", "seen_head", "seen_head_only"});
+                       "mask_occluded_weight", "seen_head", "seen_head_only", "seen_pixels"});
   TrainConfig c;
   c.name = root.require("name").asString();
   // One COCO file, or a list of them trained on as one set.
@@ -48,6 +48,8 @@ TrainConfig loadTrainConfig(const std::string& path) {
   c.seen_head = root.getBool("seen_head", c.seen_head);
   c.seen_head_only = root.getBool("seen_head_only", c.seen_head_only);
   if (c.seen_head_only && !c.seen_head) root["seen_head_only"].fail("needs seen_head: true");
+  c.seen_pixels = root.getBool("seen_pixels", c.seen_pixels);
+  if (c.seen_pixels && !c.seen_head) root["seen_pixels"].fail("needs seen_head: true");
   c.seed = static_cast<std::uint64_t>(bounded("seed", 0, 0, 2147483647));
   c.model = root.require("model").asString();
   c.checkpoint = root.getString("checkpoint", c.model + ".ckpt");

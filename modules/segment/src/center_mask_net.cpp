@@ -70,10 +70,22 @@ CenterMaskNetImpl::CenterMaskNetImpl(const NetShape& s) : shape(s) {
     seen_in = register_module("seen_in", torch::nn::Sequential(ConvBnRelu(f, hc, 1), ConvBnRelu(hc, hc, 1)));
     seen_out = register_module("seen_out", torch::nn::Sequential(ConvBnRelu(hc, hc, 1), conv(hc, k, 1, 1, true)));
   }
+  if (s.seen_pixels) {
+    if (!s.seen_head) throw std::invalid_argument("net: seen_pixels needs a seen head");
+    const int px = 16;
+    seen_px = register_module("seen_px", torch::nn::Sequential(ConvBnRelu(inputChannels(s.input), px, 1), ConvBnRelu(px, px, 1)));
+    seen_mix = register_module("seen_mix", torch::nn::Sequential(ConvBnRelu(hc + px, 2 * px, 1)));
+    seen_fix = register_module("seen_fix", conv(2 * px, k, 3, 1, true));
+  }
   // Start the heatmap near the background rate (focal-loss practice).
   torch::NoGradGuard no_grad;
   heat->bias.fill_(-2.19f);
   box->bias.zero_();
+  // The pixels' correction starts at nothing: a seen head trained without them starts as it was.
+  if (seen_fix) {
+    seen_fix->weight.zero_();
+    seen_fix->bias.zero_();
+  }
 }
 
 CenterMaskNetImpl::Output CenterMaskNetImpl::forward(const torch::Tensor& x) {
@@ -111,23 +123,30 @@ torch::Tensor CenterMaskNetImpl::rois(const torch::Tensor& features, const torch
                         F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
 }
 
+torch::Tensor CenterMaskNetImpl::roiPixels(const torch::Tensor& input, const torch::Tensor& boxes,
+                                          const torch::Tensor& batch_index) {
+  const torch::Tensor grid = roiGrid(boxes, shape.input_width, shape.input_height, kRoi);
+  return F::grid_sample(input.index_select(0, batch_index), grid,
+                        F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
+}
+
 namespace {
 
-torch::Tensor maskBranch(torch::nn::Sequential& in, torch::nn::Sequential& out, const torch::Tensor& rois) {
-  const torch::Tensor up = F::interpolate(in->forward(rois), F::InterpolateFuncOptions()
-                                                                 .size(std::vector<int64_t>{kRoi, kRoi})
-                                                                 .mode(torch::kBilinear)
-                                                                 .align_corners(false));
-  return out->forward(up);
+torch::Tensor upToMask(const torch::Tensor& t) {
+  return F::interpolate(t, F::InterpolateFuncOptions().size(std::vector<int64_t>{kRoi, kRoi}).mode(torch::kBilinear).align_corners(false));
 }
 
 }  // namespace
 
-torch::Tensor CenterMaskNetImpl::fullMasks(const torch::Tensor& r) { return maskBranch(mask_in, mask_out, r); }
+torch::Tensor CenterMaskNetImpl::fullMasks(const torch::Tensor& r) { return mask_out->forward(upToMask(mask_in->forward(r))); }
 
-torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r) {
+torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r, const torch::Tensor& pixels) {
   if (!shape.seen_head) throw std::logic_error("seenMasks: the model has no seen head");
-  return maskBranch(seen_in, seen_out, r);
+  const torch::Tensor up = upToMask(seen_in->forward(r));
+  const torch::Tensor logits = seen_out->forward(up);
+  if (!shape.seen_pixels) return logits;
+  if (!pixels.defined()) throw std::logic_error("seenMasks: the model's seen head needs the RoI pixels");
+  return logits + seen_fix(seen_mix->forward(torch::cat({up, seen_px->forward(pixels)}, 1)));
 }
 
 torch::Tensor CenterMaskNetImpl::masks(const torch::Tensor& features, const torch::Tensor& boxes,
@@ -138,8 +157,22 @@ torch::Tensor CenterMaskNetImpl::masks(const torch::Tensor& features, const torc
 std::vector<torch::Tensor> CenterMaskNetImpl::seenHeadParameters() {
   if (!shape.seen_head) return {};
   std::vector<torch::Tensor> p = seen_in->parameters();
-  for (const torch::Tensor& t : seen_out->parameters()) p.push_back(t);
+  const std::vector<torch::Tensor> out = seen_out->parameters();
+  p.insert(p.end(), out.begin(), out.end());
+  if (shape.seen_pixels)
+    for (const auto& part : {seen_px->parameters(), seen_mix->parameters(), seen_fix->parameters()})
+      p.insert(p.end(), part.begin(), part.end());
   return p;
+}
+
+void CenterMaskNetImpl::trainSeenHeadOnly() {
+  eval();
+  seen_in->train();
+  seen_out->train();
+  if (shape.seen_pixels) {
+    seen_px->train();
+    seen_mix->train();
+  }
 }
 
 torch::Tensor inputTensor(const NetShape& s, const Image<std::uint8_t>* rgb, const Image<float>* depth) {
@@ -164,10 +197,13 @@ void saveModel(CenterMaskNet& model, const std::string& path) {
   torch::serialize::OutputArchive archive;
   model->save(archive);
   const NetShape& s = model->shape;
-  // 20201: the detector and full masks; 20202 adds a flag after the width, the seen head. A
-  // model without one is written as before, so that its file reads anywhere it did.
-  std::vector<int64_t> meta = {s.seen_head ? 20202 : 20201, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
+  // 20201: the detector and full masks; 20202 adds a flag after the width, the seen head;
+  // 20203 a second, its pixels. Each model is written in the oldest version that holds it,
+  // so that its file reads anywhere it did.
+  const int64_t version = s.seen_pixels ? 20203 : s.seen_head ? 20202 : 20201;
+  std::vector<int64_t> meta = {version, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
   if (s.seen_head) meta.push_back(1);
+  if (s.seen_pixels) meta.push_back(1);
   for (int id : s.class_ids) meta.push_back(id);
   archive.write("pilepick_meta", torch::tensor(meta, torch::kInt64));
   archive.save_to(path);
@@ -183,7 +219,7 @@ CenterMaskNet loadModel(const std::string& path) {
   }
   torch::Tensor meta;
   const int64_t version = archive.try_read("pilepick_meta", meta) && meta.numel() >= 6 ? meta[0].item<int64_t>() : 0;
-  if (version != 20201 && !(version == 20202 && meta.numel() >= 7))
+  if (version != 20201 && !(version == 20202 && meta.numel() >= 7) && !(version == 20203 && meta.numel() >= 8))
     throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
   NetShape s;
   s.input = static_cast<NetInput>(meta[1].item<int64_t>());
@@ -191,7 +227,9 @@ CenterMaskNet loadModel(const std::string& path) {
   s.input_height = static_cast<int>(meta[3].item<int64_t>());
   s.width = static_cast<int>(meta[4].item<int64_t>());
   int64_t first_class = 5;
-  if (version == 20202) s.seen_head = meta[first_class++].item<int64_t>() != 0;
+  if (version >= 20202) s.seen_head = meta[first_class++].item<int64_t>() != 0;
+  if (version >= 20203) s.seen_pixels = meta[first_class++].item<int64_t>() != 0;
+  if (s.seen_pixels && !s.seen_head) throw InputError(path, "pilepick_meta", "a seen head's pixels without a seen head");
   for (int64_t i = first_class; i < meta.numel(); ++i) s.class_ids.push_back(static_cast<int>(meta[i].item<int64_t>()));
   CenterMaskNet model(s);
   try {

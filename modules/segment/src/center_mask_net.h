@@ -47,19 +47,28 @@ struct CenterMaskNetImpl : torch::nn::Module {
   torch::Tensor rois(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
   /// Full-mask logits [N, K, kRoi, kRoi] of RoI features.
   torch::Tensor fullMasks(const torch::Tensor& rois);
+  /// Input planes [N, C, kRoi, kRoi] of `input` [B, C, H, W] over boxes [N, 4] of batch
+  /// images `batch_index` [N]: what a seen head with shape.seen_pixels looks at.
+  torch::Tensor roiPixels(const torch::Tensor& input, const torch::Tensor& boxes, const torch::Tensor& batch_index);
   /// Seen-mask logits [N, K, kRoi, kRoi] of RoI features: the part of the object the camera
-  /// sees. Only when shape.seen_head.
-  torch::Tensor seenMasks(const torch::Tensor& rois);
+  /// sees. Only when shape.seen_head; `pixels` (roiPixels) when shape.seen_pixels.
+  torch::Tensor seenMasks(const torch::Tensor& rois, const torch::Tensor& pixels = {});
   /// fullMasks(rois(features, boxes, batch_index)).
   torch::Tensor masks(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
   /// The seen head's parameters (empty without one).
   std::vector<torch::Tensor> seenHeadParameters();
+  /// Training mode for the seen head alone; the rest keeps its batch-norm statistics.
+  void trainSeenHeadOnly();
 
   NetShape shape;
   torch::nn::Sequential stem{nullptr}, s1{nullptr}, s2{nullptr}, s3{nullptr}, s4{nullptr};
   torch::nn::Conv2d l1{nullptr}, l2{nullptr}, l3{nullptr}, l4{nullptr}, smooth{nullptr};
   torch::nn::Sequential head{nullptr}, mask_in{nullptr}, mask_out{nullptr};
   torch::nn::Sequential seen_in{nullptr}, seen_out{nullptr};  // shape.seen_head only
+  // shape.seen_pixels only: the RoI's pixels, mixed with the seen head's features, correct
+  // its logits.
+  torch::nn::Sequential seen_px{nullptr}, seen_mix{nullptr};
+  torch::nn::Conv2d seen_fix{nullptr};
   torch::nn::Conv2d heat{nullptr}, box{nullptr};
 };
 TORCH_MODULE(CenterMaskNet);

@@ -70,6 +70,7 @@ struct NetForward {
   torch::Tensor heat;   // [K, h, w]
   torch::Tensor boxes;  // [4, h, w] log distances l, t, r, b
   std::vector<torch::Tensor> features;
+  std::vector<torch::Tensor> inputs;  // each model's input views, for a seen head that sees pixels
   int out_w = 0, out_h = 0;  // the image's size, where the masks are pasted
 };
 
@@ -104,7 +105,7 @@ std::shared_ptr<const NetForward> NetSegmenter::forward(const SegmentInput& in) 
   // are brought to the first model's grid (cell centres align under align_corners = false),
   // its box distances to the first model's pixels.
   auto& models = impl_->models;
-  std::vector<torch::Tensor> features(models.size());
+  std::vector<torch::Tensor> features(models.size()), inputs(models.size());
   torch::Tensor heat, boxes;  // [K, h, w], [4, h, w] log distances l, t, r, b
   for (std::size_t m = 0; m < models.size(); ++m) {
     const NetShape& ms = models[m]->shape;
@@ -113,7 +114,8 @@ std::shared_ptr<const NetForward> NetSegmenter::forward(const SegmentInput& in) 
     const torch::Tensor x = net::inputTensor(ms, rgb ? &small_rgb : nullptr, depth ? &small_depth : nullptr);
     std::vector<torch::Tensor> batch;
     for (int v = 0; v < views; ++v) batch.push_back(unflip(x, v, 3, 2));
-    const auto out = models[m]->forward(torch::cat(batch, 0));
+    inputs[m] = torch::cat(batch, 0);
+    const auto out = models[m]->forward(inputs[m]);
     torch::Tensor h = torch::zeros_like(out.heatmap[0]), b = torch::zeros_like(out.boxes[0]);
     for (int v = 0; v < views; ++v) {
       // A mirrored view's left distance is the right one here, its top the bottom.
@@ -137,6 +139,7 @@ std::shared_ptr<const NetForward> NetSegmenter::forward(const SegmentInput& in) 
   f->heat = std::move(heat);
   f->boxes = std::move(boxes);
   f->features = std::move(features);
+  f->inputs = std::move(inputs);
   f->out_w = out_w;
   f->out_h = out_h;
   return f;
@@ -208,7 +211,8 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
       const torch::Tensor l = unflip(models[m]->fullMasks(rois), v, 3, 2);
       logits = logits.defined() ? logits + l : l;
       if (!seen) continue;
-      const torch::Tensor sl = unflip(models[m]->seenMasks(rois), v, 3, 2);
+      const torch::Tensor pixels = ms.seen_pixels ? models[m]->roiPixels(f.inputs[m], in_view, torch::full({n_kept}, v, torch::kInt64)) : torch::Tensor();
+      const torch::Tensor sl = unflip(models[m]->seenMasks(rois, pixels), v, 3, 2);
       seen_logits = seen_logits.defined() ? seen_logits + sl : sl;
     }
   }

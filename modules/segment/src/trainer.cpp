@@ -93,17 +93,22 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       throw InputError(path, "shape", "differs from the model being trained (input, width or classes)");
     torch::NoGradGuard no_grad;
     // A seen head the saved model lacks starts as its full-mask head: an object's seen part
-    // lies inside its full mask.
+    // lies inside its full mask. Pixels it lacks keep their start, a correction of nothing.
     auto source = [](const torch::OrderedDict<std::string, torch::Tensor>& from, const std::string& key) {
       if (from.contains(key)) return from[key];
+      for (const char* fresh : {"seen_px.", "seen_mix.", "seen_fix."})
+        if (key.rfind(fresh, 0) == 0) return torch::Tensor();
       for (const auto& [head, twin] : {std::pair<std::string, std::string>{"seen_in.", "mask_in."}, {"seen_out.", "mask_out."}})
         if (key.rfind(head, 0) == 0) return from[twin + key.substr(head.size())];
       return from[key];  // throws, naming the key
     };
-    auto from = saved->named_parameters(), to = model->named_parameters();
-    for (auto& item : to) item.value().copy_(source(from, item.key()));
-    auto bfrom = saved->named_buffers(), bto = model->named_buffers();
-    for (auto& item : bto) item.value().copy_(source(bfrom, item.key()));
+    auto copy = [&](const torch::OrderedDict<std::string, torch::Tensor>& from, torch::OrderedDict<std::string, torch::Tensor>& to) {
+      for (auto& item : to)
+        if (const torch::Tensor t = source(from, item.key()); t.defined()) item.value().copy_(t);
+    };
+    auto to = model->named_parameters(), bto = model->named_buffers();
+    copy(saved->named_parameters(), to);
+    copy(saved->named_buffers(), bto);
   };
   if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
     copyWeights(cfg.checkpoint);
@@ -128,9 +133,7 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
 
   for (int epoch = start_epoch; epoch < cfg.epochs; ++epoch) {
     if (cfg.seen_head_only) {  // the rest's batch-norm statistics must stay init's
-      model->eval();
-      model->seen_in->train();
-      model->seen_out->train();
+      model->trainSeenHeadOnly();
     } else {
       model->train();
     }
@@ -258,7 +261,8 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
         }
         if (seen_head) {
           frozen.reset();
-          loss_seen = F::binary_cross_entropy_with_logits(model->seenMasks(roi_features).gather(1, classes), seen_gt);
+          const torch::Tensor pixels = shape.seen_pixels ? model->roiPixels(x, rois, torch::tensor(roi_batch)) : torch::Tensor();
+          loss_seen = F::binary_cross_entropy_with_logits(model->seenMasks(roi_features, pixels).gather(1, classes), seen_gt);
         }
       }
       frozen.reset();

@@ -29,6 +29,7 @@ struct TrainConfig {
   double mask_occluded_weight = 1;
   bool seen_head = false;       ///< the network also learns each object's seen mask
   bool seen_head_only = false;  ///< only the seen head learns; the rest stays init's
+  bool seen_pixels = false;     ///< the seen head also looks at each RoI's input pixels
 };
 
 /// \brief Reads and validates a training config. Throws InputError.

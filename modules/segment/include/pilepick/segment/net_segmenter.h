@@ -25,6 +25,10 @@ struct NetShape {
   /// \brief Whether the network also predicts each object's seen mask, the part of it the
   /// camera sees (Instance::visible), beside its full mask.
   bool seen_head = false;
+  /// \brief Whether the seen head also looks at the input pixels of each RoI at mask
+  /// resolution: where touching objects meet, the depth steps and the colour changes finer
+  /// than the stride-4 features resolve.
+  bool seen_pixels = false;
 };
 
 /// \brief Inference settings.
