@@ -5,8 +5,9 @@
 
 namespace pilepick {
 
-/// \brief The model perception runs, relative to the source tree: `pick.pt` with a seen head.
-constexpr const char* kPerceptionModel = "datasets/models/pick-seen.pt";
+/// \brief The model perception runs, relative to the source tree: `pick.pt` with a seen head
+/// that also looks at the pixels.
+constexpr const char* kPerceptionModel = "datasets/models/pick-seen-px.pt";
 
 /// \brief Pixels shaved off predicted full masks before the occlusion vote (see
 /// OcclusionConfig::mask_margin_px); ground truth and clusters need none.
