@@ -1,6 +1,7 @@
 // The learned segmenter on a 640x480 RGB-D frame of the demo scene, on both cores: the
 // whole segment() call (resize, network, decoding, mask pasting) with one view, with the
-// left-right mirror image averaged in (the default) and with all four mirror views, beside
+// left-right mirror image averaged in (the default) and with all four mirror views, with the
+// two views of the model perception runs (a seen head that sees the pixels), beside
 // one forward pass alone, measured in the same run; and a second look for a wanted class,
 // by running the network again or by decoding its pass again.
 //   build/release/tests/bench/segment_bench
@@ -19,6 +20,8 @@ using namespace pilepick;
 namespace {
 
 const char* kModel = PILEPICK_SOURCE_DIR "/datasets/models/full.pt";
+// The model perception runs: its seen head, which also looks at the pixels, adds a mask per detection.
+const char* kSeenModel = PILEPICK_SOURCE_DIR "/datasets/models/pick-seen-px.pt";
 
 const Frame& frame() {
   static const Frame f = [] {
@@ -39,10 +42,10 @@ void forwardOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(model->forward(x).heatmap.data_ptr());
 }
 
-void segmentFrame(benchmark::State& state, int views) {
+void segmentFrame(benchmark::State& state, int views, const char* model = kModel) {
   NetDecode decode;
   decode.views = views;
-  NetSegmenter net(kModel, decode);
+  NetSegmenter net(model, decode);
   std::size_t found = net.segment({&frame().rgb, &frame().depth, 0}).size();  // warm-up
   for (auto _ : state) found = net.segment({&frame().rgb, &frame().depth, 0}).size();
   state.counters["instances"] = static_cast<double>(found);
@@ -78,6 +81,7 @@ void secondLookDecodeAgain(benchmark::State& state) {
 BENCHMARK(forwardOnly)->Name("segment/network_forward")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, one, 1)->Name("segment/segment_640x480_one_view")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, two, 2)->Name("segment/segment_640x480_two_views")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(segmentFrame, seen, 2, kSeenModel)->Name("segment/segment_640x480_two_views_seen_head_with_pixels")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(segmentFrame, four, 4)->Name("segment/segment_640x480_four_views")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(secondLookRunAgain)->Name("segment/second_look_network_again")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(secondLookDecodeAgain)->Name("segment/second_look_decoded_again")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -54,6 +54,14 @@ TrainSettings tinyTraining() {
   return s;
 }
 
+// A model of `shape` with the weights seed 0 draws, in inference mode.
+net::CenterMaskNet seededModel(const NetShape& shape) {
+  torch::manual_seed(0);
+  net::CenterMaskNet model(shape);
+  model->eval();
+  return model;
+}
+
 // The model's mask logits [N, K, R, R] on the true boxes of `s`, full or seen.
 torch::Tensor logitsOnTrueBoxes(net::CenterMaskNet& model, const TrainSample& s, bool seen, torch::Tensor* grid_out = nullptr) {
   torch::NoGradGuard no_grad;
@@ -165,9 +173,7 @@ TEST(SeenHead, SavedAndLoadedWithItsHeadAndRefusedWithoutWhatItLearns) {
   TempDir dir;
   TrainSettings s = tinyTraining();
   s.shape.seen_head = true;
-  torch::manual_seed(0);
-  net::CenterMaskNet model(s.shape);
-  model->eval();
+  net::CenterMaskNet model = seededModel(s.shape);
   const std::string path = (dir.path() / "m.pt").string();
   net::saveModel(model, path);
   net::CenterMaskNet back = net::loadModel(path);
@@ -192,13 +198,9 @@ TEST(SeenHead, ItsPixelsStartAtNothingAndFitTheSeenPartsCloser) {
   TempDir dir;
   TrainSettings s = tinyTraining();
   s.shape.seen_head = true;
-  torch::manual_seed(0);
-  net::CenterMaskNet plain(s.shape);
+  net::CenterMaskNet plain = seededModel(s.shape);
   s.shape.seen_pixels = true;
-  torch::manual_seed(0);  // the same weights, the pixels' parts registered last
-  net::CenterMaskNet pixels(s.shape);
-  plain->eval();
-  pixels->eval();
+  net::CenterMaskNet pixels = seededModel(s.shape);  // the same weights, the pixels' parts registered last
   const TrainSample sample = demoSample();
   EXPECT_TRUE(torch::equal(logitsOnTrueBoxes(plain, sample, true), logitsOnTrueBoxes(pixels, sample, true)));
 
@@ -232,8 +234,12 @@ TEST(SeenHead, ItsPixelsStartAtNothingAndFitTheSeenPartsCloser) {
   EXPECT_NEAR(with.first, without.first, 1e-6);  // the first step is scored before it learns
   EXPECT_LT(with.last_epoch, 0.8 * without.last_epoch) << "seen loss with pixels " << with.last_epoch << ", without " << without.last_epoch;
 
-  net::CenterMaskNet back = net::loadModel(px_path);
-  ASSERT_TRUE(back->shape.seen_pixels);
+  net::CenterMaskNet trained = net::loadModel(px_path);
+  ASSERT_TRUE(trained->shape.seen_pixels);
+  const std::string again = (dir.path() / "again.pt").string();
+  net::saveModel(trained, again);
+  net::CenterMaskNet back = net::loadModel(again);
+  EXPECT_TRUE(torch::equal(logitsOnTrueBoxes(trained, sample, true), logitsOnTrueBoxes(back, sample, true)));
   NetDecode d;
   d.score_threshold = 0.1f;
   const Instances found = NetSegmenter(px_path, d).segment({&sample.rgb, &sample.depth, 0});
