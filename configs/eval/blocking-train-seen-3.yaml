@@ -1,0 +1,13 @@
+# More piles for the network's blocking judge (datasets/models/blocking-net.json): piles
+# 900..1799 of blocking-train's seed, the learned masks alone; with blocking-train-seen.yaml
+# and -2 the judge learns from 3600 piles (README).
+name: blocking-train-seen-3
+piles: 900
+first_pile: 900
+objects: 12
+classes: all
+seed: 4040
+hidden_target_share: 0.1
+segmenters: [net]
+model: datasets/models/pick-seen-px.pt
+score: 0.2
