@@ -65,7 +65,8 @@ net::CenterMaskNet seededModel(const NetShape& shape) {
 // The model's mask logits [N, K, R, R] on the true boxes of `s`, full or seen.
 torch::Tensor logitsOnTrueBoxes(net::CenterMaskNet& model, const TrainSample& s, bool seen, torch::Tensor* grid_out = nullptr) {
   torch::NoGradGuard no_grad;
-  const auto out = model->forward(net::inputTensor(model->shape, &s.rgb, &s.depth));
+  const torch::Tensor input = net::inputTensor(model->shape, &s.rgb, &s.depth);
+  const auto out = model->forward(input);
   std::vector<float> boxes;
   for (const auto& o : s.objects) {
     const PixelBox b = boundingBox(o.mask);
@@ -76,9 +77,7 @@ torch::Tensor logitsOnTrueBoxes(net::CenterMaskNet& model, const TrainSample& s,
   if (grid_out) *grid_out = net::roiGrid(rois, kW, kH);
   const torch::Tensor batch = torch::zeros({n}, torch::kLong);
   const torch::Tensor features = model->rois(out.features, rois, batch);
-  if (!seen) return model->fullMasks(features);
-  const torch::Tensor input = net::inputTensor(model->shape, &s.rgb, &s.depth);
-  return model->seenMasks(features, model->shape.seen_pixels ? model->roiPixels(input, rois, batch) : torch::Tensor());
+  return seen ? model->seenMasks(features, input, rois, batch) : model->fullMasks(features);
 }
 
 }  // namespace

@@ -73,9 +73,9 @@ CenterMaskNetImpl::CenterMaskNetImpl(const NetShape& s) : shape(s) {
   if (s.seen_pixels) {
     if (!s.seen_head) throw std::invalid_argument("net: seen_pixels needs a seen head");
     const int px = 16;
-    seen_px = register_module("seen_px", torch::nn::Sequential(ConvBnRelu(inputChannels(s.input), px, 1), ConvBnRelu(px, px, 1)));
-    seen_mix = register_module("seen_mix", torch::nn::Sequential(ConvBnRelu(hc + px, 2 * px, 1)));
-    seen_fix = register_module("seen_fix", conv(2 * px, k, 3, 1, true));
+    seen_px = register_module(kSeenPixelParts[0], torch::nn::Sequential(ConvBnRelu(inputChannels(s.input), px, 1), ConvBnRelu(px, px, 1)));
+    seen_mix = register_module(kSeenPixelParts[1], torch::nn::Sequential(ConvBnRelu(hc + px, 2 * px, 1)));
+    seen_fix = register_module(kSeenPixelParts[2], conv(2 * px, k, 3, 1, true));
   }
   // Start the heatmap near the background rate (focal-loss practice).
   torch::NoGradGuard no_grad;
@@ -123,13 +123,6 @@ torch::Tensor CenterMaskNetImpl::rois(const torch::Tensor& features, const torch
                         F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
 }
 
-torch::Tensor CenterMaskNetImpl::roiPixels(const torch::Tensor& input, const torch::Tensor& boxes,
-                                          const torch::Tensor& batch_index) {
-  const torch::Tensor grid = roiGrid(boxes, shape.input_width, shape.input_height, kRoi);
-  return F::grid_sample(input.index_select(0, batch_index), grid,
-                        F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
-}
-
 namespace {
 
 torch::Tensor upToMask(const torch::Tensor& t) {
@@ -140,12 +133,14 @@ torch::Tensor upToMask(const torch::Tensor& t) {
 
 torch::Tensor CenterMaskNetImpl::fullMasks(const torch::Tensor& r) { return mask_out->forward(upToMask(mask_in->forward(r))); }
 
-torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r, const torch::Tensor& pixels) {
+torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r, const torch::Tensor& input, const torch::Tensor& boxes,
+                                          const torch::Tensor& batch_index) {
   if (!shape.seen_head) throw std::logic_error("seenMasks: the model has no seen head");
   const torch::Tensor up = upToMask(seen_in->forward(r));
   const torch::Tensor logits = seen_out->forward(up);
   if (!shape.seen_pixels) return logits;
-  if (!pixels.defined()) throw std::logic_error("seenMasks: the model's seen head needs the RoI pixels");
+  const torch::Tensor pixels = F::grid_sample(input.index_select(0, batch_index), roiGrid(boxes, shape.input_width, shape.input_height),
+                                              F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
   return logits + seen_fix(seen_mix->forward(torch::cat({up, seen_px->forward(pixels)}, 1)));
 }
 
@@ -154,25 +149,25 @@ torch::Tensor CenterMaskNetImpl::masks(const torch::Tensor& features, const torc
   return fullMasks(rois(features, boxes, batch_index));
 }
 
+std::vector<std::shared_ptr<torch::nn::Module>> CenterMaskNetImpl::seenHeadParts() {
+  std::vector<std::shared_ptr<torch::nn::Module>> parts;
+  if (shape.seen_head) parts = {seen_in.ptr(), seen_out.ptr()};
+  if (shape.seen_pixels) parts.insert(parts.end(), {seen_px.ptr(), seen_mix.ptr(), seen_fix.ptr()});
+  return parts;
+}
+
 std::vector<torch::Tensor> CenterMaskNetImpl::seenHeadParameters() {
-  if (!shape.seen_head) return {};
-  std::vector<torch::Tensor> p = seen_in->parameters();
-  const std::vector<torch::Tensor> out = seen_out->parameters();
-  p.insert(p.end(), out.begin(), out.end());
-  if (shape.seen_pixels)
-    for (const auto& part : {seen_px->parameters(), seen_mix->parameters(), seen_fix->parameters()})
-      p.insert(p.end(), part.begin(), part.end());
+  std::vector<torch::Tensor> p;
+  for (const auto& part : seenHeadParts()) {
+    const std::vector<torch::Tensor> own = part->parameters();
+    p.insert(p.end(), own.begin(), own.end());
+  }
   return p;
 }
 
 void CenterMaskNetImpl::trainSeenHeadOnly() {
   eval();
-  seen_in->train();
-  seen_out->train();
-  if (shape.seen_pixels) {
-    seen_px->train();
-    seen_mix->train();
-  }
+  for (const auto& part : seenHeadParts()) part->train();
 }
 
 torch::Tensor inputTensor(const NetShape& s, const Image<std::uint8_t>* rgb, const Image<float>* depth) {
@@ -197,13 +192,12 @@ void saveModel(CenterMaskNet& model, const std::string& path) {
   torch::serialize::OutputArchive archive;
   model->save(archive);
   const NetShape& s = model->shape;
-  // 20201: the detector and full masks; 20202 adds a flag after the width, the seen head;
-  // 20203 a second, its pixels. Each model is written in the oldest version that holds it,
-  // so that its file reads anywhere it did.
-  const int64_t version = s.seen_pixels ? 20203 : s.seen_head ? 20202 : 20201;
-  std::vector<int64_t> meta = {version, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
-  if (s.seen_head) meta.push_back(1);
-  if (s.seen_pixels) meta.push_back(1);
+  // 20201 plus the number of flags after the width: the seen head (20202), then its pixels
+  // (20203). Each model is written in the oldest version that holds it, so that its file
+  // reads anywhere it did.
+  const int64_t flags = s.seen_pixels ? 2 : s.seen_head ? 1 : 0;
+  std::vector<int64_t> meta = {20201 + flags, static_cast<int64_t>(s.input), s.input_width, s.input_height, s.width};
+  meta.insert(meta.end(), flags, 1);  // the pixels need the seen head: every flag is set
   for (int id : s.class_ids) meta.push_back(id);
   archive.write("pilepick_meta", torch::tensor(meta, torch::kInt64));
   archive.save_to(path);
@@ -219,16 +213,16 @@ CenterMaskNet loadModel(const std::string& path) {
   }
   torch::Tensor meta;
   const int64_t version = archive.try_read("pilepick_meta", meta) && meta.numel() >= 6 ? meta[0].item<int64_t>() : 0;
-  if (version != 20201 && !(version == 20202 && meta.numel() >= 7) && !(version == 20203 && meta.numel() >= 8))
-    throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
+  const int64_t flags = version - 20201;
+  if (flags < 0 || flags > 2 || meta.numel() < 6 + flags) throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
   NetShape s;
   s.input = static_cast<NetInput>(meta[1].item<int64_t>());
   s.input_width = static_cast<int>(meta[2].item<int64_t>());
   s.input_height = static_cast<int>(meta[3].item<int64_t>());
   s.width = static_cast<int>(meta[4].item<int64_t>());
-  int64_t first_class = 5;
-  if (version >= 20202) s.seen_head = meta[first_class++].item<int64_t>() != 0;
-  if (version >= 20203) s.seen_pixels = meta[first_class++].item<int64_t>() != 0;
+  s.seen_head = flags >= 1 && meta[5].item<int64_t>() != 0;
+  s.seen_pixels = flags >= 2 && meta[6].item<int64_t>() != 0;
+  const int64_t first_class = 5 + flags;
   if (s.seen_pixels && !s.seen_head) throw InputError(path, "pilepick_meta", "a seen head's pixels without a seen head");
   for (int64_t i = first_class; i < meta.numel(); ++i) s.class_ids.push_back(static_cast<int>(meta[i].item<int64_t>()));
   CenterMaskNet model(s);

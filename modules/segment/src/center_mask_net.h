@@ -14,6 +14,9 @@ constexpr float kBoxUnit = 16;  // box distances are exp(output) x kBoxUnit inpu
 
 int inputChannels(NetInput input);
 
+/// The parts the seen head's pixels add (shape.seen_pixels), by their module names.
+inline constexpr const char* kSeenPixelParts[] = {"seen_px", "seen_mix", "seen_fix"};
+
 /// 3x3 convolution, batch norm, ReLU.
 struct ConvBnReluImpl : torch::nn::Module {
   ConvBnReluImpl(int in, int out, int stride);
@@ -47,15 +50,15 @@ struct CenterMaskNetImpl : torch::nn::Module {
   torch::Tensor rois(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
   /// Full-mask logits [N, K, kRoi, kRoi] of RoI features.
   torch::Tensor fullMasks(const torch::Tensor& rois);
-  /// Input planes [N, C, kRoi, kRoi] of `input` [B, C, H, W] over boxes [N, 4] of batch
-  /// images `batch_index` [N]: what a seen head with shape.seen_pixels looks at.
-  torch::Tensor roiPixels(const torch::Tensor& input, const torch::Tensor& boxes, const torch::Tensor& batch_index);
-  /// Seen-mask logits [N, K, kRoi, kRoi] of RoI features: the part of the object the camera
-  /// sees. Only when shape.seen_head; `pixels` (roiPixels) when shape.seen_pixels.
-  torch::Tensor seenMasks(const torch::Tensor& rois, const torch::Tensor& pixels = {});
+  /// Seen-mask logits [N, K, kRoi, kRoi] of RoI features `rois` of boxes [N, 4] in batch
+  /// images `batch_index` [N] of `input` [B, C, H, W]: the part of the object the camera sees.
+  /// Only when shape.seen_head; the input's pixels over the boxes when shape.seen_pixels.
+  torch::Tensor seenMasks(const torch::Tensor& rois, const torch::Tensor& input, const torch::Tensor& boxes,
+                          const torch::Tensor& batch_index);
   /// fullMasks(rois(features, boxes, batch_index)).
   torch::Tensor masks(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
-  /// The seen head's parameters (empty without one).
+  /// The seen head's parts (empty without one) and their parameters.
+  std::vector<std::shared_ptr<torch::nn::Module>> seenHeadParts();
   std::vector<torch::Tensor> seenHeadParameters();
   /// Training mode for the seen head alone; the rest keeps its batch-norm statistics.
   void trainSeenHeadOnly();

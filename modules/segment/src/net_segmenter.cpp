@@ -207,12 +207,12 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     const float Wm = static_cast<float>(ms.input_width), Hm = static_cast<float>(ms.input_height);
     for (int v = 0; v < views; ++v) {
       const torch::Tensor in_view = torch::stack({v & 1 ? Wm - x1 : x0, v & 2 ? Hm - y1 : y0, v & 1 ? Wm - x0 : x1, v & 2 ? Hm - y0 : y1}, 1);
-      const torch::Tensor rois = models[m]->rois(f.features[m], in_view, torch::full({n_kept}, v, torch::kInt64));
+      const torch::Tensor batch_index = torch::full({n_kept}, v, torch::kInt64);
+      const torch::Tensor rois = models[m]->rois(f.features[m], in_view, batch_index);
       const torch::Tensor l = unflip(models[m]->fullMasks(rois), v, 3, 2);
       logits = logits.defined() ? logits + l : l;
       if (!seen) continue;
-      const torch::Tensor pixels = ms.seen_pixels ? models[m]->roiPixels(f.inputs[m], in_view, torch::full({n_kept}, v, torch::kInt64)) : torch::Tensor();
-      const torch::Tensor sl = unflip(models[m]->seenMasks(rois, pixels), v, 3, 2);
+      const torch::Tensor sl = unflip(models[m]->seenMasks(rois, f.inputs[m], in_view, batch_index), v, 3, 2);
       seen_logits = seen_logits.defined() ? seen_logits + sl : sl;
     }
   }

@@ -96,8 +96,8 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
     // lies inside its full mask. Pixels it lacks keep their start, a correction of nothing.
     auto source = [](const torch::OrderedDict<std::string, torch::Tensor>& from, const std::string& key) {
       if (from.contains(key)) return from[key];
-      for (const char* fresh : {"seen_px.", "seen_mix.", "seen_fix."})
-        if (key.rfind(fresh, 0) == 0) return torch::Tensor();
+      for (const std::string fresh : net::kSeenPixelParts)
+        if (key.rfind(fresh + ".", 0) == 0) return torch::Tensor();
       for (const auto& [head, twin] : {std::pair<std::string, std::string>{"seen_in.", "mask_in."}, {"seen_out.", "mask_out."}})
         if (key.rfind(head, 0) == 0) return from[twin + key.substr(head.size())];
       return from[key];  // throws, naming the key
@@ -233,7 +233,8 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
       if (!box_index.empty()) {
         const auto n = static_cast<int64_t>(box_index.size());
         const torch::Tensor rois = torch::tensor(roi).view({n, 4});
-        const torch::Tensor roi_features = model->rois(out.features, rois, torch::tensor(roi_batch));
+        const torch::Tensor batch_index = torch::tensor(roi_batch);
+        const torch::Tensor roi_features = model->rois(out.features, rois, batch_index);
         const torch::Tensor classes = torch::tensor(roi_class).view({n, 1, 1, 1}).expand({n, 1, net::kRoi, net::kRoi});
         torch::Tensor gt, weight, seen_gt;
         {
@@ -261,8 +262,7 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
         }
         if (seen_head) {
           frozen.reset();
-          const torch::Tensor pixels = shape.seen_pixels ? model->roiPixels(x, rois, torch::tensor(roi_batch)) : torch::Tensor();
-          loss_seen = F::binary_cross_entropy_with_logits(model->seenMasks(roi_features, pixels).gather(1, classes), seen_gt);
+          loss_seen = F::binary_cross_entropy_with_logits(model->seenMasks(roi_features, x, rois, batch_index).gather(1, classes), seen_gt);
         }
       }
       frozen.reset();
