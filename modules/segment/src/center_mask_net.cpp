@@ -116,11 +116,15 @@ torch::Tensor roiGrid(const torch::Tensor& boxes, int width, int height, int siz
   return torch::stack({xs.unsqueeze(1).expand({n, size, size}), ys.unsqueeze(2).expand({n, size, size})}, 3);
 }
 
+torch::Tensor CenterMaskNetImpl::overBoxes(const torch::Tensor& maps, const torch::Tensor& boxes, const torch::Tensor& batch_index,
+                                          int size) const {
+  return F::grid_sample(maps.index_select(0, batch_index), roiGrid(boxes, shape.input_width, shape.input_height, size),
+                        F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
+}
+
 torch::Tensor CenterMaskNetImpl::rois(const torch::Tensor& features, const torch::Tensor& boxes,
                                       const torch::Tensor& batch_index) {
-  const torch::Tensor grid = roiGrid(boxes, shape.input_width, shape.input_height, kRoiFeatures);
-  return F::grid_sample(features.index_select(0, batch_index), grid,
-                        F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
+  return overBoxes(features, boxes, batch_index, kRoiFeatures);
 }
 
 namespace {
@@ -139,9 +143,8 @@ torch::Tensor CenterMaskNetImpl::seenMasks(const torch::Tensor& r, const torch::
   const torch::Tensor up = upToMask(seen_in->forward(r));
   const torch::Tensor logits = seen_out->forward(up);
   if (!shape.seen_pixels) return logits;
-  const torch::Tensor pixels = F::grid_sample(input.index_select(0, batch_index), roiGrid(boxes, shape.input_width, shape.input_height),
-                                              F::GridSampleFuncOptions().mode(torch::kBilinear).align_corners(false));
-  return logits + seen_fix(seen_mix->forward(torch::cat({up, seen_px->forward(pixels)}, 1)));
+  const torch::Tensor pixels = seen_px->forward(overBoxes(input, boxes, batch_index, kRoi));
+  return logits + seen_fix(seen_mix->forward(torch::cat({up, pixels}, 1)));
 }
 
 torch::Tensor CenterMaskNetImpl::masks(const torch::Tensor& features, const torch::Tensor& boxes,

@@ -57,6 +57,9 @@ struct CenterMaskNetImpl : torch::nn::Module {
                           const torch::Tensor& batch_index);
   /// fullMasks(rois(features, boxes, batch_index)).
   torch::Tensor masks(const torch::Tensor& features, const torch::Tensor& boxes, const torch::Tensor& batch_index);
+  /// Maps [B, C, H, W] sampled bilinearly on a size x size grid over boxes [N, 4] (input
+  /// pixels) of batch images `batch_index` [N]: [N, C, size, size].
+  torch::Tensor overBoxes(const torch::Tensor& maps, const torch::Tensor& boxes, const torch::Tensor& batch_index, int size) const;
   /// The seen head's parts (empty without one) and their parameters.
   std::vector<std::shared_ptr<torch::nn::Module>> seenHeadParts();
   std::vector<torch::Tensor> seenHeadParameters();
