@@ -29,6 +29,11 @@ json load(const fs::path& p) {
 
 const std::string kDemo = sourcePath("datasets/scenes/demo.yaml");
 
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 // The candidate blocking pairs of the smoke piles, written by eval-decisions --pairs.
 fs::path smokePairs(const TempDir& dir) {
   const fs::path piles = dir.path() / "piles";
@@ -94,17 +99,42 @@ TEST(DecideCli, AHiddenTargetGivesASweepInsideTheBin) {
   }
 }
 
-// The demo pile holds no spray bottle: before it sweeps, the robot looks again for spray
-// bottles alone, at a lower score, and says what it found.
-TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainBeforeASweep) {
+// The demo pile holds no spray bottle, but a standing shampoo bottle shows the camera a cap
+// like one: looked for alone, below the usual score, its faint sign is what the robot goes
+// for, and the evidence says at what score it showed.
+TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainAtALowerScore) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
   const CliResult r = runPilepick("decide " + kDemo + " --segmenter net --target spray_bottle --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json d = load(out / "decision.json");
+  ASSERT_FALSE(d["evidence"].empty());
+  const std::string said = d["evidence"][0];
+  const std::string lead = "no spray_bottle detected at score >= 0.30; looked for alone, one shows at ";
+  ASSERT_EQ(said.substr(0, lead.size()), lead);
+  const double score = std::stod(said.substr(lead.size()));
+  EXPECT_GE(score, 0.05);
+  EXPECT_LT(score, 0.30);
+  ASSERT_EQ(d["target_instances"].size(), 1u);
+  EXPECT_NEAR(d["target_instances"][0]["score"].get<double>(), score, 0.005);
+}
+
+// Without the shampoo bottle nothing looks like a spray bottle even when looked for alone:
+// the robot sweeps, and says how far down it looked.
+TEST(DecideCli, ATargetNotSeenEvenWhenLookedForAloneIsSweptFor) {
+  const TempDir dir;
+  std::string demo = readAll(kDemo);
+  const std::size_t bottle = demo.find("  - class: shampoo_bottle");
+  ASSERT_NE(bottle, std::string::npos);
+  demo.erase(bottle, demo.find("  - class:", bottle + 1) - bottle);
+  const std::string scene = dir.write("no-shampoo.yaml", demo);
+  const fs::path out = dir.path() / "out";
+  const CliResult r = runPilepick("decide " + scene + " --segmenter net --target spray_bottle --out " + out.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json d = load(out / "decision.json");
   EXPECT_EQ(d["next_action"]["kind"], "sweep");
   ASSERT_FALSE(d["evidence"].empty());
-  EXPECT_EQ(d["evidence"][0], "no spray_bottle detected at score >= 0.30, nor when looked for alone down to 0.10");
+  EXPECT_EQ(d["evidence"][0], "no spray_bottle detected at score >= 0.30, nor when looked for alone down to 0.05");
 }
 
 TEST(DecideCli, APerceptionFolderGivesTheSameDecisionAsTheScene) {
@@ -346,11 +376,6 @@ TEST(EvalDecisionsCli, AnUnknownOrRepeatedSegmenterIsRejectedWithOneLine) {
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
     EXPECT_FALSE(fs::exists(out)) << list;
   }
-}
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Saved piles stand in for the simulation: the same records, byte for byte; a pile changed
