@@ -295,13 +295,9 @@ TEST(EvalDecisionsCli, TiltedCamerasSeeTheSamePilesFromWithinTheCone) {
   }
   EXPECT_GT(*std::max_element(tilts.begin(), tilts.end()), 2.0);
   EXPECT_NE(tilts[0], tilts[1]);
-  auto text = [](const fs::path& f) {
-    std::ifstream in(f);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
   const fs::path replay = run(tilted, "replay", " --piles-from " + slant.string());
-  EXPECT_EQ(text(replay / "decisions_piles.jsonl"), text(slant / "decisions_piles.jsonl"));
-  EXPECT_NE(text(flat / "decisions_piles.jsonl"), text(slant / "decisions_piles.jsonl"));
+  EXPECT_EQ(readAll(replay / "decisions_piles.jsonl"), readAll(slant / "decisions_piles.jsonl"));
+  EXPECT_NE(readAll(flat / "decisions_piles.jsonl"), readAll(slant / "decisions_piles.jsonl"));
   const std::string steep = dir.write("steep.yaml", "name: tilt\ncamera_max_tilt_deg: 60\n" + common);
   const CliResult bad = runPilepick("eval-decisions --config " + steep + " --out " + (dir.path() / "steep").string(), dir);
   EXPECT_EQ(bad.exit_code, 2);
@@ -323,8 +319,7 @@ TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
   };
   const fs::path one = run(1), two = run(2);
   for (const char* file : {"decisions_piles.jsonl", "blocking_pairs.csv", "decisions_eval.json"}) {
-    std::ifstream a(one / file), b(two / file);
-    const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+    const std::string sa = readAll(one / file), sb = readAll(two / file);
     EXPECT_FALSE(sa.empty()) << file;
     EXPECT_EQ(sa, sb) << file;
   }
@@ -520,8 +515,7 @@ TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {
   EXPECT_EQ(runs[0]["counts"]["no_grasp"].get<int>(), no_action);
   EXPECT_EQ(runs[0]["counts"]["grasps"].get<int>(), 0);
   EXPECT_DOUBLE_EQ(runs[0]["no_grasp"].get<double>(), 1.0);
-  std::ifstream md(out / "decisions_eval.md");
-  const std::string table((std::istreambuf_iterator<char>(md)), {});
+  const std::string table = readAll(out / "decisions_eval.md");
   EXPECT_NE(table.find("| named object without a grasp (no action) | 100.0 % (2/2) |"), std::string::npos) << table;
 }
 
@@ -703,8 +697,7 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   const TempDir dir;
   const fs::path pairs = smokePairs(dir);
   ASSERT_TRUE(fs::exists(pairs));
-  std::ifstream in(pairs);
-  const std::string csv((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string csv = readAll(pairs);
   const fs::path model = dir.path() / "m.json";
   auto train = [&](const std::string& table) {
     return runPilepick("train-blocking --segmenter oracle --iterations 10 --pairs " + table + " --out " + model.string(), dir);
