@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The thesis experiment end to end: datasets, both models, their evaluation on
 # thesis-test, the model perception runs, the learned blocking judges and the
-# decision-maker's accuracy. About four hours on two cores, most of it
-# training; the dataset and training steps resume.
+# decision-maker's accuracy. Several hours on two cores, most of it training and
+# dropping piles; the dataset and training steps resume.
 #   tools/thesis-experiment.sh            (after tools/run-demo.sh has built pilepick)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,23 +16,27 @@ for model in full visible; do
   $pilepick eval --pred data/eval-$model/predictions.json --gt data/thesis-test/coco_test.json \
     --annotation $model --out data/eval-$model
 done
-# The model perception runs: the full model tuned on thesis-train and crowded-train together,
-# then on 3000 crowded piles.
+# Towards the model perception runs: the full model tuned on thesis-train and crowded-train
+# together, then on 3000 crowded piles (pick.pt).
 $pilepick dataset generate --config configs/datagen/crowded-train.yaml --out data/crowded-train --resume
 $pilepick train --config configs/train/pick-1.yaml --resume
 $pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out data/crowded-train-2 --resume
 $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
-# The learned blocking judges: every candidate blocking pair of simulated piles with the
-# truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
-# Both judges learn from the same 3600 piles: the oracle's is a perceptron, the network's
-# 1500 boosted trees.
-$pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
-$pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
-$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
-  --segmenter oracle --out datasets/models/blocking-oracle.json
-$pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
-  --segmenter net --trees 1500 --depth 6 --rate 0.02 --row-share 0.7 \
-  --out datasets/models/blocking-net.json
+# pick.pt's seen head, on 3000 crowded piles pick.pt never saw, then the seen head that also
+# looks at the pixels: the model perception runs. Its seen masks are scored against the
+# visible truth too.
+$pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3 --resume
+$pilepick train --config configs/train/pick-seen.yaml --resume
+$pilepick train --config configs/train/pick-seen-px.yaml --resume
+$pilepick segment data/thesis-test --model datasets/models/pick-seen-px.pt --out data/eval-pick-seen-px
+$pilepick eval --pred data/eval-pick-seen-px/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick-seen-px
+$pilepick eval --pred data/eval-pick-seen-px/predictions.json --gt data/thesis-test/coco_test.json \
+  --annotation visible --out data/eval-pick-seen-px-visible
+# The learned blocking judges, one per segmenter, from the true shapes of 3600 simulated
+# piles: the oracle's a perceptron, the network's (on its own masks) boosted trees with a
+# pick ranker. Then the decision-maker on thesis-test.
+tools/train-model.sh --oracle-judge datasets/models/blocking-oracle.json --work data/train-model \
+  datasets/models/pick-seen-px.pt datasets/models/blocking-net.json
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test
