@@ -10,6 +10,7 @@ pilepick_module(core
   src/mesh.cpp
   src/mesh_sampling.cpp
   src/mesh_stacking.cpp
+  src/oriented_box.cpp
   src/parallel.cpp
   src/pcd_writer.cpp
   src/progress.cpp

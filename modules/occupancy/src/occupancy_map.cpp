@@ -153,4 +153,9 @@ void OccupancyMap::writeOt(const std::filesystem::path& path) const {
   writeFileAtomically(path, occupancy_detail::fullBytes(*occupancy_detail::toColorOcTree(impl_->grid)));
 }
 
+std::string OccupancyMap::obstacleTreeBytes(int ignore_segment) const {
+  const auto ignore = static_cast<std::uint16_t>(ignore_segment >= 0 ? ignore_segment + 1 : 0);
+  return occupancy_detail::binaryBytes(*occupancy_detail::toObstacleTree(impl_->grid, ignore));
+}
+
 }  // namespace pilepick

@@ -128,6 +128,19 @@ std::unique_ptr<octomap::OcTree> toOcTree(const VoxelGrid& g) {
       [](octomap::OcTreeNode* n) { n->updateOccupancyChildren(); });
 }
 
+std::unique_ptr<octomap::OcTree> toObstacleTree(const VoxelGrid& g, std::uint16_t ignore_label) {
+  std::vector<std::uint32_t> leaves(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const bool obstacle = g.state[i] != VoxelState::Free && !(ignore_label && g.label[i] == ignore_label);
+    leaves[i] = obstacle ? kOccupied : kAbsent;
+  }
+  octomap::OcTree probe(g.resolution);
+  const float occupied = probe.getClampingThresMaxLog();
+  return build<octomap::OcTree>(
+      g, std::move(leaves), [&](octomap::OcTreeNode* n, std::uint32_t) { n->setLogOdds(occupied); },
+      [](octomap::OcTreeNode* n) { n->updateOccupancyChildren(); });
+}
+
 std::unique_ptr<octomap::ColorOcTree> toColorOcTree(const VoxelGrid& g) {
   std::vector<std::uint32_t> leaves(g.size());
   for (std::size_t i = 0; i < g.size(); ++i)

@@ -19,4 +19,8 @@ struct OrientedBox {
   }
 };
 
+/// \brief True when two boxes overlap (the 15-axis separating-axis test of Gottschalk et
+/// al., "OBBTree", 1996); touching faces count as overlap.
+bool boxesOverlap(const OrientedBox& a, const OrientedBox& b);
+
 }  // namespace pilepick

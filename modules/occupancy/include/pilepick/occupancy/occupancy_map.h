@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -125,6 +126,12 @@ public:
   /// red, blue, green, orange, purple, cyan, yellow, pink, brown, lime, navy, teal),
   /// unlabelled occupied voxels grey, free voxels white, unknown absent. Atomic.
   void writeOt(const std::filesystem::path& path) const;
+
+  /// \brief The map as a collision checker wants it, as the bytes of an OctoMap binary tree:
+  /// every occupied or unknown voxel not labelled `ignore_segment` is an occupied node,
+  /// everything else absent. Unknown space must block a robot, and OctoMap trees (and FCL's
+  /// octree over them) treat absent space as free, so the unknown is written as occupied.
+  std::string obstacleTreeBytes(int ignore_segment = -1) const;
 
 private:
   struct Impl;

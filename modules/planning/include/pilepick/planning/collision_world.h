@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// \brief The planner's collision checker: the robot's boxes, padded, against an FCL octree
+/// of the pile's obstacles and the fixtures (Pan et al., "FCL: A general purpose library for
+/// collision and proximity queries", ICRA 2012).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilepick/core/oriented_box.h"
+#include "pilepick/planning/planning_scene.h"
+
+namespace pilepick {
+
+/// \brief Which obstacles a motion must keep clear of.
+enum class Obstacles {
+  All,           ///< the whole pile (occupied and unknown voxels) and the fixtures
+  AllButTarget,  ///< the same without the grasped segment's voxels: the last approach, the lift, the transfer
+  FixturesOnly   ///< walls, floor and table alone: a sweep may push objects
+};
+
+/// \brief Collision queries of padded boxes against a planning scene.
+///
+/// The occupancy becomes two FCL octrees (all obstacles, and all but the target's voxels),
+/// so that which voxels count is a choice of tree, not a filter run per query.
+class CollisionWorld {
+public:
+  /// \param target the segment whose voxels AllButTarget leaves out; -1: none.
+  CollisionWorld(const PlanningScene& scene, int target);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// \brief True when any of `boxes`, grown by `padding` (m) on every side, touches the
+  /// obstacles of `which`.
+  bool collides(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const;
+
+  /// \brief What `boxes` touch, for people: fixture names, then "segment N class" for the
+  /// map's labelled voxels (from the scene's occupancy) or "the unseen pile"; empty when clear.
+  std::vector<std::string> contacts(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const;
+
+  /// \brief Highest point of any obstacle (voxel tops and fixture tops), world z; -inf when
+  /// there is none.
+  double obstacleTop() const;
+
+  /// \brief Number of collides() calls so far (each tests all its boxes).
+  long checks() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pilepick

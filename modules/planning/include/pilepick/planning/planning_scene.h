@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// \brief What a motion is planned against: the perceived pile's occupancy, the fixed
+/// fixtures around it (bin walls, floor, table) and the segments a grasp may pick up.
+#include <string>
+#include <vector>
+
+#include "pilepick/core/oriented_box.h"
+#include "pilepick/core/segments.h"
+#include "pilepick/occupancy/occupancy_map.h"
+#include "pilepick/scene/scene.h"
+
+namespace pilepick {
+
+/// \brief A solid the robot must never touch, not even while sweeping.
+struct Fixture {
+  std::string name;  ///< for reasons: "bin wall +x", "bin floor", "table"
+  OrientedBox box;   ///< world frame
+};
+
+/// \brief The world of one planning query. Pointers are borrowed and must outlive it.
+struct PlanningScene {
+  const OccupancyMap* occupancy = nullptr;  ///< occupied and unknown voxels are obstacles; null: none
+  const Segments* segments = nullptr;       ///< what the map's labels name; a grasped segment's box travels with the gripper
+  std::vector<Fixture> fixtures;
+};
+
+/// \brief The bin's floor, its four walls and the table under it, as fixtures.
+std::vector<Fixture> binFixtures(const Bin& bin);
+
+}  // namespace pilepick

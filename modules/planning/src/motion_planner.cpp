@@ -1,0 +1,370 @@
+#include "pilepick/planning/motion_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "free_motion.h"
+#include "pilepick/planning/collision_world.h"
+#include "pilepick/planning/path_validator.h"
+
+namespace pilepick {
+namespace {
+
+using planning_detail::FreeMotion;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? i + 1 == names.size() ? " and " : ", " : "") + names[i];
+  return out.empty() ? "nothing it can name" : out;
+}
+
+bool touchesFixture(const std::vector<std::string>& contacts, const PlanningScene& scene) {
+  for (const std::string& c : contacts)
+    for (const Fixture& f : scene.fixtures)
+      if (c == f.name) return true;
+  return false;
+}
+
+std::string millimetres(double m) { return std::to_string(static_cast<long>(std::lround(1000 * m))) + " mm"; }
+
+// Tool poses from a to b, a excluded, b included, so that no point of the robot moves more
+// than `step` between two of them (rotations scaled by the robot's reach).
+std::vector<Eigen::Isometry3d> straightLine(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double step,
+                                            double reach) {
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  const double travel = (b.translation() - a.translation()).norm() + reach * qa.angularDistance(qb);
+  const int n = std::max(1, static_cast<int>(std::ceil(travel / step)));
+  std::vector<Eigen::Isometry3d> out;
+  for (int i = 1; i <= n; ++i) {
+    const double u = static_cast<double>(i) / n;
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = a.translation() + u * (b.translation() - a.translation());
+    p.linear() = qa.slerp(u, qb).toRotationMatrix();
+    out.push_back(p);
+  }
+  return out;
+}
+
+// One attempt at a path: the robot's state while moving (jaw opening, what it holds)
+// and the checks of its configurations.
+class Attempt {
+public:
+  Attempt(const Robot& robot, const CollisionWorld& world, const PlannerSettings& settings)
+      : robot_(robot), world_(world), settings_(settings) {}
+
+  double opening = 0;
+  const OrientedBox* held = nullptr;  // tool frame
+
+  std::vector<OrientedBox> boxesAt(const Configuration& q) const {
+    std::vector<OrientedBox> boxes = robot_.collisionBoxes(q, opening);
+    if (held) {
+      const Eigen::Isometry3d tcp = robot_.toolPose(q);
+      OrientedBox h = *held;
+      h.center = tcp * held->center;
+      h.rotation = Eigen::Quaterniond(tcp.linear()) * held->rotation;
+      boxes.push_back(h);
+    }
+    return boxes;
+  }
+  bool clear(const Configuration& q, Obstacles which, double padding) const {
+    return !world_.collides(boxesAt(q), which, padding);
+  }
+  std::vector<std::string> contacts(const Configuration& q, Obstacles which, double padding) const {
+    return world_.contacts(boxesAt(q), which, padding);
+  }
+
+  // The straight tool motion from `from` to `to`, checked at every step. Returns the
+  // configuration reached at `to`, or sets `blocked_at` (the first configuration that
+  // collides) and returns nothing. With `stop_short`, ends at the last clear step instead.
+  std::optional<Configuration> straight(const Configuration& from, const Eigen::Isometry3d& to, Obstacles which,
+                                        double padding, std::optional<Configuration>& blocked_at,
+                                        bool stop_short = false) const {
+    Configuration q = from;
+    for (const Eigen::Isometry3d& pose : straightLine(robot_.toolPose(from), to, settings_.check_resolution, robot_.reach())) {
+      std::optional<Configuration> next = robot_.configurationFor(pose, &q);
+      if (!next || !clear(*next, which, padding)) {
+        blocked_at = next ? next : q;
+        if (stop_short) return q;
+        return std::nullopt;
+      }
+      q = *next;
+    }
+    return q;
+  }
+
+  FreeMotion free(const Configuration& from, const Configuration& to, Obstacles which, std::uint32_t seed) const {
+    const auto valid = [&](const Configuration& q) { return clear(q, which, settings_.padding); };
+    return planning_detail::planFreeMotion(robot_, valid, from, to, settings_, seed);
+  }
+
+private:
+  const Robot& robot_;
+  const CollisionWorld& world_;
+  const PlannerSettings& settings_;
+};
+
+void append(Path& path, const std::vector<Configuration>& states, const Robot& robot, WaypointKind kind,
+            double opening, bool holding) {
+  for (std::size_t i = 1; i < states.size(); ++i)  // the first is the previous waypoint
+    path.waypoints.push_back({robot.toolPose(states[i]), states[i], kind, 0, opening, holding});
+}
+
+// Times from speeds: free motions at the free speeds, contact motions slowly.
+void timeWaypoints(Path& path, const PlannerSettings& s) {
+  for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
+    Waypoint& w = path.waypoints[k];
+    const Waypoint& prev = path.waypoints[k - 1];
+    const double d = (w.pose.translation() - prev.pose.translation()).norm();
+    const double a = Eigen::Quaterniond(w.pose.linear()).angularDistance(Eigen::Quaterniond(prev.pose.linear()));
+    const bool contact = w.kind == WaypointKind::Approach || w.kind == WaypointKind::Lift || w.kind == WaypointKind::Sweep;
+    w.time = prev.time + std::max(d / (contact ? s.contact_speed : s.linear_speed), a / s.angular_speed);
+  }
+}
+
+std::uint32_t seedOf(std::uint32_t base, int attempt, int motion) {
+  return base * 2654435761u + static_cast<std::uint32_t>(attempt) * 97u + static_cast<std::uint32_t>(motion);
+}
+
+}  // namespace
+
+std::vector<std::string> plannerNames() { return planning_detail::plannerNames(); }
+
+MotionPlanner::MotionPlanner(const Robot& robot, const GripperModel& gripper, const PlannerSettings& settings)
+    : robot_(robot), gripper_(gripper), settings_(settings) {
+  if (!planning_detail::knownPlanner(settings.planner))
+    throw std::invalid_argument("unknown planner '" + settings.planner + "'");
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!positive(settings.time_limit)) throw std::invalid_argument("time_limit must be > 0");
+  if (!(settings.padding >= 0) || !std::isfinite(settings.padding)) throw std::invalid_argument("padding must be >= 0");
+  if (!(settings.contact_padding >= 0) || !std::isfinite(settings.contact_padding))
+    throw std::invalid_argument("contact_padding must be >= 0");
+  if (!positive(settings.check_resolution)) throw std::invalid_argument("check_resolution must be > 0");
+  if (!positive(settings.linear_speed) || !positive(settings.angular_speed) || !positive(settings.contact_speed))
+    throw std::invalid_argument("speeds must be > 0");
+}
+
+Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Path path;
+  path.action = action.kind;
+  path.stats.planner = settings_.planner;
+  if (action.kind == ActionKind::None) {
+    path.reason = "nothing to plan: " + (action.reason.empty() ? std::string("no action") : action.reason);
+    return path;
+  }
+  const int target = action.kind == ActionKind::Grasp ? action.grasp.segment : -1;
+  const CollisionWorld world(scene, target);
+  const PathValidator validator(scene, gripper_);
+  Attempt attempt(robot_, world, settings_);
+  const std::optional<Configuration> home = robot_.configurationFor(settings_.home);
+  const auto finish = [&](Path p) {
+    p.stats.collision_checks = world.checks();
+    p.stats.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return p;
+  };
+  if (!home) {
+    path.reason = "no home: the home pose lies outside the robot's workspace";
+    return finish(path);
+  }
+
+  // Each try returns a path (found or with its reason); free-motion and validation
+  // statistics accumulate over tries.
+  PlanStatistics stats = path.stats;
+  const auto freeMotion = [&](Path& p, const Configuration& from, const Configuration& to, Obstacles which,
+                              std::uint32_t seed, WaypointKind kind, const char* what) {
+    const FreeMotion m = attempt.free(from, to, which, seed);
+    (m.straight ? stats.straight_motions : stats.planned_motions) += m.found;
+    if (!m.found) {
+      p.reason = std::string("no path ") + what + ": " + m.reason;
+      return false;
+    }
+    append(p, m.states, robot_, kind, attempt.opening, attempt.held != nullptr);
+    return true;
+  };
+  const auto validated = [&](Path& p) {
+    timeWaypoints(p, settings_);
+    const auto v0 = std::chrono::steady_clock::now();
+    const std::string problem = validator.check(p);
+    stats.validation_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+    if (problem.empty()) return true;
+    ++stats.validator_rejections;
+    p.found = false;
+    p.reason = "the independent check refused the planned path: " + problem;
+    return false;
+  };
+
+  std::vector<Path> tries;
+  if (action.kind == ActionKind::Grasp) {
+    const GraspAction& g = action.grasp;
+    std::vector<GraspCandidate> candidates;
+    for (const GraspCandidate& c : g.candidates)
+      if (c.feasible) candidates.push_back(c);
+    if (candidates.empty()) {
+      GraspCandidate c;
+      c.segment = g.segment, c.pose = g.pose, c.opening = g.opening, c.width = g.opening;
+      candidates.push_back(c);
+    }
+    OrientedBox held;
+    if (scene.segments && g.segment >= 0 && g.segment < static_cast<int>(scene.segments->size()))
+      held = (*scene.segments)[g.segment].full_box;
+    for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
+      const GraspCandidate& c = candidates[ci];
+      Path p = path;
+      p.segment = g.segment;
+      p.held_box.size = held.size;
+      p.held_box.center = c.pose.inverse() * held.center;
+      p.held_box.rotation = Eigen::Quaterniond(c.pose.linear()).conjugate() * held.rotation;
+      tries.push_back(p);
+      Path& t = tries.back();
+      attempt.opening = c.opening;
+      attempt.held = nullptr;
+      if (c.opening > gripper_.max_opening + 1e-9) {
+        t.reason = "the opening is too small: the grasp needs " + millimetres(c.opening) + ", the jaws open " +
+                   millimetres(gripper_.max_opening);
+        continue;
+      }
+      if (!attempt.clear(*home, Obstacles::All, settings_.padding)) {
+        t.reason = "no path from home: the gripper at home meets " + joined(attempt.contacts(*home, Obstacles::All, settings_.padding));
+        break;  // the same for every candidate
+      }
+      const Eigen::Isometry3d pre = c.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
+      const std::optional<Configuration> q_pre = robot_.configurationFor(pre);
+      if (!q_pre) {
+        t.reason = "no collision-free pre-grasp: it lies outside the robot's workspace";
+        continue;
+      }
+      if (!attempt.clear(*q_pre, Obstacles::All, settings_.padding)) {
+        t.reason = "no collision-free pre-grasp: the gripper there meets " +
+                   joined(attempt.contacts(*q_pre, Obstacles::All, settings_.padding));
+        continue;
+      }
+      std::optional<Configuration> blocked;
+      const std::optional<Configuration> q_grasp =
+          attempt.straight(*q_pre, c.pose, Obstacles::AllButTarget, settings_.contact_padding, blocked);
+      if (!q_grasp) {
+        const auto who = blocked ? attempt.contacts(*blocked, Obstacles::AllButTarget, settings_.contact_padding)
+                                 : std::vector<std::string>{};
+        t.reason = touchesFixture(who, scene) ? "the target lies against a wall: on the approach the fingers meet " + joined(who)
+                                              : "the approach column is blocked: the fingers meet " + joined(who);
+        continue;
+      }
+      // Jaws closed on the object: it travels with the tool from here on.
+      const double closed = std::clamp(c.width, 0.0, c.opening);
+      attempt.opening = closed;
+      attempt.held = &t.held_box;
+      Eigen::Isometry3d lifted = c.pose;
+      lifted.translation().z() = std::max(settings_.lift_height, c.pose.translation().z() + 0.02);
+      const std::optional<Configuration> q_lift =
+          attempt.straight(*q_grasp, lifted, Obstacles::AllButTarget, settings_.contact_padding, blocked);
+      if (!q_lift) {
+        t.reason = "the lift is blocked: the gripper or the object meets " +
+                   joined(blocked ? attempt.contacts(*blocked, Obstacles::AllButTarget, settings_.contact_padding)
+                                  : std::vector<std::string>{});
+        continue;
+      }
+      const std::optional<Configuration> q_drop = robot_.configurationFor(settings_.drop_off);
+      if (!q_drop || !attempt.clear(*q_drop, Obstacles::AllButTarget, settings_.padding)) {
+        t.reason = q_drop ? "the drop-off is blocked: there the gripper or the object meets " +
+                                joined(attempt.contacts(*q_drop, Obstacles::AllButTarget, settings_.padding))
+                          : "the drop-off lies outside the robot's workspace";
+        break;
+      }
+      // The planned motions last: the checks above are cheap and fail first.
+      t.waypoints.push_back({settings_.home, *home, WaypointKind::Start, 0, c.opening, false});
+      attempt.opening = c.opening;
+      attempt.held = nullptr;
+      if (!freeMotion(t, *home, *q_pre, Obstacles::All, seedOf(settings_.seed, ci, 0), WaypointKind::Free,
+                      "from home to the pre-grasp"))
+        continue;
+      t.waypoints.push_back({c.pose, *q_grasp, WaypointKind::Approach, 0, c.opening, false});
+      t.waypoints.push_back({robot_.toolPose(*q_lift), *q_lift, WaypointKind::Lift, 0, closed, true});
+      attempt.opening = closed;
+      attempt.held = &t.held_box;
+      if (!freeMotion(t, *q_lift, *q_drop, Obstacles::AllButTarget, seedOf(settings_.seed, ci, 1),
+                      WaypointKind::Transfer, "from the lift to the drop-off"))
+        continue;
+      t.found = true;
+      if (validated(t)) {
+        t.stats = stats;
+        return finish(t);
+      }
+    }
+  } else {
+    const SweepAction& s = action.sweep;
+    tries.push_back(path);
+    Path& t = tries.back();
+    attempt.opening = 0;  // jaws closed: the fingers push as one
+    const Eigen::Vector3d dir = Eigen::Vector3d(s.direction.x(), s.direction.y(), 0).normalized();
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d z(0, 0, -1), y = dir, x = y.cross(z);
+    start.linear().col(0) = x, start.linear().col(1) = y, start.linear().col(2) = z;
+    start.translation() = s.start;
+    Eigen::Isometry3d above = start, end = start;
+    above.translation().z() = std::max(settings_.lift_height, s.start.z() + gripper_.approach_clearance);
+    end.translation() = Eigen::Vector3d(s.end.x(), s.end.y(), s.start.z());
+    const std::optional<Configuration> q_above = robot_.configurationFor(above);
+    std::optional<Configuration> blocked;
+    if (!dir.allFinite()) {
+      t.reason = "no sweep direction: the sweep line has no horizontal extent";
+    } else if (!attempt.clear(*home, Obstacles::All, settings_.padding)) {
+      t.reason = "no path from home: the gripper at home meets " + joined(attempt.contacts(*home, Obstacles::All, settings_.padding));
+    } else if (!q_above || !attempt.clear(*q_above, Obstacles::All, settings_.padding)) {
+      t.reason = q_above ? "no collision-free pose above the sweep start: the gripper there meets " +
+                               joined(attempt.contacts(*q_above, Obstacles::All, settings_.padding))
+                         : "the sweep start lies outside the robot's workspace";
+    } else if (const auto q_down = attempt.straight(*q_above, start, Obstacles::FixturesOnly, settings_.contact_padding, blocked);
+               !q_down) {
+      t.reason = "the sweep start is too close to a fixture: going down the gripper meets " +
+                 joined(blocked ? attempt.contacts(*blocked, Obstacles::FixturesOnly, settings_.contact_padding)
+                                : std::vector<std::string>{});
+    } else {
+      const Configuration q_end = *attempt.straight(*q_down, end, Obstacles::FixturesOnly, settings_.contact_padding, blocked,
+                                                   /*stop_short=*/true);
+      const double swept = (robot_.toolPose(q_end).translation() - s.start).norm();
+      Eigen::Isometry3d up = robot_.toolPose(q_end);
+      up.translation().z() = above.translation().z();
+      std::optional<Configuration> up_blocked;
+      const auto q_up = attempt.straight(q_end, up, Obstacles::FixturesOnly, settings_.contact_padding, up_blocked);
+      if (swept < settings_.check_resolution) {
+        t.reason = blocked ? "the sweep line runs into " +
+                                 joined(attempt.contacts(*blocked, Obstacles::FixturesOnly, settings_.contact_padding)) +
+                                 " at once"
+                           : "the sweep line is shorter than one check step";
+      } else if (!q_up) {
+        t.reason = "no retreat from the sweep's end: going up the gripper meets " +
+                   joined(attempt.contacts(*up_blocked, Obstacles::FixturesOnly, settings_.contact_padding));
+      } else {
+        t.waypoints.push_back({settings_.home, *home, WaypointKind::Start, 0, 0, false});
+        if (freeMotion(t, *home, *q_above, Obstacles::All, seedOf(settings_.seed, 0, 0), WaypointKind::Free,
+                       "from home to above the sweep start")) {
+          t.waypoints.push_back({start, *q_down, WaypointKind::Approach, 0, 0, false});
+          t.waypoints.push_back({robot_.toolPose(q_end), q_end, WaypointKind::Sweep, 0, 0, false});
+          t.waypoints.push_back({up, *q_up, WaypointKind::Lift, 0, 0, false});
+          if (blocked) {
+            const double short_by = (end.translation() - robot_.toolPose(q_end).translation()).norm();
+            t.notes.push_back("the sweep stops " + millimetres(short_by) + " short of its end: further on the gripper meets " +
+                              joined(attempt.contacts(*blocked, Obstacles::FixturesOnly, settings_.contact_padding)));
+          }
+          t.found = true;
+          if (validated(t)) {
+            t.stats = stats;
+            return finish(t);
+          }
+        }
+      }
+    }
+  }
+  // No try succeeded: the decided candidate's reason comes first.
+  Path failed = tries.empty() ? path : tries.front();
+  failed.found = false;
+  failed.waypoints.clear();
+  if (tries.size() > 1) failed.reason += " (and " + std::to_string(tries.size() - 1) + " other grasps failed too)";
+  failed.stats = stats;
+  return finish(failed);
+}
+
+}  // namespace pilepick

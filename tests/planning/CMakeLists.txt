@@ -1,0 +1,2 @@
+pilepick_test(planning_test motion_planner_test.cpp path_validator_test.cpp)
+target_link_libraries(planning_test PRIVATE pilepick::planning)
