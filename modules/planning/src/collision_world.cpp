@@ -68,7 +68,9 @@ struct CollisionWorld::Impl {
     return p;
   }
   const fcl::OcTree<double>* tree(Obstacles which) const {
-    return which == Obstacles::All ? all.get() : which == Obstacles::AllButTarget ? all_but_target.get() : nullptr;
+    return which == Obstacles::All                                              ? all.get()
+           : which == Obstacles::AllButTarget || which == Obstacles::PileButTarget ? all_but_target.get()
+                                                                                   : nullptr;
   }
 };
 
@@ -83,8 +85,6 @@ CollisionWorld::CollisionWorld(const PlanningScene& scene, int target) : impl_(s
   }
   for (const Fixture& f : scene.fixtures) {
     w.fixtures.push_back({f.name, fcl::Boxd(f.box.size), transformOf(f.box)});
-    const Eigen::Matrix3d r = f.box.rotation.normalized().toRotationMatrix();
-    w.top = std::max(w.top, f.box.center.z() + (r.cwiseAbs() * (0.5 * f.box.size)).z());
   }
 }
 
@@ -98,8 +98,9 @@ bool CollisionWorld::collides(const std::vector<OrientedBox>& boxes, Obstacles w
     const OrientedBox p = Impl::padded(b, padding);
     const fcl::Boxd shape(p.size);
     const fcl::Transform3d tf = transformOf(p);
-    for (const auto& f : w.fixtures)
-      if (touches(shape, tf, f.shape, f.tf)) return true;
+    if (which != Obstacles::PileButTarget)
+      for (const auto& f : w.fixtures)
+        if (touches(shape, tf, f.shape, f.tf)) return true;
     if (tree && touches(*tree, fcl::Transform3d::Identity(), shape, tf)) return true;
   }
   return false;
@@ -116,14 +117,14 @@ std::vector<std::string> CollisionWorld::contacts(const std::vector<OrientedBox>
     const fcl::Boxd shape(p.size);
     const fcl::Transform3d tf = transformOf(p);
     for (const auto& f : w.fixtures)
-      if (touches(shape, tf, f.shape, f.tf) &&
+      if (which != Obstacles::PileButTarget && touches(shape, tf, f.shape, f.tf) &&
           std::find(fixtures.begin(), fixtures.end(), f.name) == fixtures.end())
         fixtures.push_back(f.name);
     const fcl::OcTree<double>* tree = w.tree(which);
     if (!tree || !touches(*tree, fcl::Transform3d::Identity(), shape, tf)) continue;
     // FCL says the box meets a voxel cube; the map names the voxels whose centres lie in
     // the box grown by half a voxel diagonal, which holds the centre of any cube it meets.
-    const int ignore = which == Obstacles::AllButTarget ? w.target : -1;
+    const int ignore = which == Obstacles::AllButTarget || which == Obstacles::PileButTarget ? w.target : -1;
     const double reach = 0.5 * std::sqrt(3.0) * w.scene.occupancy->resolution();
     const std::vector<int> who = w.scene.occupancy->occupants(Impl::padded(p, reach), ignore);
     if (who.empty()) unseen = true;

@@ -49,6 +49,24 @@ std::vector<Eigen::Isometry3d> straightLine(const Eigen::Isometry3d& a, const Ei
   return out;
 }
 
+// Where a held object goes on a lift that has moved it by `moved` from `at_grasp`: the
+// slab over its footprint between its top then and its top now. The footprint is the box's
+// two most level axes, turned about world z as they are.
+OrientedBox liftSlab(const OrientedBox& at_grasp, const Eigen::Vector3d& moved) {
+  const Eigen::Matrix3d r = at_grasp.rotation.toRotationMatrix();
+  int up = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(r(2, k)) > std::abs(r(2, up))) up = k;
+  const int a = (up + 1) % 3, b = (up + 2) % 3;
+  const double reach_z = (r.cwiseAbs() * (0.5 * at_grasp.size)).z();
+  const double risen = std::max(0.0, moved.z());
+  OrientedBox slab;
+  slab.center = at_grasp.center + Eigen::Vector3d(moved.x(), moved.y(), reach_z + 0.5 * risen);
+  slab.size = Eigen::Vector3d(at_grasp.size[a], at_grasp.size[b], risen);
+  slab.rotation = Eigen::AngleAxisd(std::atan2(r(1, a), r(0, a)), Eigen::Vector3d::UnitZ());
+  return slab;
+}
+
 // One attempt at a path: the robot's state while moving (jaw opening, what it holds)
 // and the checks of its configurations.
 class Attempt {
@@ -57,7 +75,7 @@ public:
       : robot_(robot), world_(world), settings_(settings) {}
 
   double opening = 0;
-  const OrientedBox* held = nullptr;  // tool frame
+  mutable const OrientedBox* held = nullptr;  // tool frame
 
   std::vector<OrientedBox> boxesAt(const Configuration& q) const {
     std::vector<OrientedBox> boxes = robot_.collisionBoxes(q, opening);
@@ -94,6 +112,50 @@ public:
       q = *next;
     }
     return q;
+  }
+
+  // The straight lift of the held object: the gripper checked whole at every step, the
+  // object only where it goes (the slab between its top at the grasp and its top now), since
+  // where it lies now it touches its support and its neighbours by nature; lifted, all of it
+  // must be clear. Sets `problem` and returns nothing when blocked.
+  std::optional<Configuration> lift(const Configuration& from, const Eigen::Isometry3d& to, std::string& problem) const {
+    const OrientedBox* carried = held;
+    held = nullptr;
+    const Eigen::Isometry3d start = robot_.toolPose(from);
+    OrientedBox at_grasp = *carried;
+    at_grasp.center = start * carried->center;
+    at_grasp.rotation = Eigen::Quaterniond(start.linear()) * carried->rotation;
+    Configuration q = from;
+    std::optional<Configuration> result;
+    problem.clear();
+    for (const Eigen::Isometry3d& pose : straightLine(start, to, settings_.check_resolution, robot_.reach())) {
+      const std::optional<Configuration> next = robot_.configurationFor(pose, &q);
+      if (!next) {
+        problem = "the lifted pose lies outside the robot's workspace";
+        break;
+      }
+      const std::vector<OrientedBox> gripper = boxesAt(*next);
+      const std::vector<OrientedBox> slab{liftSlab(at_grasp, pose.translation() - start.translation())};
+      if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding)) {
+        problem = "going up the gripper meets " +
+                  joined(world_.contacts(gripper, Obstacles::AllButTarget, settings_.contact_padding));
+        break;
+      }
+      if (world_.collides(slab, Obstacles::PileButTarget, settings_.contact_padding)) {
+        problem = "going up the object meets " +
+                  joined(world_.contacts(slab, Obstacles::PileButTarget, settings_.contact_padding));
+        break;
+      }
+      q = *next;
+    }
+    if (problem.empty()) result = q;
+    held = carried;
+    if (result && !clear(*result, Obstacles::AllButTarget, settings_.contact_padding)) {
+      problem = "lifted, the object still meets " +
+                joined(contacts(*result, Obstacles::AllButTarget, settings_.contact_padding));
+      result.reset();
+    }
+    return result;
   }
 
   FreeMotion free(const Configuration& from, const Configuration& to, Obstacles which, std::uint32_t seed) const {
@@ -211,6 +273,10 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
     OrientedBox held;
     if (scene.segments && g.segment >= 0 && g.segment < static_cast<int>(scene.segments->size()))
       held = (*scene.segments)[g.segment].full_box;
+    if (g.segment >= 0 && g.segment < static_cast<int>(scene.carried.size()) && scene.carried[g.segment].size.prod() > 0)
+      held = scene.carried[g.segment];
+    if (candidates.size() > static_cast<std::size_t>(settings_.grasp_candidates))
+      candidates.resize(static_cast<std::size_t>(settings_.grasp_candidates));
     for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
       const GraspCandidate& c = candidates[ci];
       Path p = path;
@@ -256,14 +322,22 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
       const double closed = std::clamp(c.width, 0.0, c.opening);
       attempt.opening = closed;
       attempt.held = &t.held_box;
+      // Up until the object's lowest point clears the pile by 2 cm, and at least to
+      // lift_height: a long object hangs far below the tool.
       Eigen::Isometry3d lifted = c.pose;
-      lifted.translation().z() = std::max(settings_.lift_height, c.pose.translation().z() + 0.02);
-      const std::optional<Configuration> q_lift =
-          attempt.straight(*q_grasp, lifted, Obstacles::AllButTarget, settings_.contact_padding, blocked);
+      {
+        OrientedBox carried = t.held_box;
+        carried.center = c.pose * t.held_box.center;
+        carried.rotation = Eigen::Quaterniond(c.pose.linear()) * t.held_box.rotation;
+        const double below = c.pose.translation().z() - (carried.center.z() - (carried.rotation.toRotationMatrix().cwiseAbs() *
+                                                                                (0.5 * carried.size)).z());
+        lifted.translation().z() = std::max({settings_.lift_height, c.pose.translation().z() + 0.02,
+                                             world.obstacleTop() + 0.02 + below});
+      }
+      std::string lift_problem;
+      const std::optional<Configuration> q_lift = attempt.lift(*q_grasp, lifted, lift_problem);
       if (!q_lift) {
-        t.reason = "the lift is blocked: the gripper or the object meets " +
-                   joined(blocked ? attempt.contacts(*blocked, Obstacles::AllButTarget, settings_.contact_padding)
-                                  : std::vector<std::string>{});
+        t.reason = "the lift is blocked: " + lift_problem;
         continue;
       }
       const std::optional<Configuration> q_drop = robot_.configurationFor(settings_.drop_off);

@@ -33,15 +33,30 @@ std::string PathValidator::check(const Path& path) const {
                                                              {"finger +x", gripper_.fingerBox(tcp, to.opening, +1)},
                                                              {"finger -x", gripper_.fingerBox(tcp, to.opening, -1)}};
       if (to.holding) {
+        // Lifted, the object is tested where it goes: above its own top when the lift began
+        // (where it lay, it touches its support and neighbours).
+        const bool lifting = to.kind == WaypointKind::Lift;
+        const Eigen::Isometry3d& at = lifting ? from.pose : tcp;
         OrientedBox held = path.held_box;
-        held.center = tcp * path.held_box.center;
-        held.rotation = Eigen::Quaterniond(tcp.linear()) * path.held_box.rotation;
-        parts.push_back({"held object", held});
+        held.center = at * path.held_box.center;
+        held.rotation = Eigen::Quaterniond(at.linear()) * path.held_box.rotation;
+        if (lifting) {
+          // The region above the object's top it has risen through: a world-aligned box
+          // around its footprint (wider than the planner's turned one, never narrower).
+          const Eigen::Vector3d half = held.rotation.toRotationMatrix().cwiseAbs() * (0.5 * held.size);
+          const Eigen::Vector3d moved = tcp.translation() - p0;
+          held.center += Eigen::Vector3d(moved.x(), moved.y(), half.z() + 0.5 * moved.z());
+          held.size = Eigen::Vector3d(2 * half.x(), 2 * half.y(), std::max(0.0, moved.z()));
+          held.rotation = Eigen::Quaterniond::Identity();
+        }
+        parts.push_back({lifting ? "lifted object" : "held object", held});
       }
       for (const auto& [part, box] : parts) {
         std::string hit;
+        // A lifted object rises along the walls it lies against; only the gripper may not.
+        const bool rising = std::string(part) == "lifted object";
         for (const Fixture& f : scene_.fixtures)
-          if (boxesOverlap(box, f.box)) hit = f.name;
+          if (!rising && boxesOverlap(box, f.box)) hit = f.name;
         if (hit.empty() && !map_free && scene_.occupancy && scene_.occupancy->blocked(box, ignore)) {
           const std::vector<int> who = scene_.occupancy->occupants(box, ignore);
           hit = who.empty() ? "unseen space" : "segment " + std::to_string(who.front());

@@ -16,7 +16,8 @@ namespace pilepick {
 enum class Obstacles {
   All,           ///< the whole pile (occupied and unknown voxels) and the fixtures
   AllButTarget,  ///< the same without the grasped segment's voxels: the last approach, the lift, the transfer
-  FixturesOnly   ///< walls, floor and table alone: a sweep may push objects
+  FixturesOnly,  ///< walls, floor and table alone: a sweep may push objects
+  PileButTarget  ///< the pile without the target's voxels and without fixtures: where a lifted object rises
 };
 
 /// \brief Collision queries of padded boxes against a planning scene.
@@ -39,8 +40,8 @@ public:
   /// map's labelled voxels (from the scene's occupancy) or "the unseen pile"; empty when clear.
   std::vector<std::string> contacts(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const;
 
-  /// \brief Highest point of any obstacle (voxel tops and fixture tops), world z; -inf when
-  /// there is none.
+  /// \brief Highest point of the pile's obstacles (the top of the highest occupied or unknown
+  /// voxel), world z; -inf when there is none.
   double obstacleTop() const;
 
   /// \brief Number of collides() calls so far (each tests all its boxes).

@@ -21,7 +21,11 @@ struct Fixture {
 /// \brief The world of one planning query. Pointers are borrowed and must outlive it.
 struct PlanningScene {
   const OccupancyMap* occupancy = nullptr;  ///< occupied and unknown voxels are obstacles; null: none
-  const Segments* segments = nullptr;       ///< what the map's labels name; a grasped segment's box travels with the gripper
+  const Segments* segments = nullptr;       ///< what the map's labels name
+  /// [i]: the box segment i is carried as once grasped, world frame (a fitted class shape's
+  /// box is much tighter than a segment's full box, which reaches down to its support);
+  /// missing or empty: the segment's full box.
+  std::vector<OrientedBox> carried;
   std::vector<Fixture> fixtures;
 };
 
