@@ -8,6 +8,7 @@ add_executable(pilepick
   eval_occlusion_command.cpp
   perceive_command.cpp
   pile_command.cpp
+  plan_command.cpp
   render_command.cpp
   segment_command.cpp
   boosting_options.cpp

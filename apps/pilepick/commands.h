@@ -7,6 +7,9 @@
 
 namespace pilepick::cli {
 
+/// A file of the source tree, or of PILEPICK_DATA_DIR when that is set.
+std::string dataFile(const char* relative);
+
 /// The built-in catalog, configs/catalog.yaml of the source tree.
 std::string defaultCatalog();
 
@@ -28,5 +31,6 @@ void addPerceive(CLI::App& app);
 void addEvalOcclusion(CLI::App& app);
 void addDecide(CLI::App& app);
 void addEvalDecisions(CLI::App& app);
+void addPlan(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -8,15 +8,10 @@
 
 namespace pilepick::cli {
 
-namespace {
-
-// A file of the source tree, or of PILEPICK_DATA_DIR when that is set.
 std::string dataFile(const char* relative) {
   const char* dir = std::getenv("PILEPICK_DATA_DIR");
   return std::string(dir ? dir : PILEPICK_DATA_DIR) + "/" + relative;
 }
-
-}  // namespace
 
 std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
@@ -43,6 +38,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addEvalOcclusion(app);
   pilepick::cli::addDecide(app);
   pilepick::cli::addEvalDecisions(app);
+  pilepick::cli::addPlan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

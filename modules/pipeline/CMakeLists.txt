@@ -11,12 +11,13 @@ pilepick_module(pipeline
   src/perceive_job.cpp
   src/perception_reader.cpp
   src/perception_writer.cpp
+  src/plan_job.cpp
   src/render_job.cpp
   src/segment_job.cpp
   src/train_job.cpp
   src/truth_ablation.cpp
 )
 target_link_libraries(pilepick_pipeline
-  PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision
+  PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision pilepick::planning
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(pilepick_pipeline PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

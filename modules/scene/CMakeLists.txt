@@ -7,6 +7,7 @@ pilepick_module(scene
   src/decision_eval_config.cpp
   src/gripper_config.cpp
   src/mesh_io.cpp
+  src/planner_config.cpp
   src/scene.cpp
   src/shapes.cpp
   src/train_config.cpp

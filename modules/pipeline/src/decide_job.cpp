@@ -136,19 +136,15 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   return out.dump(1) + "\n";
 }
 
-Decision runDecideJob(const DecideJob& job) {
+DecidedView decideView(const DecideJob& job) {
   const Catalog catalog = Catalog::load(job.perceive.catalog);
   const TargetSpec target = targetOf(catalog, job.target);
-  const GripperModel gripper = loadGripperConfig(job.gripper);
+  DecidedView v;
+  v.gripper = loadGripperConfig(job.gripper);
 
   std::string segmenter;  // what made the masks: it picks the blocking judge
-  CameraModel camera;
-  std::optional<Bin> bin;
-  Segments segments;
   OcclusionGraph graph;
-  Image<std::uint8_t> rgb;
   Image<float> depth;
-  std::optional<OccupancyMap> occupancy;
   std::string second_look;
   if (!job.perception.empty()) {
     PerceptionFolder folder = readPerceptionFolder(job.perception);
@@ -158,29 +154,29 @@ Decision runDecideJob(const DecideJob& job) {
       if (!folder.bin) folder.bin = scene.bin;
     }
     segmenter = folder.segmenter;
-    camera = folder.camera;
-    bin = folder.bin;
-    segments = std::move(folder.segments);
+    v.camera = folder.camera;
+    v.bin = folder.bin;
+    v.segments = std::move(folder.segments);
     graph = std::move(folder.graph);
-    rgb = std::move(folder.rgb);
+    v.rgb = std::move(folder.rgb);
     depth = std::move(folder.depth);
-    occupancy = std::move(folder.occupancy);
+    v.occupancy = std::move(folder.occupancy);
   } else {
     PerceiveJob looking = job.perceive;
     looking.wanted_class = target.class_id;
     Perception p = perceive(looking, catalog);
     second_look = p.second_look;
-    occupancy = occupancyOf(p, job.perceive.resolution);
+    v.occupancy = occupancyOf(p, job.perceive.resolution);
     segmenter = p.segmenter;
-    camera = p.camera;
-    bin = p.bin;
-    segments = std::move(p.fusion.segments);
+    v.camera = p.camera;
+    v.bin = p.bin;
+    v.segments = std::move(p.fusion.segments);
     graph = std::move(p.fusion.graph);
-    rgb = std::move(p.rgb);
+    v.rgb = std::move(p.rgb);
     depth = std::move(p.fusion.depth);
   }
   const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
-  if (segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
+  if (v.segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
 
   std::string judge_file = job.blocking_model;
   if (judge_file.empty()) {
@@ -189,30 +185,38 @@ Decision runDecideJob(const DecideJob& job) {
   }
   std::optional<BlockingModel> judge;
   if (!judge_file.empty() && judge_file != "none") judge.emplace(loadBlockingModel(judge_file));
-  const BinGeometry bin_geometry = bin ? binGeometry(*bin) : BinGeometry{};
+  const BinGeometry bin_geometry = v.bin ? binGeometry(*v.bin) : BinGeometry{};
   DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
-  ShapeFits fits;
-  if (judge) {
-    fits = shapeFitterOf(catalog).fitAll(segments, {&camera, depth.empty() ? nullptr : &depth}, bin ? &bin_geometry : nullptr);
-    params.blocking.shape_fits = &fits;
-  }
-  const DecisionMaker maker(gripper, bin_geometry, params);
-  Decision d;
+  // The judge weighs the fitted shapes; planning carries a grasped object as its fitted shape.
+  v.fits = shapeFitterOf(catalog).fitAll(v.segments, {&v.camera, depth.empty() ? nullptr : &depth},
+                                         v.bin ? &bin_geometry : nullptr);
+  if (judge) params.blocking.shape_fits = &v.fits;
+  const DecisionMaker maker(v.gripper, bin_geometry, params);
   try {
-    d = maker.decide(target, segments, graph, occupancy ? &*occupancy : nullptr);
+    v.decision = maker.decide(target, v.segments, graph, v.occupancy ? &*v.occupancy : nullptr);
   } catch (const std::invalid_argument& e) {
     throw InputError(source, "", e.what());
   }
-  if (!second_look.empty()) d.evidence.insert(d.evidence.begin(), second_look);
+  if (!second_look.empty()) v.decision.evidence.insert(v.decision.evidence.begin(), second_look);
+  if (v.rgb.empty()) v.rgb = Image<std::uint8_t>(v.camera.width, v.camera.height, 3, 60);
+  return v;
+}
 
-  const fs::path out = job.out;
+void writeDecision(const DecidedView& v, const std::string& out_dir) {
+  const fs::path out = out_dir;
   std::vector<OverlayInstance> overlay;
-  for (std::size_t i = 0; i < segments.size(); ++i)
-    overlay.push_back({segments[i].full, segments[i].visible, std::to_string(i) + " " + segments[i].class_name});
-  if (rgb.empty()) rgb = Image<std::uint8_t>(camera.width, camera.height, 3, 60);
-  writeFileAtomically(out / "decision.png", encodePng(drawDecision(rgb, overlay, camera, gripper, d, headline(d, segments))));
-  writeFileAtomically(out / "decision.json", encodeDecisionJson(d, segments));
-  return d;
+  for (std::size_t i = 0; i < v.segments.size(); ++i)
+    overlay.push_back({v.segments[i].full, v.segments[i].visible, std::to_string(i) + " " + v.segments[i].class_name});
+  const Decision& d = v.decision;
+  writeFileAtomically(out / "decision.png",
+                      encodePng(drawDecision(v.rgb, overlay, v.camera, v.gripper, d, headline(d, v.segments))));
+  writeFileAtomically(out / "decision.json", encodeDecisionJson(d, v.segments));
+}
+
+Decision runDecideJob(const DecideJob& job) {
+  const DecidedView v = decideView(job);
+  writeDecision(v, job.out);
+  return v.decision;
 }
 
 }  // namespace pilepick

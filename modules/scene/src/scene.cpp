@@ -17,41 +17,6 @@ namespace {
 constexpr int kMaxImageSide = 8192;
 constexpr double kInsideTolerance = 0.002;  // metres an object may touch past a wall
 
-Eigen::Quaterniond readQuaternion(const yaml::Field& f) {
-  const auto q = f.asDoubles<4>();
-  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-  if (quat.norm() < 1e-9) f.fail("rotation cannot be normalised (zero quaternion)");
-  return quat.normalized();
-}
-
-Eigen::Vector3d readVector(const yaml::Field& f) {
-  const auto v = f.asDoubles<3>();
-  return {v[0], v[1], v[2]};
-}
-
-// pose: {position: [x, y, z], quaternion: [w, x, y, z]}; the camera may give
-// look_at (and up) instead of a quaternion.
-Eigen::Isometry3d readPose(const yaml::Field& f, bool allow_look_at) {
-  if (allow_look_at)
-    f.requireMapWith({"position", "quaternion", "look_at", "up"});
-  else
-    f.requireMapWith({"position", "quaternion"});
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (f.has("position")) pose.translation() = readVector(f["position"]);
-  if (f.has("look_at")) {
-    if (f.has("quaternion")) f["look_at"].fail("give either quaternion or look_at, not both");
-    const Eigen::Vector3d up = f.has("up") ? readVector(f["up"]) : Eigen::Vector3d::UnitY();
-    try {
-      pose = lookAt(pose.translation(), readVector(f["look_at"]), up);
-    } catch (const std::invalid_argument& e) {
-      f["look_at"].fail(e.what());
-    }
-  } else if (f.has("quaternion")) {
-    pose.linear() = readQuaternion(f["quaternion"]).toRotationMatrix();
-  }
-  return pose;
-}
-
 double positive(const yaml::Field& f, const std::string& key, double fallback) {
   const double v = f.getDouble(key, fallback);
   if (v <= 0) f[key].fail("must be positive, got " + std::to_string(v));
@@ -68,7 +33,7 @@ Bin readBin(const yaml::Field& f) {
   }
   bin.wall_height = positive(f, "wall_height", bin.wall_height);
   bin.wall_thickness = positive(f, "wall_thickness", bin.wall_thickness);
-  if (f.has("pose")) bin.pose = readPose(f["pose"], false);
+  if (f.has("pose")) bin.pose = yaml::readPose(f["pose"], false);
   if (f.has("table_size")) {
     const auto s = f["table_size"].asDoubles<2>();
     if (s[0] < 0 || s[1] < 0) f["table_size"].fail("must not be negative");
@@ -111,7 +76,7 @@ CameraModel readCamera(const yaml::Field& f, const Bin& bin) {
   c.near = positive(f, "near", c.near);
   c.far = positive(f, "far", c.far);
   if (c.far <= c.near) f["far"].fail("must be greater than near");
-  if (f.has("pose")) c.pose = readPose(f["pose"], true);
+  if (f.has("pose")) c.pose = yaml::readPose(f["pose"], true);
   if (f.has("noise")) c.noise = readNoise(f["noise"]);
   return c;
 }
@@ -216,7 +181,7 @@ Scene readScene(const yaml::Field& root, const Catalog& catalog) {
     const ObjectClass* cls = catalog.find(obj.class_name);
     if (!cls) o["class"].fail("unknown class '" + obj.class_name + "' (known: " + catalog.names() + ")");
     obj.class_id = cls->id;
-    obj.pose = readPose(o.require("pose"), false);
+    obj.pose = yaml::readPose(o.require("pose"), false);
     obj.scale = positive(o, "scale", 1.0);
     if (obj.scale > 10) o["scale"].fail("must be at most 10");
     if (o.has("colour")) {

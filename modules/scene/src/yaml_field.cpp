@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pilepick/core/camera.h"
 #include "pilepick/core/read_file.h"
 
 namespace pilepick::yaml {
@@ -64,6 +65,41 @@ bool Field::asBool() const {
 std::string Field::asString() const {
   if (!node_.IsScalar()) fail("expected a string");
   return node_.Scalar();
+}
+
+Eigen::Quaterniond readQuaternion(const yaml::Field& f) {
+  const auto q = f.asDoubles<4>();
+  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+  if (quat.norm() < 1e-9) f.fail("rotation cannot be normalised (zero quaternion)");
+  return quat.normalized();
+}
+
+Eigen::Vector3d readVector(const yaml::Field& f) {
+  const auto v = f.asDoubles<3>();
+  return {v[0], v[1], v[2]};
+}
+
+// pose: {position: [x, y, z], quaternion: [w, x, y, z]}; the camera may give
+// look_at (and up) instead of a quaternion.
+Eigen::Isometry3d readPose(const yaml::Field& f, bool allow_look_at) {
+  if (allow_look_at)
+    f.requireMapWith({"position", "quaternion", "look_at", "up"});
+  else
+    f.requireMapWith({"position", "quaternion"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (f.has("position")) pose.translation() = readVector(f["position"]);
+  if (f.has("look_at")) {
+    if (f.has("quaternion")) f["look_at"].fail("give either quaternion or look_at, not both");
+    const Eigen::Vector3d up = f.has("up") ? readVector(f["up"]) : Eigen::Vector3d::UnitY();
+    try {
+      pose = lookAt(pose.translation(), readVector(f["look_at"]), up);
+    } catch (const std::invalid_argument& e) {
+      f["look_at"].fail(e.what());
+    }
+  } else if (f.has("quaternion")) {
+    pose.linear() = readQuaternion(f["quaternion"]).toRotationMatrix();
+  }
+  return pose;
 }
 
 }  // namespace pilepick::yaml

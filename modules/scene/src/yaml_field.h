@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
 
 #include "pilepick/core/error.h"
@@ -86,5 +87,15 @@ inline double boundedDouble(const Field& f, const std::string& key, double fallb
   if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
   return v;
 }
+
+/// [w, x, y, z], normalised; a zero quaternion fails.
+Eigen::Quaterniond readQuaternion(const Field& f);
+
+/// [x, y, z].
+Eigen::Vector3d readVector(const Field& f);
+
+/// pose: {position: [x, y, z], quaternion: [w, x, y, z]}; with `allow_look_at` (cameras),
+/// look_at (and up) may stand instead of the quaternion.
+Eigen::Isometry3d readPose(const Field& f, bool allow_look_at);
 
 }  // namespace pilepick::yaml

@@ -2,36 +2,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "drawing.h"
+
 namespace pilepick {
-namespace {
 
-bool project(const CameraModel& camera, const Eigen::Vector3d& world, cv::Point& out) {
-  const auto px = pixelOf(camera, world);
-  if (px) out = cv::Point(px->x(), px->y());
-  return px.has_value();
-}
-
-// The outline of a box as the camera sees it: the convex hull of its projected corners.
-void drawBox(cv::Mat& img, const CameraModel& camera, const OrientedBox& box, const cv::Scalar& colour) {
-  std::vector<cv::Point> corners;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d local(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
-    cv::Point p;
-    if (project(camera, box.center + box.rotation * local.cwiseProduct(box.size), p)) corners.push_back(p);
-  }
-  if (corners.size() < 3) return;
-  std::vector<cv::Point> hull;
-  cv::convexHull(corners, hull);
-  cv::polylines(img, hull, true, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::polylines(img, hull, true, colour, 1, cv::LINE_AA);
-}
-
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale) {
-  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-}
-
-}  // namespace
+using namespace drawing;
 
 Image<std::uint8_t> drawDecision(const Image<std::uint8_t>& rgb, const std::vector<OverlayInstance>& instances,
                                  const CameraModel& camera, const GripperModel& gripper, const Decision& decision,

@@ -25,6 +25,7 @@ struct PlannerSettings {
   double contact_speed = 0.05;         ///< m/s on approaches, lifts and sweeps
   bool simplify = true;                ///< shorten planned motions (shortcuts between waypoints)
   bool straight_first = true;          ///< try the straight line before sampling
+  int grasp_candidates = 5;            ///< feasible grasp candidates tried, best first, before giving up
   /// The pose the robot starts from and returns to, above the bin.
   Eigen::Isometry3d home = Eigen::Translation3d(0, 0, 0.45) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
   /// Where a grasped object is released, beside the bin.

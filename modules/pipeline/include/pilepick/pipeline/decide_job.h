@@ -3,9 +3,11 @@
 /// \brief `pilepick decide`: the decision-maker's next action and picking order for a target
 /// class, on a scene (perceived first) or on a perception folder.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "pilepick/core/action.h"
+#include "pilepick/core/gripper.h"
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/decision/shape_fit.h"
 #include "pilepick/pipeline/perceive_job.h"
@@ -48,7 +50,25 @@ std::string encodeDecisionJson(const Decision& decision, const Segments& segment
 /// \brief One line saying what the robot does next, for people.
 std::string headline(const Decision& decision, const Segments& segments);
 
-/// \brief Decides and writes decision.json and decision.png into `job.out`.
+/// \brief A decision with the view it was made on: what planning and the pictures need.
+struct DecidedView {
+  CameraModel camera;
+  std::optional<Bin> bin;                 ///< known for scenes and for perceptions of scenes
+  Segments segments;
+  Image<std::uint8_t> rgb;                ///< the camera image, or grey when there is none
+  std::optional<OccupancyMap> occupancy;
+  GripperModel gripper;
+  ShapeFits fits;                         ///< the class shapes fitted to the segments (with a learned judge)
+  Decision decision;
+};
+
+/// \brief Perceives the scene (or reads the perception folder) and decides; writes nothing.
+DecidedView decideView(const DecideJob& job);
+
+/// \brief Writes decision.json and decision.png of `view` into `out`.
+void writeDecision(const DecidedView& view, const std::string& out);
+
+/// \brief decideView + writeDecision into `job.out`.
 Decision runDecideJob(const DecideJob& job);
 
 }  // namespace pilepick
