@@ -114,6 +114,7 @@ std::string encodePlanJson(const Path& path, const DecidedView& view, const Plan
                   {"lift_height", number(settings.lift_height)}};
   const PlanStatistics& st = path.stats;
   j["statistics"] = {{"planning_time", number(st.planning_time)},
+                     {"setup_time", number(st.setup_time)},
                      {"validation_time", number(st.validation_time)},
                      {"collision_checks", st.collision_checks},
                      {"planned_motions", st.planned_motions},

@@ -158,9 +158,13 @@ public:
     return result;
   }
 
+  // Free motions are checked every 2 x padding when that is the longer step: the padded
+  // boxes at two checked states then cover the unpadded robot between them.
   FreeMotion free(const Configuration& from, const Configuration& to, Obstacles which, std::uint32_t seed) const {
     const auto valid = [&](const Configuration& q) { return clear(q, which, settings_.padding); };
-    return planning_detail::planFreeMotion(robot_, valid, from, to, settings_, seed);
+    PlannerSettings s = settings_;
+    s.check_resolution = std::max(settings_.check_resolution, 2 * settings_.padding);
+    return planning_detail::planFreeMotion(robot_, valid, from, to, s, seed);
   }
 
 private:
@@ -220,11 +224,13 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
   }
   const int target = action.kind == ActionKind::Grasp ? action.grasp.segment : -1;
   const CollisionWorld world(scene, target);
+  const double setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const PathValidator validator(scene, gripper_);
   Attempt attempt(robot_, world, settings_);
   const std::optional<Configuration> home = robot_.configurationFor(settings_.home);
   const auto finish = [&](Path p) {
     p.stats.collision_checks = world.checks();
+    p.stats.setup_time = setup_time;
     p.stats.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };

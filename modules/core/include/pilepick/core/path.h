@@ -49,6 +49,7 @@ struct Waypoint {
 struct PlanStatistics {
   std::string planner;          ///< the OMPL planner of the free motions
   double planning_time = 0;     ///< s, the whole motion (free motions, straight segments, validation)
+  double setup_time = 0;        ///< s, of which building the collision world (the map's octrees)
   double validation_time = 0;   ///< s, of which the independent validator
   long collision_checks = 0;    ///< states the planner's checker tested
   int planned_motions = 0;      ///< free motions that needed the sampling planner

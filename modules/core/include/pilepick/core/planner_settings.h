@@ -17,7 +17,9 @@ struct PlannerSettings {
   /// Padding on the straight approach, the lift and the sweep, which end in contact or
   /// a few millimetres from the floor (grasp estimation keeps fingertips 3 mm above it).
   double contact_padding = 0.001;
-  double check_resolution = 0.002;     ///< longest unchecked step of the tool (m); rotations scaled by the tool's reach
+  /// Longest unchecked step of any point of the robot (m) on straight contact motions; free
+  /// motions are checked every 2 x padding when that is longer, as the padding covers the gap.
+  double check_resolution = 0.002;
   std::uint32_t seed = 1;              ///< the sampling planner's random seed
   double lift_height = 0.25;           ///< fingertips at least this high (world z; the bin floor is z = 0) after a lift or a sweep (m)
   double linear_speed = 0.25;          ///< m/s in free motions, for the waypoints' times
