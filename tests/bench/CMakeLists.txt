@@ -28,3 +28,8 @@ target_include_directories(fusion_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fusion_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(fusion_bench PRIVATE pilepick::fusion pilepick::decision pilepick::sensor pilepick::scene benchmark::benchmark ${PCL_LIBRARIES})
 target_compile_definitions(fusion_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(planning_bench planning_bench.cpp)
+target_include_directories(planning_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(planning_bench PRIVATE pilepick::pipeline benchmark::benchmark)
+target_compile_definitions(planning_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 #include "pilepick/occupancy/occupancy_map.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -69,9 +70,11 @@ int OccupancyMap::label(const Eigen::Vector3d& p) const {
 namespace {
 
 // Calls f(voxel index) for every voxel not free and not labelled `ignore_segment` whose
-// centre lies in `box`, until f returns false.
+// centre lies in `box`, until f returns false; unlabelled unknown voxels whose centres lie
+// above `unseen_free_above` do not count.
 template <class F>
-void forEachObstacle(const VoxelGrid& g, const OrientedBox& box, int ignore_segment, F&& f) {
+void forEachObstacle(const VoxelGrid& g, const OrientedBox& box, int ignore_segment, F&& f,
+                     double unseen_free_above = std::numeric_limits<double>::infinity()) {
   const Eigen::Matrix3d r = box.rotation.normalized().toRotationMatrix();
   const Eigen::Vector3d half = 0.5 * box.size;
   const Eigen::Vector3d reach = r.cwiseAbs() * half;  // half extent of the box's world AABB
@@ -93,6 +96,7 @@ void forEachObstacle(const VoxelGrid& g, const OrientedBox& box, int ignore_segm
         const std::size_t i = g.index(ix, iy, iz);
         if (g.state[i] == VoxelState::Free || g.label[i] == ignored) continue;
         const Eigen::Vector3d c(g.centre(0, ix), g.centre(1, iy), g.centre(2, iz));
+        if (g.label[i] == 0 && g.state[i] == VoxelState::Unknown && c.z() > unseen_free_above) continue;
         const Eigen::Vector3d local = rt * (c - box.center);
         if ((local.cwiseAbs() - half).maxCoeff() <= 1e-12 && !f(i)) return;  // OrientedBox::contains
       }
@@ -106,6 +110,18 @@ bool OccupancyMap::blocked(const OrientedBox& box, int ignore_segment) const {
     any = true;
     return false;
   });
+  return any;
+}
+
+bool OccupancyMap::blockedBelow(const OrientedBox& box, int ignore_segment, double unseen_free_above) const {
+  bool any = false;
+  forEachObstacle(
+      impl_->grid, box, ignore_segment,
+      [&](std::size_t) {
+        any = true;
+        return false;
+      },
+      unseen_free_above);
   return any;
 }
 
@@ -153,9 +169,9 @@ void OccupancyMap::writeOt(const std::filesystem::path& path) const {
   writeFileAtomically(path, occupancy_detail::fullBytes(*occupancy_detail::toColorOcTree(impl_->grid)));
 }
 
-std::string OccupancyMap::obstacleTreeBytes(int ignore_segment) const {
+std::string OccupancyMap::obstacleTreeBytes(int ignore_segment, double unseen_free_above) const {
   const auto ignore = static_cast<std::uint16_t>(ignore_segment >= 0 ? ignore_segment + 1 : 0);
-  return occupancy_detail::binaryBytes(*occupancy_detail::toObstacleTree(impl_->grid, ignore));
+  return occupancy_detail::binaryBytes(*occupancy_detail::toObstacleTree(impl_->grid, ignore, unseen_free_above));
 }
 
 }  // namespace pilepick

@@ -128,11 +128,18 @@ std::unique_ptr<octomap::OcTree> toOcTree(const VoxelGrid& g) {
       [](octomap::OcTreeNode* n) { n->updateOccupancyChildren(); });
 }
 
-std::unique_ptr<octomap::OcTree> toObstacleTree(const VoxelGrid& g, std::uint16_t ignore_label) {
+std::unique_ptr<octomap::OcTree> toObstacleTree(const VoxelGrid& g, std::uint16_t ignore_label,
+                                                double unseen_free_above) {
   std::vector<std::uint32_t> leaves(g.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const bool obstacle = g.state[i] != VoxelState::Free && !(ignore_label && g.label[i] == ignore_label);
-    leaves[i] = obstacle ? kOccupied : kAbsent;
+  for (int iz = 0; iz < g.n[2]; ++iz) {
+    const bool high = g.centre(2, iz) > unseen_free_above;
+    for (int iy = 0; iy < g.n[1]; ++iy)
+      for (int ix = 0; ix < g.n[0]; ++ix) {
+        const std::size_t i = g.index(ix, iy, iz);
+        const bool unseen_high = high && g.state[i] == VoxelState::Unknown && g.label[i] == 0;
+        const bool obstacle = g.state[i] != VoxelState::Free && !(ignore_label && g.label[i] == ignore_label) && !unseen_high;
+        leaves[i] = obstacle ? kOccupied : kAbsent;
+      }
   }
   octomap::OcTree probe(g.resolution);
   const float occupied = probe.getClampingThresMaxLog();

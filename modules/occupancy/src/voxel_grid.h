@@ -103,8 +103,10 @@ std::unique_ptr<octomap::OcTree> toOcTree(const VoxelGrid& grid);
 /// Pruned ColorOcTree of the grid, occupied voxels coloured by label.
 std::unique_ptr<octomap::ColorOcTree> toColorOcTree(const VoxelGrid& grid);
 /// Pruned OcTree whose occupied nodes are the grid's occupied and unknown voxels, but those
-/// labelled `ignore_label` (segment + 1; 0: none ignored); nothing else is in it.
-std::unique_ptr<octomap::OcTree> toObstacleTree(const VoxelGrid& grid, std::uint16_t ignore_label);
+/// labelled `ignore_label` (segment + 1; 0: none ignored) and the unlabelled unknown ones
+/// whose centres lie above `unseen_free_above`; nothing else is in it.
+std::unique_ptr<octomap::OcTree> toObstacleTree(const VoxelGrid& grid, std::uint16_t ignore_label,
+                                                double unseen_free_above);
 /// States of the grid's voxels read from `tree` (absent = unknown); labels cleared.
 void fillFromOcTree(const octomap::OcTree& tree, VoxelGrid& grid);
 /// OctoMap's binary (.bt) and full (.ot) serialisations of a tree.

@@ -50,6 +50,7 @@ PlanningSetup planningSetup(const DecidedView& view, const PlannerSettings& sett
   for (const ShapeFit& fit : view.fits.fits) s.scene.carried.push_back(fittedBox(fit));
   if (view.bin) {
     s.scene.fixtures = binFixtures(*view.bin);
+    s.scene.unseen_free_above = wallTop(*view.bin);
   } else if (view.occupancy) {
     const Bounds3& b = view.occupancy->bounds();
     const double top = std::max(CollisionWorld(s.scene, -1).obstacleTop(), b.min.z());

@@ -1,5 +1,8 @@
 #include "pilepick/planning/planning_scene.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace pilepick {
 
 std::vector<Fixture> binFixtures(const Bin& bin) {
@@ -27,6 +30,14 @@ std::vector<Fixture> binFixtures(const Bin& bin) {
     out.push_back(fixture("table", {0, 0, -t - 0.5 * thick}, {bin.table_size.x(), bin.table_size.y(), thick}));
   }
   return out;
+}
+
+double wallTop(const Bin& bin) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (const double x : {-0.5, 0.5})
+    for (const double y : {-0.5, 0.5})
+      top = std::max(top, (bin.pose * Eigen::Vector3d(x * bin.inner_size.x(), y * bin.inner_size.y(), bin.wall_height)).z());
+  return top;
 }
 
 }  // namespace pilepick

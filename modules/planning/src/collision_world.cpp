@@ -80,8 +80,9 @@ CollisionWorld::CollisionWorld(const PlanningScene& scene, int target) : impl_(s
   w.target = target;
   if (scene.occupancy) {
     const double res = scene.occupancy->resolution();
-    w.all = octreeOf(scene.occupancy->obstacleTreeBytes(-1), res, &w.top);
-    w.all_but_target = target >= 0 ? octreeOf(scene.occupancy->obstacleTreeBytes(target), res) : w.all;
+    const double free_above = scene.unseen_free_above;
+    w.all = octreeOf(scene.occupancy->obstacleTreeBytes(-1, free_above), res, &w.top);
+    w.all_but_target = target >= 0 ? octreeOf(scene.occupancy->obstacleTreeBytes(target, free_above), res) : w.all;
   }
   for (const Fixture& f : scene.fixtures) {
     w.fixtures.push_back({f.name, fcl::Boxd(f.box.size), transformOf(f.box)});

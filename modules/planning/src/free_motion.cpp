@@ -49,6 +49,8 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -187,30 +189,52 @@ std::vector<std::string> plannerNames() {
   return out;
 }
 
-FreeMotion planFreeMotion(const Robot& robot, const Validity& valid, const Configuration& from,
-                          const Configuration& to, const PlannerSettings& settings, std::uint32_t seed) {
+namespace {
+
+void quietOnce(std::uint32_t seed) {
   static std::once_flag quiet;
   std::call_once(quiet, [&] {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    ompl::RNG::setSeed(settings.seed);  // for what still draws from OMPL's own sequence
+    ompl::RNG::setSeed(seed);  // for what still draws from OMPL's own sequence
   });
+}
+
+// One free-motion problem as OMPL poses it: the robot's space with a seeded sampler,
+// the validity function, the resolution, start and goal.
+std::unique_ptr<og::SimpleSetup> problemOf(const Robot& robot, const Validity& valid, const Configuration& from,
+                                           const Configuration& to, const PlannerSettings& settings,
+                                           std::uint32_t seed) {
+  ob::StateSpacePtr space = spaceOf(robot);
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  auto setup = std::make_unique<og::SimpleSetup>(space);
+  const ob::StateSpace* sp = space.get();
+  setup->setStateValidityChecker(
+      [&robot, valid, sp](const ob::State* s) { return valid(toConfiguration(robot, *sp, s)); });
+  setup->getSpaceInformation()->setStateValidityCheckingResolution(settings.check_resolution / space->getMaximumExtent());
+  ob::ScopedState<> start(space), goal(space);
+  fromConfiguration(robot, *sp, from, start.get());
+  fromConfiguration(robot, *sp, to, goal.get());
+  setup->setStartAndGoalStates(start, goal);
+  return setup;
+}
+
+}  // namespace
+
+FreeMotion planFreeMotion(const Robot& robot, const Validity& valid, const Configuration& from,
+                          const Configuration& to, const PlannerSettings& settings, std::uint32_t seed) {
+  quietOnce(settings.seed);
   const auto factory = factories().find(settings.planner);
   if (factory == factories().end()) throw std::invalid_argument("planning: unknown planner " + settings.planner);
 
   const auto t0 = std::chrono::steady_clock::now();
-  ob::StateSpacePtr space = spaceOf(robot);
-  space->setStateSamplerAllocator(
-      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
-  og::SimpleSetup setup(space);
-  const ob::StateSpace& sp = *space;
-  setup.setStateValidityChecker([&](const ob::State* s) { return valid(toConfiguration(robot, sp, s)); });
+  const std::unique_ptr<og::SimpleSetup> problem = problemOf(robot, valid, from, to, settings, seed);
+  og::SimpleSetup& setup = *problem;
   const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
-  si->setStateValidityCheckingResolution(settings.check_resolution / space->getMaximumExtent());
-
-  ob::ScopedState<> start(space), goal(space);
-  fromConfiguration(robot, sp, from, start.get());
-  fromConfiguration(robot, sp, to, goal.get());
-  setup.setStartAndGoalStates(start, goal);
+  const ob::ScopedState<> start(si->getStateSpace(), setup.getProblemDefinition()->getStartState(0));
+  const ob::ScopedState<> goal(si->getStateSpace(),
+                               setup.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
+  const ob::StateSpace& sp = *si->getStateSpace();
 
   FreeMotion out;
   const auto done = [&] {
@@ -242,6 +266,30 @@ FreeMotion planFreeMotion(const Robot& robot, const Validity& valid, const Confi
   out.states.back() = to;
   out.found = true;
   return done();
+}
+
+}  // namespace pilepick::planning_detail
+
+namespace pilepick::planning_detail {
+
+void benchmarkFreeMotion(const Robot& robot, const Validity& valid, const Configuration& from, const Configuration& to,
+                         const PlannerSettings& settings, const std::vector<std::string>& planners, int runs,
+                         const std::string& name, const std::string& log_file) {
+  quietOnce(settings.seed);
+  const std::unique_ptr<og::SimpleSetup> problem = problemOf(robot, valid, from, to, settings, settings.seed);
+  ompl::tools::Benchmark benchmark(*problem, name);
+  for (const std::string& p : planners) {
+    const auto factory = factories().find(p);
+    if (factory == factories().end()) throw std::invalid_argument("planning: unknown planner " + p);
+    benchmark.addPlanner(factory->second(problem->getSpaceInformation()));
+  }
+  ompl::tools::Benchmark::Request request(settings.time_limit, 4096.0, static_cast<unsigned>(runs));
+  request.displayProgress = false;
+  request.saveConsoleOutput = false;
+  request.simplify = settings.simplify;
+  benchmark.benchmark(request);
+  if (!benchmark.saveResultsToFile(log_file.c_str()))
+    throw std::runtime_error("planning: could not write OMPL's benchmark log " + log_file);
 }
 
 }  // namespace pilepick::planning_detail

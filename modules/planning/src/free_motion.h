@@ -26,6 +26,12 @@ using Validity = std::function<bool(const Configuration&)>;
 FreeMotion planFreeMotion(const Robot& robot, const Validity& valid, const Configuration& from,
                           const Configuration& to, const PlannerSettings& settings, std::uint32_t seed);
 
+// The same problem through ompl::tools::Benchmark: each of `planners`, `runs` times, its
+// log (OMPL's format, for ompl_benchmark_statistics and Planner Arena) written to log_file.
+void benchmarkFreeMotion(const Robot& robot, const Validity& valid, const Configuration& from, const Configuration& to,
+                         const PlannerSettings& settings, const std::vector<std::string>& planners, int runs,
+                         const std::string& name, const std::string& log_file);
+
 // True when `name` is a planner planFreeMotion can make.
 bool knownPlanner(const std::string& name);
 std::vector<std::string> plannerNames();

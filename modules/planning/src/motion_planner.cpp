@@ -447,4 +447,34 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
   return finish(failed);
 }
 
+bool MotionPlanner::benchmarkFreeMotion(const Action& action, const PlanningScene& scene,
+                                        const std::vector<std::string>& planners, int runs, const std::string& name,
+                                        const std::string& log_file) const {
+  if (action.kind == ActionKind::None) return false;
+  const bool grasp = action.kind == ActionKind::Grasp;
+  const CollisionWorld world(scene, grasp ? action.grasp.segment : -1);
+  Attempt attempt(robot_, world, settings_);
+  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+  if (grasp) {
+    attempt.opening = action.grasp.opening;
+    goal = action.grasp.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
+  } else {
+    const Eigen::Vector3d dir = Eigen::Vector3d(action.sweep.direction.x(), action.sweep.direction.y(), 0).normalized();
+    goal.linear().col(2) = Eigen::Vector3d(0, 0, -1);
+    goal.linear().col(1) = dir;
+    goal.linear().col(0) = dir.cross(Eigen::Vector3d(0, 0, -1));
+    goal.translation() = action.sweep.start;
+    goal.translation().z() = std::max(settings_.lift_height, action.sweep.start.z() + gripper_.approach_clearance);
+  }
+  const std::optional<Configuration> from = robot_.configurationFor(settings_.home), to = robot_.configurationFor(goal);
+  if (!from || !to || !attempt.clear(*from, Obstacles::All, settings_.padding) ||
+      !attempt.clear(*to, Obstacles::All, settings_.padding))
+    return false;
+  PlannerSettings s = settings_;
+  s.check_resolution = std::max(settings_.check_resolution, 2 * settings_.padding);
+  const auto valid = [&](const Configuration& q) { return attempt.clear(q, Obstacles::All, settings_.padding); };
+  planning_detail::benchmarkFreeMotion(robot_, valid, *from, *to, s, planners, runs, name, log_file);
+  return true;
+}
+
 }  // namespace pilepick

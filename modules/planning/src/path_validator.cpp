@@ -57,7 +57,8 @@ std::string PathValidator::check(const Path& path) const {
         const bool rising = std::string(part) == "lifted object";
         for (const Fixture& f : scene_.fixtures)
           if (!rising && boxesOverlap(box, f.box)) hit = f.name;
-        if (hit.empty() && !map_free && scene_.occupancy && scene_.occupancy->blocked(box, ignore)) {
+        if (hit.empty() && !map_free && scene_.occupancy &&
+            scene_.occupancy->blockedBelow(box, ignore, scene_.unseen_free_above)) {
           const std::vector<int> who = scene_.occupancy->occupants(box, ignore);
           hit = who.empty() ? "unseen space" : "segment " + std::to_string(who.front());
         }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -127,11 +128,18 @@ public:
   /// unlabelled occupied voxels grey, free voxels white, unknown absent. Atomic.
   void writeOt(const std::filesystem::path& path) const;
 
+  /// \brief blocked(), but unknown voxels that no segment hides (the space outside the
+  /// camera's image) count as free when their centres lie above `unseen_free_above` (world
+  /// z): above a bin's walls nothing hides them, so only the image's edge left them unseen.
+  bool blockedBelow(const OrientedBox& box, int ignore_segment, double unseen_free_above) const;
+
   /// \brief The map as a collision checker wants it, as the bytes of an OctoMap binary tree:
   /// every occupied or unknown voxel not labelled `ignore_segment` is an occupied node,
-  /// everything else absent. Unknown space must block a robot, and OctoMap trees (and FCL's
-  /// octree over them) treat absent space as free, so the unknown is written as occupied.
-  std::string obstacleTreeBytes(int ignore_segment = -1) const;
+  /// everything else absent (unlabelled unknown voxels above `unseen_free_above` too, as in
+  /// blockedBelow). Unknown space must block a robot, and OctoMap trees (and FCL's octree
+  /// over them) treat absent space as free, so the unknown is written as occupied.
+  std::string obstacleTreeBytes(int ignore_segment = -1,
+                                double unseen_free_above = std::numeric_limits<double>::infinity()) const;
 
 private:
   struct Impl;

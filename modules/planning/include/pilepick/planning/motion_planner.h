@@ -39,6 +39,14 @@ public:
   /// \brief The path of `action` in `scene`; when none is found, `reason` says why.
   Path plan(const Action& action, const PlanningScene& scene) const;
 
+  /// \brief The free motion of `action` (home to its best pre-grasp, or to above its sweep
+  /// start) through OMPL's own benchmark (ompl::tools::Benchmark) with each of `planners`,
+  /// `runs` times, its log written to `log_file` (Debian's ompl_benchmark_statistics turns
+  /// logs into the database Planner Arena plots). False when the action has no such motion
+  /// (none, or its ends collide).
+  bool benchmarkFreeMotion(const Action& action, const PlanningScene& scene, const std::vector<std::string>& planners,
+                           int runs, const std::string& name, const std::string& log_file) const;
+
   /// \brief The settings in use.
   const PlannerSettings& settings() const { return settings_; }
 

@@ -2,6 +2,7 @@
 /// \file
 /// \brief What a motion is planned against: the perceived pile's occupancy, the fixed
 /// fixtures around it (bin walls, floor, table) and the segments a grasp may pick up.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,16 @@ struct PlanningScene {
   /// missing or empty: the segment's full box.
   std::vector<OrientedBox> carried;
   std::vector<Fixture> fixtures;
+  /// Unknown voxels no segment hides count as free above this height (world z): above a
+  /// bin's walls they are only the space outside the camera's image (OccupancyMap::blockedBelow).
+  double unseen_free_above = std::numeric_limits<double>::infinity();
 };
 
 /// \brief The bin's floor, its four walls and the table under it, as fixtures.
 std::vector<Fixture> binFixtures(const Bin& bin);
+
+/// \brief The height of the bin's wall tops (world z): where PlanningScene::unseen_free_above
+/// goes for a bin.
+double wallTop(const Bin& bin);
 
 }  // namespace pilepick
