@@ -11,6 +11,7 @@ function(pilepick_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(scene)
 add_subdirectory(sensor)
 add_subdirectory(physics)

@@ -17,6 +17,6 @@ pilepick_module(pipeline
   src/truth_ablation.cpp
 )
 target_link_libraries(pilepick_pipeline
-  PUBLIC pilepick::core pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision
+  PUBLIC pilepick::core pilepick::config pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(pilepick_pipeline PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,15 +1,9 @@
-find_package(yaml-cpp REQUIRED)
-
 pilepick_module(scene
   src/appearance.cpp
   src/catalog.cpp
-  src/dataset_config.cpp
-  src/decision_eval_config.cpp
-  src/gripper_config.cpp
   src/mesh_io.cpp
   src/scene.cpp
   src/shapes.cpp
-  src/train_config.cpp
-  src/yaml_field.cpp
 )
-target_link_libraries(pilepick_scene PUBLIC pilepick::core PRIVATE yaml-cpp)
+# config gives the validated YAML access (yaml_field.h) that scene and catalog files are read with.
+target_link_libraries(pilepick_scene PUBLIC pilepick::core PRIVATE pilepick::config)

@@ -4,10 +4,9 @@ pilepick_test(decision_test
   decision_maker_test.cpp
   fitted_grasps_test.cpp
   grasp_estimator_test.cpp
-  gripper_config_test.cpp
   shape_fit_test.cpp
   shape_heights_test.cpp
   sweep_estimator_test.cpp
 )
-# The gripper file's loader lives in scene (yaml-cpp); everything else is pilepick::decision.
+# Test input: shapes from scene, a rendered view from sensor.
 target_link_libraries(decision_test PRIVATE pilepick::decision pilepick::scene pilepick::sensor)

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/config/dataset_config.h"
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/file_names.h"
 #include "pilepick/core/error.h"
@@ -17,7 +18,6 @@
 #include "pilepick/dataset/bop_writer.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/scene/catalog.h"
-#include "pilepick/scene/dataset_config.h"
 #include "pilepick/sensor/depth_camera.h"
 
 namespace pilepick {
@@ -125,7 +125,7 @@ void checkOutputFolder(const fs::path& out, const std::string& info, bool may_co
 GenerateReport generateDataset(const GenerateOptions& o) {
   const auto start = Clock::now();
   const Catalog catalog = Catalog::load(o.catalog_path);
-  DatasetConfig c = loadDatasetConfig(o.config_path, catalog);
+  DatasetConfig c = loadDatasetConfig(o.config_path, catalog.classNames());
   if (o.min_visible_fraction) {
     if (*o.min_visible_fraction < 0 || *o.min_visible_fraction > 1)
       throw InputError("--min-visible-fraction", "", "must lie in [0, 1]");

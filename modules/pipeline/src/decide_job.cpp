@@ -6,11 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/config/gripper_config.h"
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/perception_reader.h"
-#include "pilepick/scene/gripper_config.h"
 #include "pilepick/viz/decision_overlay.h"
 #include "pilepick/viz/png.h"
 #include "json_numbers.h"

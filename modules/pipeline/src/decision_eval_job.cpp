@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/config/decision_eval_config.h"
+#include "pilepick/config/gripper_config.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
@@ -24,8 +26,6 @@
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/pipeline/truth_ablation.h"
-#include "pilepick/scene/decision_eval_config.h"
-#include "pilepick/scene/gripper_config.h"
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
@@ -308,7 +308,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   const Catalog catalog = Catalog::load(catalog_path);
   std::vector<std::string> segmenters{"oracle", "net"};
   segmenters.insert(segmenters.end(), truthAblationNames().begin(), truthAblationNames().end());
-  DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog, segmenters);
+  DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog.classNames(), segmenters);
   if (!overrides.model.empty()) cfg.model = overrides.model;
   for (const auto& [segmenter, file] : overrides.blocking_models) {
     if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), segmenter) == cfg.segmenters.end())

@@ -8,11 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "pilepick/config/train_config.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/resize.h"
 #include "pilepick/dataset/coco_amodal_reader.h"
 #include "pilepick/scene/catalog.h"
-#include "pilepick/scene/train_config.h"
 #include "pilepick/segment/trainer.h"
 
 namespace pilepick {

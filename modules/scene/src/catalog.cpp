@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <set>
 
+#include "pilepick/config/yaml_field.h"
 #include "pilepick/scene/mesh_io.h"
 #include "pilepick/scene/shapes.h"
-#include "yaml_field.h"
 
 namespace pilepick {
 namespace {
@@ -157,6 +157,12 @@ const ObjectClass* Catalog::findId(int id) const {
   for (const auto& c : classes_)
     if (c.id == id) return &c;
   return nullptr;
+}
+
+std::vector<std::string> Catalog::classNames() const {
+  std::vector<std::string> out;
+  for (const auto& c : classes_) out.push_back(c.name);
+  return out;
 }
 
 std::string Catalog::names() const {

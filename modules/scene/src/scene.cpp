@@ -5,11 +5,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pilepick/config/yaml_field.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/random.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/shapes.h"
-#include "yaml_field.h"
 
 namespace pilepick {
 namespace {

@@ -36,6 +36,8 @@ public:
   /// \brief The class of this id, or nullptr.
   const ObjectClass* findId(int id) const;
   const std::vector<ObjectClass>& classes() const { return classes_; }
+  /// \brief Every class name, in catalog order.
+  std::vector<std::string> classNames() const;
   /// \brief Comma-separated class names, for messages.
   std::string names() const;
   /// \brief Per class id, the size of its mesh's bounding box (metres, in the mesh's own

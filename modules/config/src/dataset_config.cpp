@@ -1,14 +1,13 @@
-#include "pilepick/scene/dataset_config.h"
+#include "pilepick/config/dataset_config.h"
 
-#include "pilepick/scene/catalog.h"
 #include "class_list.h"
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
 using yaml::boundedDouble;
 using yaml::boundedInt;
 
-DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog) {
+DatasetConfig loadDatasetConfig(const std::string& path, const std::vector<std::string>& known_classes) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "split", "piles", "views_per_pile", "objects", "classes", "seed", "camera", "noise",
                        "lighting_jitter", "colour_jitter", "min_visible_fraction"});
@@ -23,7 +22,7 @@ DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog)
   const long seed = root.getInt("seed", 0);
   if (seed < 0) root["seed"].fail("must not be negative");
   c.seed = static_cast<std::uint64_t>(seed);
-  c.classes = readClassList(root, catalog);
+  c.classes = readClassList(root, known_classes);
   if (root.has("camera")) {
     const yaml::Field cam = root["camera"];
     cam.requireMapWith({"width", "height", "fx", "fy", "cx", "cy", "near", "far", "distance", "max_tilt_deg",

@@ -10,8 +10,6 @@
 
 namespace pilepick {
 
-class Catalog;
-
 /// \brief A dataset preset (configs/datagen/*.yaml).
 struct DatasetConfig {
   std::string name;
@@ -30,8 +28,8 @@ struct DatasetConfig {
   double min_visible_fraction = 0.0075; ///< visible area / image area below this: ignore
 };
 
-/// \brief Reads and validates a preset; class names are checked against `catalog`.
-/// Throws InputError ("file: field: problem").
-DatasetConfig loadDatasetConfig(const std::string& path, const Catalog& catalog);
+/// \brief Reads and validates a preset; class names are checked against `known_classes`
+/// (Catalog::classNames), which `classes: all` stands for. Throws InputError ("file: field: problem").
+DatasetConfig loadDatasetConfig(const std::string& path, const std::vector<std::string>& known_classes);
 
 }  // namespace pilepick

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pilepick/core/error.h"
-#include "pilepick/scene/gripper_config.h"
+#include "pilepick/config/gripper_config.h"
 #include "temp_dir.h"
 
 using namespace pilepick;

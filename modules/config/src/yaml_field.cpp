@@ -1,4 +1,4 @@
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 #include <algorithm>
 
@@ -64,6 +64,16 @@ bool Field::asBool() const {
 std::string Field::asString() const {
   if (!node_.IsScalar()) fail("expected a string");
   return node_.Scalar();
+}
+
+std::string Field::asOneOf(const std::vector<std::string>& known, const std::string& what) const {
+  const std::string value = asString();
+  if (std::find(known.begin(), known.end(), value) == known.end()) {
+    std::string names;
+    for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+    fail("unknown " + what + " '" + value + "' (known: " + names + ")");
+  }
+  return value;
 }
 
 }  // namespace pilepick::yaml

@@ -1,14 +1,13 @@
-#include "pilepick/scene/decision_eval_config.h"
+#include "pilepick/config/decision_eval_config.h"
 
 #include <algorithm>
 
-#include "pilepick/scene/catalog.h"
 #include "class_list.h"
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
 
-DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::vector<std::string>& known_classes,
                                           const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models"});
@@ -27,19 +26,14 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog
   if (root.has("seen_threshold")) c.seen_threshold = yaml::boundedDouble(root, "seen_threshold", 0.5, 0.01, 1);
   c.mask_reach_px = static_cast<int>(yaml::boundedInt(root, "mask_reach_px", c.mask_reach_px, 0, 50));
   c.model = root.getString("model", "");
-  c.classes = readClassList(root, catalog);
+  c.classes = readClassList(root, known_classes);
   if (root.has("segmenters")) {
     const yaml::Field list = root["segmenters"];
     list.requireSequence();
     if (list.size() == 0) list.fail("no segmenters");
     c.segmenters.clear();
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string s = list[i].asString();
-      if (std::find(segmenters.begin(), segmenters.end(), s) == segmenters.end()) {
-        std::string names;
-        for (const auto& n : segmenters) names += (names.empty() ? "" : ", ") + n;
-        list[i].fail("unknown segmenter '" + s + "' (" + names + ")");
-      }
+      const std::string s = list[i].asOneOf(segmenters, "segmenter");
       if (std::find(c.segmenters.begin(), c.segmenters.end(), s) != c.segmenters.end())
         list[i].fail("segmenter '" + s + "' listed twice");
       c.segmenters.push_back(s);

@@ -10,8 +10,6 @@
 
 namespace pilepick {
 
-class Catalog;
-
 /// \brief A run of `pilepick eval-decisions`.
 struct DecisionEvalConfig {
   std::string name;
@@ -37,9 +35,10 @@ struct DecisionEvalConfig {
   std::map<std::string, std::string> blocking_models;
 };
 
-/// \brief Reads and validates a config; `segmenters` lists the names the caller can run.
+/// \brief Reads and validates a config; class names are checked against `known_classes`
+/// (Catalog::classNames), `segmenters` lists the names the caller can run.
 /// Throws InputError ("file: field: problem").
-DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const Catalog& catalog,
+DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::vector<std::string>& known_classes,
                                           const std::vector<std::string>& segmenters);
 
 }  // namespace pilepick

@@ -1,6 +1,6 @@
-#include "pilepick/scene/train_config.h"
+#include "pilepick/config/train_config.h"
 
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
 

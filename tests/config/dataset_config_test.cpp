@@ -1,8 +1,10 @@
+// Dataset presets (configs/datagen/*.yaml): the thesis's sizes, and bad values refused
+// with one line naming the field.
 #include <gtest/gtest.h>
 
+#include "pilepick/config/dataset_config.h"
 #include "pilepick/core/error.h"
 #include "pilepick/scene/catalog.h"
-#include "pilepick/scene/dataset_config.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
@@ -15,7 +17,7 @@ TEST(DatasetConfig, ThesisPresetsHaveTheThesisSizes) {
     int images, objects;
   };
   for (const Expect& e : {Expect{"thesis-train", 1000, 9}, Expect{"thesis-val", 200, 9}, Expect{"thesis-test", 100, 12}}) {
-    const DatasetConfig c = loadDatasetConfig(sourcePath(std::string("configs/datagen/") + e.name + ".yaml"), catalog);
+    const DatasetConfig c = loadDatasetConfig(sourcePath(std::string("configs/datagen/") + e.name + ".yaml"), catalog.classNames());
     EXPECT_EQ(c.piles * c.views_per_pile, e.images) << e.name;
     EXPECT_EQ(c.objects, e.objects) << e.name;
     EXPECT_EQ(c.classes.size(), 13u);
@@ -30,7 +32,7 @@ TEST(DatasetConfig, BadValuesNameTheField) {
   auto error = [&](const std::string& text) -> std::string {
     const std::string path = dir.write("d.yaml", text);
     try {
-      loadDatasetConfig(path, catalog);
+      loadDatasetConfig(path, catalog.classNames());
     } catch (const InputError& e) {
       return std::string(e.what()).substr(path.size());
     }

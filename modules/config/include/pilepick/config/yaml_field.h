@@ -1,10 +1,13 @@
 #pragma once
-// Validated access to a YAML document: every read knows its file and field path, so
-// each problem becomes one InputError line "file: objects[3].class: problem".
+/// \file
+/// \brief Validated access to a YAML document: every read knows its file and field path,
+/// so each problem becomes one InputError line "file: objects[3].class: problem". The
+/// readers of configs and of scene and catalog files share it.
 #include <array>
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -45,6 +48,8 @@ public:
   long asInt() const;
   bool asBool() const;
   std::string asString() const;
+  /// A string among `known`; else "unknown WHAT 'value' (known: a, b, ...)".
+  std::string asOneOf(const std::vector<std::string>& known, const std::string& what) const;
   template <std::size_t N>
   std::array<double, N> asDoubles() const {
     if (!node_.IsSequence() || node_.size() != N) fail("expected a list of " + std::to_string(N) + " numbers");

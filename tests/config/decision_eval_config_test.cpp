@@ -1,0 +1,70 @@
+// Decision-evaluation configs (configs/eval/*.yaml): what they read, and bad values
+// refused with one line naming the field.
+#include <gtest/gtest.h>
+
+#include "pilepick/config/decision_eval_config.h"
+#include "pilepick/core/error.h"
+#include "temp_dir.h"
+
+using namespace pilepick;
+using pilepick::testing::sourcePath;
+using pilepick::testing::TempDir;
+
+namespace {
+
+const std::vector<std::string> kClasses{"bowl", "cup", "soda_can"};
+const std::vector<std::string> kSegmenters{"oracle", "net"};
+
+// The message of loading `text` as e.yaml, without the folder, or "no error".
+std::string errorOf(const std::string& text) {
+  TempDir dir;
+  try {
+    loadDecisionEvalConfig(dir.write("e.yaml", text), kClasses, kSegmenters);
+  } catch (const InputError& e) {
+    return std::string(e.what()).substr(dir.path().string().size() + 1);
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(DecisionEvalConfig, ValuesAreRead) {
+  TempDir dir;
+  const DecisionEvalConfig c = loadDecisionEvalConfig(
+      dir.write("e.yaml",
+                "name: x\npiles: 7\nfirst_pile: 3\nobjects: 5\nclasses: [cup, bowl]\nseed: 9\nsegmenters: [net, oracle]\n"
+                "wanted_score: 0.1\nblocking_models: {net: judge.json}\n"),
+      kClasses, kSegmenters);
+  EXPECT_EQ(c.name, "x");
+  EXPECT_EQ(c.piles, 7);
+  EXPECT_EQ(c.first_pile, 3);
+  EXPECT_EQ(c.objects, 5);
+  EXPECT_EQ(c.classes, (std::vector<std::string>{"cup", "bowl"}));
+  EXPECT_EQ(c.seed, 9u);
+  EXPECT_EQ(c.segmenters, (std::vector<std::string>{"net", "oracle"}));
+  ASSERT_TRUE(c.wanted_score);
+  EXPECT_DOUBLE_EQ(*c.wanted_score, 0.1);
+  EXPECT_EQ(c.blocking_models.at("net"), "judge.json");
+}
+
+TEST(DecisionEvalConfig, AbsentKeysTakeEveryClassAndTheOracle) {
+  TempDir dir;
+  const DecisionEvalConfig c = loadDecisionEvalConfig(dir.write("e.yaml", "name: x\n"), kClasses, kSegmenters);
+  EXPECT_EQ(c.classes, kClasses);
+  EXPECT_EQ(c.segmenters, (std::vector<std::string>{"oracle"}));
+  EXPECT_EQ(c.first_pile, 0);
+  EXPECT_TRUE(c.model.empty());
+  EXPECT_TRUE(c.blocking_models.empty());
+}
+
+TEST(DecisionEvalConfig, BadValuesNameTheField) {
+  EXPECT_EQ(errorOf("name: x\npiles: 0\n"), "e.yaml: piles: must be in 1..100000");
+  EXPECT_EQ(errorOf("name: x\nfirst_pile: -1\n"), "e.yaml: first_pile: must be in 0..100000");
+  EXPECT_EQ(errorOf("name: x\nclasses: [cup, teapot]\n"),
+            "e.yaml: classes[1]: unknown class 'teapot' (known: bowl, cup, soda_can)");
+  EXPECT_EQ(errorOf("name: x\nsegmenters: [net, magic]\n"),
+            "e.yaml: segmenters[1]: unknown segmenter 'magic' (known: oracle, net)");
+  EXPECT_EQ(errorOf("name: x\nsegmenters: [net, net]\n"), "e.yaml: segmenters[1]: segmenter 'net' listed twice");
+  EXPECT_EQ(errorOf("name: x\nblocking_models: {cluster: j.json}\n"), "e.yaml: blocking_models.cluster: unknown key");
+  EXPECT_EQ(errorOf("piles: 3\n"), "e.yaml: name: missing");
+}
