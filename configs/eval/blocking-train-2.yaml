@@ -8,7 +8,5 @@ classes: all
 seed: 4040
 hidden_target_share: 0.1
 segmenters: [oracle, net]
-model: datasets/models/pick-seen-px.pt
-# The decisions' own perception score, so the pairs are measured among the segments they
-# will be decided with; train-blocking --min-score picks the pairs the judge learns from.
-score: 0.2
+# No `score`: perception's own, so the pairs are measured among the segments they will be
+# decided with; train-blocking --min-score picks the pairs the judge learns from.

@@ -8,5 +8,3 @@ classes: all
 seed: 4040
 hidden_target_share: 0.1
 segmenters: [net]
-model: datasets/models/pick-seen-px.pt
-score: 0.2

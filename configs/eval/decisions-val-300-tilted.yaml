@@ -8,6 +8,4 @@ seed: 78
 hidden_target_share: 0.1
 camera_max_tilt_deg: 10
 segmenters: [net]
-model: datasets/models/pick-seen-px.pt
-score: 0.2
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}

@@ -33,7 +33,7 @@ TEST(DecisionEvalConfig, ValuesAreRead) {
   const DecisionEvalConfig c = loadDecisionEvalConfig(
       dir.write("e.yaml",
                 "name: x\npiles: 7\nfirst_pile: 3\nobjects: 5\nclasses: [cup, bowl]\nseed: 9\nsegmenters: [net, oracle]\n"
-                "wanted_score: 0.1\nblocking_models: {net: judge.json}\n"),
+                "score: 0.25\nwanted_score: 0.1\nblocking_models: {net: judge.json}\n"),
       kClasses, kSegmenters);
   EXPECT_EQ(c.name, "x");
   EXPECT_EQ(c.piles, 7);
@@ -42,18 +42,26 @@ TEST(DecisionEvalConfig, ValuesAreRead) {
   EXPECT_EQ(c.classes, (std::vector<std::string>{"cup", "bowl"}));
   EXPECT_EQ(c.seed, 9u);
   EXPECT_EQ(c.segmenters, (std::vector<std::string>{"net", "oracle"}));
+  ASSERT_TRUE(c.score_threshold);
+  EXPECT_DOUBLE_EQ(*c.score_threshold, 0.25);
   ASSERT_TRUE(c.wanted_score);
   EXPECT_DOUBLE_EQ(*c.wanted_score, 0.1);
   EXPECT_EQ(c.blocking_models.at("net"), "judge.json");
 }
 
-TEST(DecisionEvalConfig, AbsentKeysTakeEveryClassAndTheOracle) {
+// Perception's settings left out stay unset, so the run takes perception's own defaults.
+TEST(DecisionEvalConfig, AbsentKeysTakeEveryClassTheOracleAndPerceptionsSettings) {
   TempDir dir;
   const DecisionEvalConfig c = loadDecisionEvalConfig(dir.write("e.yaml", "name: x\n"), kClasses, kSegmenters);
   EXPECT_EQ(c.classes, kClasses);
   EXPECT_EQ(c.segmenters, (std::vector<std::string>{"oracle"}));
   EXPECT_EQ(c.first_pile, 0);
   EXPECT_TRUE(c.model.empty());
+  EXPECT_FALSE(c.score_threshold);
+  EXPECT_FALSE(c.mask_threshold);
+  EXPECT_FALSE(c.seen_threshold);
+  EXPECT_FALSE(c.wanted_score);
+  EXPECT_FALSE(c.second_look_below);
   EXPECT_TRUE(c.blocking_models.empty());
 }
 
@@ -66,5 +74,6 @@ TEST(DecisionEvalConfig, BadValuesNameTheField) {
             "e.yaml: segmenters[1]: unknown segmenter 'magic' (known: oracle, net)");
   EXPECT_EQ(errorOf("name: x\nsegmenters: [net, net]\n"), "e.yaml: segmenters[1]: segmenter 'net' listed twice");
   EXPECT_EQ(errorOf("name: x\nblocking_models: {cluster: j.json}\n"), "e.yaml: blocking_models.cluster: unknown key");
+  EXPECT_EQ(errorOf("name: x\nscore: 1.5\n").substr(0, 25), "e.yaml: score: must be in");
   EXPECT_EQ(errorOf("piles: 3\n"), "e.yaml: name: missing");
 }

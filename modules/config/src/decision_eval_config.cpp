@@ -19,11 +19,11 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::ve
   c.seed = static_cast<std::uint64_t>(yaml::boundedInt(root, "seed", 0, 0, 1L << 62));
   c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);
   c.camera_max_tilt_deg = yaml::boundedDouble(root, "camera_max_tilt_deg", c.camera_max_tilt_deg, 0, 45);
-  c.score_threshold = yaml::boundedDouble(root, "score", c.score_threshold, 0, 1);
-  if (root.has("wanted_score")) c.wanted_score = yaml::boundedDouble(root, "wanted_score", 0.15, 0, 1);
-  if (root.has("second_look_below")) c.second_look_below = yaml::boundedDouble(root, "second_look_below", 0.3, 0, 1);
-  if (root.has("mask_threshold")) c.mask_threshold = yaml::boundedDouble(root, "mask_threshold", 0.5, 0.01, 0.99);
-  if (root.has("seen_threshold")) c.seen_threshold = yaml::boundedDouble(root, "seen_threshold", 0.5, 0.01, 1);
+  c.score_threshold = yaml::optionalBoundedDouble(root, "score", 0, 1);
+  c.wanted_score = yaml::optionalBoundedDouble(root, "wanted_score", 0, 1);
+  c.second_look_below = yaml::optionalBoundedDouble(root, "second_look_below", 0, 1);
+  c.mask_threshold = yaml::optionalBoundedDouble(root, "mask_threshold", 0.01, 0.99);
+  c.seen_threshold = yaml::optionalBoundedDouble(root, "seen_threshold", 0.01, 1);
   c.mask_reach_px = static_cast<int>(yaml::boundedInt(root, "mask_reach_px", c.mask_reach_px, 0, 50));
   c.model = root.getString("model", "");
   c.classes = readClassList(root, known_classes);

@@ -319,7 +319,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;
-  job.score_threshold = static_cast<float>(cfg.score_threshold);
+  if (cfg.score_threshold) job.score_threshold = static_cast<float>(*cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   if (cfg.seen_threshold) job.seen_threshold = static_cast<float>(*cfg.seen_threshold);
   job.mask_reach = cfg.mask_reach_px;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,13 @@ inline double boundedDouble(const Field& f, const std::string& key, double fallb
   const double v = f.getDouble(key, fallback);
   if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
   return v;
+}
+
+/// A number key within lo..hi, or nothing when absent: the default is then whoever uses
+/// the value's, not stated again here.
+inline std::optional<double> optionalBoundedDouble(const Field& f, const std::string& key, double lo, double hi) {
+  if (!f.has(key)) return std::nullopt;
+  return boundedDouble(f, key, lo, lo, hi);
 }
 
 }  // namespace pilepick::yaml
