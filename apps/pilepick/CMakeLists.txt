@@ -16,4 +16,3 @@ add_executable(pilepick
   train_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)
-target_compile_definitions(pilepick PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,10 +7,10 @@
 
 namespace pilepick::cli {
 
-/// The built-in catalog, configs/catalog.yaml of the source tree.
+/// The built-in catalog, configs/catalog.yaml of the data folder (dataFolder).
 std::string defaultCatalog();
 
-/// The model perception runs, kPerceptionModel of the source tree.
+/// The model perception runs, kPerceptionModel of the data folder.
 std::string defaultModel();
 
 /// The learned blocking judge of a segmenter, datasets/models/blocking-SEGMENTER.json.

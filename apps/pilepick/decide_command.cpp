@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/decide_job.h"
 
 namespace pilepick::cli {
@@ -11,7 +12,7 @@ void addDecide(CLI::App& app) {
   auto job = std::make_shared<DecideJob>();
   job->perceive.catalog = defaultCatalog();
   job->perceive.model = defaultModel();
-  job->gripper = std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml";
+  job->gripper = dataFile("configs/gripper.yaml");
   CLI::App* cmd = app.add_subcommand("decide", "The next action and the picking order that fetch a target class");
   cmd->add_option("scene", job->perceive.scene, "Scene YAML, perceived first (or checked against --perception)");
   cmd->add_option("--perception", job->perception, "Folder written by `pilepick perceive`");

@@ -37,7 +37,7 @@ void addEvalDecisions(CLI::App& app) {
                   "SEGMENTER=FILE: that segmenter's learned blocking judge instead of the config's (FILE \"none\": the thresholds); repeatable");
   cmd->callback([args] {
     DecisionEvalOverrides overrides;
-    // Paths on the command line are the caller's, not the source tree's.
+    // Paths on the command line are the caller's, not the data folder's.
     for (const std::string& file : args->model.empty() ? std::vector<std::string>{} : modelFiles(args->model)) {
       if (!std::filesystem::is_regular_file(file)) throw InputError("--model", "", "file '" + file + "' does not exist");
       overrides.model += (overrides.model.empty() ? "" : ",") + std::filesystem::absolute(file).string();

@@ -1,29 +1,19 @@
 // pilepick: one program, one subcommand per stage of the picking stack.
-#include <cstdlib>
 #include <iostream>
 
 #include "commands.h"
 #include "pilepick/core/error.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/perception_defaults.h"
 
 namespace pilepick::cli {
-
-namespace {
-
-// A file of the source tree, or of PILEPICK_DATA_DIR when that is set.
-std::string dataFile(const char* relative) {
-  const char* dir = std::getenv("PILEPICK_DATA_DIR");
-  return std::string(dir ? dir : PILEPICK_DATA_DIR) + "/" + relative;
-}
-
-}  // namespace
 
 std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
 std::string defaultModel() { return dataFile(kPerceptionModel); }
 
 std::string defaultBlockingModel(const std::string& segmenter) {
-  return dataFile(("datasets/models/blocking-" + segmenter + ".json").c_str());
+  return dataFile("datasets/models/blocking-" + segmenter + ".json");
 }
 
 }  // namespace pilepick::cli

@@ -2,6 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 pilepick_module(pipeline
   src/blocking_model_file.cpp
+  src/data_folder.cpp
   src/blocking_training.cpp
   src/pick_ranker_training.cpp
   src/dataset_job.cpp
@@ -19,4 +20,5 @@ pilepick_module(pipeline
 target_link_libraries(pilepick_pipeline
   PUBLIC pilepick::core pilepick::config pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision
   PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(pilepick_pipeline PRIVATE PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")
+# The built-in data folder, known to data_folder.cpp alone: everyone else asks dataFolder().
+set_source_files_properties(src/data_folder.cpp PROPERTIES COMPILE_DEFINITIONS PILEPICK_DATA_DIR="${PROJECT_SOURCE_DIR}")

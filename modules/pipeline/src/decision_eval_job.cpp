@@ -22,6 +22,7 @@
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
@@ -270,11 +271,6 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
       .dump();
 }
 
-// A config's file path: relative ones are to the source tree.
-std::string inSourceTree(const std::string& path) {
-  return std::filesystem::path(path).is_absolute() ? path : std::string(PILEPICK_DATA_DIR) + "/" + path;
-}
-
 // Every candidate blocking pair of a frame, one CSV row each, labelled by the true shapes.
 void pairRows(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
               const std::vector<int>& object_of, const BlockingParams& params, std::vector<std::string>& rows) {
@@ -316,7 +312,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     if (file == "none") cfg.blocking_models.erase(segmenter);
     else cfg.blocking_models[segmenter] = file;
   }
-  const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
+  const GripperModel gripper = loadGripperConfig(dataFile("configs/gripper.yaml"));
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;
   if (cfg.score_threshold) job.score_threshold = static_cast<float>(*cfg.score_threshold);
@@ -326,13 +322,13 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
-    for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + inSourceTree(file);
+    for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + dataFile(file);
     net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
   std::map<std::string, BlockingModel> judges;
-  for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
+  for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(dataFile(file)));
   std::vector<DecisionParams> params;  // by run
   for (const auto& run : runs) {
     // An ablation of the net is judged as the net is, unless the config names its own judge.

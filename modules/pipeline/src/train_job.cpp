@@ -12,6 +12,7 @@
 #include "pilepick/core/error.h"
 #include "pilepick/core/resize.h"
 #include "pilepick/dataset/coco_amodal_reader.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/segment/trainer.h"
 
@@ -34,7 +35,7 @@ double trainFromConfig(const std::string& config_path, bool resume, int threads)
   s.shape.seen_head = c.seen_head;
   s.shape.seen_pixels = c.seen_pixels;
   // Output channels: the built-in catalog's ids, so that every model speaks the same classes.
-  const Catalog catalog = Catalog::load(std::string(PILEPICK_DATA_DIR) + "/configs/catalog.yaml");
+  const Catalog catalog = Catalog::load(dataFile("configs/catalog.yaml"));
   for (const auto& cls : catalog.classes()) s.shape.class_ids.push_back(cls.id);
   s.epochs = c.epochs;
   s.batch = c.batch;

@@ -23,7 +23,7 @@ struct DecisionEvalConfig {
   /// down, towards a random side (randomTilt); 0: straight down.
   double camera_max_tilt_deg = 0;
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
-  std::string model;                      ///< the net's model file (relative paths: to the source tree); empty: perception's (kPerceptionModel)
+  std::string model;                      ///< the net's model file (relative paths: to the data folder); empty: perception's (kPerceptionModel)
   // Perception's settings for this run: each one unset takes perception's default
   // (PerceiveJob), which is stated there alone.
   std::optional<double> score_threshold;  ///< the lowest detection score kept
@@ -32,7 +32,7 @@ struct DecisionEvalConfig {
   int mask_reach_px = 0;                  ///< PerceiveJob::mask_reach
   std::optional<double> wanted_score;     ///< the net's second look for a target it missed
   std::optional<double> second_look_below;  ///< the second look runs when no target scores this
-  /// \brief Learned blocking judges by segmenter (relative paths: to the source tree); a
+  /// \brief Learned blocking judges by segmenter (relative paths: to the data folder); a
   /// segmenter without one is judged by the thresholds of BlockingParams.
   std::map<std::string, std::string> blocking_models;
 };

@@ -5,7 +5,7 @@
 
 namespace pilepick {
 
-/// \brief The model perception runs, relative to the source tree: `pick.pt` with a seen head
+/// \brief The model perception runs, relative to the data folder (dataFolder): `pick.pt` with a seen head
 /// that also looks at the pixels.
 constexpr const char* kPerceptionModel = "datasets/models/pick-seen-px.pt";
 
