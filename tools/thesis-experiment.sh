@@ -28,8 +28,8 @@ $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco
 # truth of their meshes, one judge per segmenter; then the decision-maker on thesis-test.
 # Both judges learn from the same 3600 piles: the oracle's is a perceptron, the network's
 # 1500 boosted trees.
-$pilepick eval-decisions --config configs/eval/blocking-train.yaml --pairs --out data/blocking-train
-$pilepick eval-decisions --config configs/eval/blocking-train-2.yaml --pairs --out data/blocking-train-2
+$pilepick eval-decisions --config configs/eval/blocking-train.yaml --first-pile 0 --pairs --out data/blocking-train
+$pilepick eval-decisions --config configs/eval/blocking-train.yaml --first-pile 1800 --pairs --out data/blocking-train-2
 $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \
   --segmenter oracle --out datasets/models/blocking-oracle.json
 $pilepick train-blocking --pairs data/blocking-train/blocking_pairs.csv data/blocking-train-2/blocking_pairs.csv \

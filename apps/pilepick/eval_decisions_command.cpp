@@ -1,5 +1,5 @@
-// pilepick eval-decisions --config configs/eval/NAME.yaml --out DIR [--scenes] [--piles-from DIR] [--pairs]
-//   [--model FILE] [--blocking-model SEGMENTER=FILE|none]...
+// pilepick eval-decisions --config configs/eval/NAME.yaml --out DIR [--first-pile N] [--piles N] [--scenes]
+//   [--piles-from DIR] [--pairs] [--model FILE] [--blocking-model SEGMENTER=FILE|none]...
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,16 +7,32 @@
 #include <vector>
 
 #include "commands.h"
+#include "pilepick/config/decision_eval_config.h"
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/pipeline/decision_eval_job.h"
 #include "pilepick/segment/net_segmenter.h"
 
 namespace pilepick::cli {
+namespace {
+
+// A whole number in lo..hi given to `option`. Read here rather than by CLI11, whose
+// message would take a second line.
+int wholeNumber(const std::string& option, const std::string& text, int lo, int hi) {
+  const std::string problem =
+      "must be a whole number in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" + text + "'";
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(option, "", problem);
+  const int v = std::stoi(text);
+  if (v < lo || v > hi) throw InputError(option, "", problem);
+  return v;
+}
+
+}  // namespace
 
 void addEvalDecisions(CLI::App& app) {
   struct Args {
-    std::string config, out, catalog = defaultCatalog(), piles_from, model;
+    std::string config, out, catalog = defaultCatalog(), piles_from, model, first_pile, piles;
     std::vector<std::string> judges;
     int threads = 0;
     bool scenes = false, pairs = false;
@@ -26,6 +42,10 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--config", args->config, "Evaluation config (configs/eval/*.yaml)")->required();
   cmd->add_option("--out", args->out, "Folder for decisions_eval.json, decisions_eval.md and decisions_piles.jsonl (one line per pile)")->required();
   cmd->add_option("--catalog", args->catalog, "Object catalog (YAML)")->capture_default_str();
+  CLI::Option* first_pile = cmd->add_option("--first-pile", args->first_pile,
+                                             "Index of the first pile, instead of the config's first_pile: a long run goes in parts")
+                                ->type_name("INT");
+  CLI::Option* piles = cmd->add_option("--piles", args->piles, "How many piles, instead of the config's")->type_name("INT");
   cmd->add_option("--threads", args->threads, "Piles simulated and decided at once (0: one per core)");
   cmd->add_flag("--scenes", args->scenes, "Also write every pile as piles/pile_NNN.yaml, to replay it with pilepick decide");
   cmd->add_option("--piles-from", args->piles_from,
@@ -35,8 +55,10 @@ void addEvalDecisions(CLI::App& app) {
   cmd->add_option("--model", args->model, "The net's model file instead of the config's (FILE,FILE...: an ensemble)");
   cmd->add_option("--blocking-model", args->judges,
                   "SEGMENTER=FILE: that segmenter's learned blocking judge instead of the config's (FILE \"none\": the thresholds); repeatable");
-  cmd->callback([args] {
+  cmd->callback([args, first_pile, piles] {
     DecisionEvalOverrides overrides;
+    if (first_pile->count()) overrides.first_pile = wholeNumber("--first-pile", args->first_pile, 0, kMaxDecisionEvalPiles);
+    if (piles->count()) overrides.piles = wholeNumber("--piles", args->piles, 1, kMaxDecisionEvalPiles);
     // Paths on the command line are the caller's, not the data folder's.
     for (const std::string& file : args->model.empty() ? std::vector<std::string>{} : modelFiles(args->model)) {
       if (!std::filesystem::is_regular_file(file)) throw InputError("--model", "", "file '" + file + "' does not exist");

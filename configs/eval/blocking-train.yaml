@@ -1,7 +1,10 @@
 # The piles the learned blocking judges learn from (`eval-decisions --pairs`, then
 # `train-blocking`): another seed than the tuning piles (decisions-val*) and thesis-test.
-# About 25 min on two cores; `first_pile` splits it into runs (train-blocking takes their
-# tables together).
+# A run of 1800 piles takes about 25 min on two cores; `--first-pile` and `--piles` run
+# the config in parts, and train-blocking takes their tables together. The committed judges
+# learned from piles 0..3599: the oracle's from two runs of 1800 (--first-pile 0, 1800),
+# the network's from four of 900 of its own masks (--first-pile 0, 900, 1800, 2700 with
+# --piles 900; its rows are the `net` ones).
 name: blocking-train
 piles: 1800
 objects: 12

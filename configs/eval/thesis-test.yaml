@@ -8,5 +8,5 @@ classes: all
 seed: 2024
 hidden_target_share: 0.1
 segmenters: [oracle, net]
-# Learned blocking judges: the oracle's from the blocking-train*.yaml piles, the net's from blocking-train-seen*.yaml (README).
+# Learned blocking judges, both from the piles of blocking-train.yaml (README).
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}

@@ -231,7 +231,8 @@ TEST(EvalDecisionsCli, TheSmokeRunFindsEveryVisibleTarget) {
   EXPECT_EQ(d["next_object"], first["next_object"].is_null() ? json(-1) : first["next_object"]["segment"]);
 }
 
-// A long run split at first_pile gives the piles, lines and pairs of the whole run.
+// A long run split at first_pile, in the config or by --first-pile and --piles, gives the
+// piles, lines and pairs of the whole run.
 TEST(EvalDecisionsCli, ARunInPartsDecidesEachPileAsTheWholeRunDoes) {
   const TempDir dir;
   const std::string common = "objects: 8\nseed: 5\nhidden_target_share: 0.25\nsegmenters: [oracle]\n";
@@ -256,6 +257,23 @@ TEST(EvalDecisionsCli, ARunInPartsDecidesEachPileAsTheWholeRunDoes) {
   }
   ASSERT_LT(expected.size(), all.size());  // pile 0 had lines to leave out
   EXPECT_EQ(tail, expected);
+  EXPECT_EQ(linesOf(whole + " --first-pile 1 --piles 2", "options"), expected);
+}
+
+TEST(EvalDecisionsCli, ABadFirstPileOrPilesIsRejectedWithOneLine) {
+  const TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string config = sourcePath("configs/eval/smoke.yaml");
+  for (const std::string option : {"--first-pile -1", "--first-pile 1.5", "--first-pile x", "--first-pile 100001",
+                                   "--piles -2", "--piles 0", "--piles 2.0", "--piles ''"}) {
+    SCOPED_TRACE(option);
+    const CliResult r = runPilepick("eval-decisions --config " + config + " " + option + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 2);
+    const std::string name = option.substr(0, option.find(' '));
+    EXPECT_EQ(r.err.substr(0, name.size() + 27), name + ": must be a whole number in") << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 // A tilted camera sees the very piles a straight one does, from within the config's cone,

@@ -13,8 +13,8 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::ve
   root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
-  c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, 100000));
-  c.first_pile = static_cast<int>(yaml::boundedInt(root, "first_pile", c.first_pile, 0, 100000));
+  c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, kMaxDecisionEvalPiles));
+  c.first_pile = static_cast<int>(yaml::boundedInt(root, "first_pile", c.first_pile, 0, kMaxDecisionEvalPiles));
   c.objects = static_cast<int>(yaml::boundedInt(root, "objects", c.objects, 1, 100));
   c.seed = static_cast<std::uint64_t>(yaml::boundedInt(root, "seed", 0, 0, 1L << 62));
   c.hidden_target_share = yaml::boundedDouble(root, "hidden_target_share", c.hidden_target_share, 0, 1);

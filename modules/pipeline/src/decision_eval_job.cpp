@@ -306,6 +306,8 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   segmenters.insert(segmenters.end(), truthAblationNames().begin(), truthAblationNames().end());
   DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog.classNames(), segmenters);
   if (!overrides.model.empty()) cfg.model = overrides.model;
+  if (overrides.first_pile) cfg.first_pile = *overrides.first_pile;
+  if (overrides.piles) cfg.piles = *overrides.piles;
   for (const auto& [segmenter, file] : overrides.blocking_models) {
     if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), segmenter) == cfg.segmenters.end())
       throw InputError("--blocking-model", segmenter, "the config " + config_path + " does not run this segmenter");

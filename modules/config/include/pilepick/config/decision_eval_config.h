@@ -10,6 +10,9 @@
 
 namespace pilepick {
 
+/// \brief The most piles a run holds, and the highest index of its first pile.
+constexpr int kMaxDecisionEvalPiles = 100000;
+
 /// \brief A run of `pilepick eval-decisions`.
 struct DecisionEvalConfig {
   std::string name;

@@ -4,6 +4,7 @@
 /// a random target each, decided on through the whole perception chain, scored against the
 /// simulator's true shapes.
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,8 @@ struct DecisionEvalRecords {
 /// scored on the same piles without a config of its own. Empty: the config's.
 struct DecisionEvalOverrides {
   std::string model;  ///< the net's model file
+  std::optional<int> first_pile;  ///< so that one config's piles can be run in parts
+  std::optional<int> piles;       ///< how many, from first_pile on
   /// \brief Judges by segmenter, over the config's; the file "none" takes the segmenter's
   /// judge away (the thresholds of BlockingParams decide).
   std::map<std::string, std::string> blocking_models;
