@@ -2,10 +2,9 @@
 // with one line naming the field.
 #include <gtest/gtest.h>
 
+#include "load_error.h"
 #include "pilepick/config/dataset_config.h"
-#include "pilepick/core/error.h"
 #include "pilepick/scene/catalog.h"
-#include "temp_dir.h"
 
 using namespace pilepick;
 using pilepick::testing::sourcePath;
@@ -28,19 +27,14 @@ TEST(DatasetConfig, ThesisPresetsHaveTheThesisSizes) {
 
 TEST(DatasetConfig, BadValuesNameTheField) {
   const Catalog catalog = Catalog::load(sourcePath("configs/catalog.yaml"));
-  pilepick::testing::TempDir dir;
-  auto error = [&](const std::string& text) -> std::string {
-    const std::string path = dir.write("d.yaml", text);
-    try {
-      loadDatasetConfig(path, catalog.classNames());
-    } catch (const InputError& e) {
-      return std::string(e.what()).substr(path.size());
-    }
-    return "no error";
+  auto error = [&](const std::string& text) {
+    return pilepick::testing::loadError("d.yaml", text, [&](const std::string& path) {
+      return loadDatasetConfig(path, catalog.classNames());
+    });
   };
-  EXPECT_EQ(error("name: x\npiles: 0\n"), ": piles: must be in 1..1000000");
-  EXPECT_EQ(error("name: x\nclasses: [soda_can, cann]\n").substr(0, 34), ": classes[1]: unknown class 'cann'");
-  EXPECT_EQ(error("name: x\nobject: 3\n"), ": object: unknown key");
-  EXPECT_EQ(error("piles: 3\n"), ": name: missing");
-  EXPECT_EQ(error("name: x\nsplit: ../up\n"), ": split: must be a plain folder name");
+  EXPECT_EQ(error("name: x\npiles: 0\n"), "d.yaml: piles: must be in 1..1000000");
+  EXPECT_EQ(error("name: x\nclasses: [soda_can, cann]\n").substr(0, 40), "d.yaml: classes[1]: unknown class 'cann'");
+  EXPECT_EQ(error("name: x\nobject: 3\n"), "d.yaml: object: unknown key");
+  EXPECT_EQ(error("piles: 3\n"), "d.yaml: name: missing");
+  EXPECT_EQ(error("name: x\nsplit: ../up\n"), "d.yaml: split: must be a plain folder name");
 }

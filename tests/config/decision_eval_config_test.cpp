@@ -2,12 +2,10 @@
 // refused with one line naming the field.
 #include <gtest/gtest.h>
 
+#include "load_error.h"
 #include "pilepick/config/decision_eval_config.h"
-#include "pilepick/core/error.h"
-#include "temp_dir.h"
 
 using namespace pilepick;
-using pilepick::testing::sourcePath;
 using pilepick::testing::TempDir;
 
 namespace {
@@ -15,15 +13,10 @@ namespace {
 const std::vector<std::string> kClasses{"bowl", "cup", "soda_can"};
 const std::vector<std::string> kSegmenters{"oracle", "net"};
 
-// The message of loading `text` as e.yaml, without the folder, or "no error".
 std::string errorOf(const std::string& text) {
-  TempDir dir;
-  try {
-    loadDecisionEvalConfig(dir.write("e.yaml", text), kClasses, kSegmenters);
-  } catch (const InputError& e) {
-    return std::string(e.what()).substr(dir.path().string().size() + 1);
-  }
-  return "no error";
+  return pilepick::testing::loadError("e.yaml", text, [](const std::string& path) {
+    return loadDecisionEvalConfig(path, kClasses, kSegmenters);
+  });
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 // with one line naming the field.
 #include <gtest/gtest.h>
 
-#include "pilepick/core/error.h"
+#include "load_error.h"
 #include "pilepick/config/gripper_config.h"
-#include "temp_dir.h"
+#include "pilepick/core/error.h"
 
 using namespace pilepick;
 using pilepick::testing::sourcePath;
@@ -12,17 +12,7 @@ using pilepick::testing::TempDir;
 
 namespace {
 
-// The message of loading `text` as g.yaml, without the folder, or "no error".
-std::string errorOf(const std::string& text) {
-  TempDir dir;
-  const std::string path = dir.write("g.yaml", text);
-  try {
-    loadGripperConfig(path);
-  } catch (const InputError& e) {
-    return std::string(e.what()).substr(dir.path().string().size() + 1);
-  }
-  return "no error";
-}
+std::string errorOf(const std::string& text) { return pilepick::testing::loadError("g.yaml", text, loadGripperConfig); }
 
 }  // namespace
 

@@ -2,9 +2,8 @@
 // absent, and bad values refused with one line naming the field.
 #include <gtest/gtest.h>
 
+#include "load_error.h"
 #include "pilepick/config/train_config.h"
-#include "pilepick/core/error.h"
-#include "temp_dir.h"
 
 using namespace pilepick;
 using pilepick::testing::sourcePath;
@@ -12,16 +11,7 @@ using pilepick::testing::TempDir;
 
 namespace {
 
-// The message of loading `text` as t.yaml, without the folder, or "no error".
-std::string errorOf(const std::string& text) {
-  TempDir dir;
-  try {
-    loadTrainConfig(dir.write("t.yaml", text));
-  } catch (const InputError& e) {
-    return std::string(e.what()).substr(dir.path().string().size() + 1);
-  }
-  return "no error";
-}
+std::string errorOf(const std::string& text) { return pilepick::testing::loadError("t.yaml", text, loadTrainConfig); }
 
 const std::string kMinimal = "name: x\ndataset: d.json\nmodel: m.pt\n";
 
