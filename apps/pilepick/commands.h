@@ -7,13 +7,10 @@
 
 namespace pilepick::cli {
 
-/// A file of the source tree, or of PILEPICK_DATA_DIR when that is set.
-std::string dataFile(const char* relative);
-
-/// The built-in catalog, configs/catalog.yaml of the source tree.
+/// The built-in catalog, configs/catalog.yaml of the data folder (dataFolder).
 std::string defaultCatalog();
 
-/// The model perception runs, kPerceptionModel of the source tree.
+/// The model perception runs, kPerceptionModel of the data folder.
 std::string defaultModel();
 
 /// The learned blocking judge of a segmenter, datasets/models/blocking-SEGMENTER.json.

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/plan_job.h"
 
 namespace pilepick::cli {

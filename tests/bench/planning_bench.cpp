@@ -28,7 +28,7 @@
 #include "pilepick/planning/free_gripper.h"
 #include "pilepick/planning/motion_planner.h"
 #include "pilepick/scene/catalog.h"
-#include "pilepick/scene/planner_config.h"
+#include "pilepick/config/planner_config.h"
 #include "pilepick/scene/scene.h"
 #include "ratio_reporter.h"
 

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pilepick/config/decision_eval_config.h"
+#include "pilepick/config/gripper_config.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
@@ -20,12 +22,11 @@
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
+#include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/pipeline/truth_ablation.h"
-#include "pilepick/scene/decision_eval_config.h"
-#include "pilepick/scene/gripper_config.h"
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
@@ -270,11 +271,6 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
       .dump();
 }
 
-// A config's file path: relative ones are to the source tree.
-std::string inSourceTree(const std::string& path) {
-  return std::filesystem::path(path).is_absolute() ? path : std::string(PILEPICK_DATA_DIR) + "/" + path;
-}
-
 // Every candidate blocking pair of a frame, one CSV row each, labelled by the true shapes.
 void pairRows(int index, const std::string& segmenter, const Pile& pile, const Perception& p,
               const std::vector<int>& object_of, const BlockingParams& params, std::vector<std::string>& rows) {
@@ -308,31 +304,33 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   const Catalog catalog = Catalog::load(catalog_path);
   std::vector<std::string> segmenters{"oracle", "net"};
   segmenters.insert(segmenters.end(), truthAblationNames().begin(), truthAblationNames().end());
-  DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog, segmenters);
+  DecisionEvalConfig cfg = loadDecisionEvalConfig(config_path, catalog.classNames(), segmenters);
   if (!overrides.model.empty()) cfg.model = overrides.model;
+  if (overrides.first_pile) cfg.first_pile = *overrides.first_pile;
+  if (overrides.piles) cfg.piles = *overrides.piles;
   for (const auto& [segmenter, file] : overrides.blocking_models) {
     if (std::find(cfg.segmenters.begin(), cfg.segmenters.end(), segmenter) == cfg.segmenters.end())
       throw InputError("--blocking-model", segmenter, "the config " + config_path + " does not run this segmenter");
     if (file == "none") cfg.blocking_models.erase(segmenter);
     else cfg.blocking_models[segmenter] = file;
   }
-  const GripperModel gripper = loadGripperConfig(std::string(PILEPICK_DATA_DIR) + "/configs/gripper.yaml");
+  const GripperModel gripper = loadGripperConfig(dataFile("configs/gripper.yaml"));
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;
-  job.score_threshold = static_cast<float>(cfg.score_threshold);
+  if (cfg.score_threshold) job.score_threshold = static_cast<float>(*cfg.score_threshold);
   if (cfg.mask_threshold) job.mask_threshold = static_cast<float>(*cfg.mask_threshold);
   if (cfg.seen_threshold) job.seen_threshold = static_cast<float>(*cfg.seen_threshold);
   job.mask_reach = cfg.mask_reach_px;
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
-    for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + inSourceTree(file);
+    for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + dataFile(file);
     net = perceptionNet(job);
   }
   std::vector<std::pair<std::string, DecisionTally>> runs;
   for (const auto& s : cfg.segmenters) runs.emplace_back(s, DecisionTally{});
   std::map<std::string, BlockingModel> judges;
-  for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(inSourceTree(file)));
+  for (const auto& [segmenter, file] : cfg.blocking_models) judges.emplace(segmenter, loadBlockingModel(dataFile(file)));
   std::vector<DecisionParams> params;  // by run
   for (const auto& run : runs) {
     // An ablation of the net is judged as the net is, unless the config names its own judge.

@@ -11,7 +11,7 @@
 #include "pilepick/planning/collision_world.h"
 #include "pilepick/planning/free_gripper.h"
 #include "pilepick/planning/motion_planner.h"
-#include "pilepick/scene/planner_config.h"
+#include "pilepick/config/planner_config.h"
 #include "pilepick/viz/path_drawing.h"
 #include "pilepick/viz/png.h"
 

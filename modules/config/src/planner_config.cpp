@@ -1,8 +1,8 @@
-#include "pilepick/scene/planner_config.h"
+#include "pilepick/config/planner_config.h"
 
 #include <algorithm>
 
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
 namespace {

@@ -1,4 +1,4 @@
-#include "yaml_field.h"
+#include "pilepick/config/yaml_field.h"
 
 #include <algorithm>
 
@@ -100,6 +100,14 @@ Eigen::Isometry3d readPose(const yaml::Field& f, bool allow_look_at) {
     pose.linear() = readQuaternion(f["quaternion"]).toRotationMatrix();
   }
   return pose;
+std::string Field::asOneOf(const std::vector<std::string>& known, const std::string& what) const {
+  const std::string value = asString();
+  if (std::find(known.begin(), known.end(), value) == known.end()) {
+    std::string names;
+    for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+    fail("unknown " + what + " '" + value + "' (known: " + names + ")");
+  }
+  return value;
 }
 
 }  // namespace pilepick::yaml

@@ -1,10 +1,14 @@
 #pragma once
-// Validated access to a YAML document: every read knows its file and field path, so
-// each problem becomes one InputError line "file: objects[3].class: problem".
+/// \file
+/// \brief Validated access to a YAML document: every read knows its file and field path,
+/// so each problem becomes one InputError line "file: objects[3].class: problem". The
+/// readers of configs and of scene and catalog files share it.
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
@@ -46,6 +50,8 @@ public:
   long asInt() const;
   bool asBool() const;
   std::string asString() const;
+  /// A string among `known`; else "unknown WHAT 'value' (known: a, b, ...)".
+  std::string asOneOf(const std::vector<std::string>& known, const std::string& what) const;
   template <std::size_t N>
   std::array<double, N> asDoubles() const {
     if (!node_.IsSequence() || node_.size() != N) fail("expected a list of " + std::to_string(N) + " numbers");
@@ -97,5 +103,12 @@ Eigen::Vector3d readVector(const Field& f);
 /// pose: {position: [x, y, z], quaternion: [w, x, y, z]}; with `allow_look_at` (cameras),
 /// look_at (and up) may stand instead of the quaternion.
 Eigen::Isometry3d readPose(const Field& f, bool allow_look_at);
+
+/// A number key within lo..hi, or nothing when absent: the default is then whoever uses
+/// the value's, not stated again here.
+inline std::optional<double> optionalBoundedDouble(const Field& f, const std::string& key, double lo, double hi) {
+  if (!f.has(key)) return std::nullopt;
+  return boundedDouble(f, key, lo, lo, hi);
+}
 
 }  // namespace pilepick::yaml
