@@ -100,6 +100,8 @@ Eigen::Isometry3d readPose(const yaml::Field& f, bool allow_look_at) {
     pose.linear() = readQuaternion(f["quaternion"]).toRotationMatrix();
   }
   return pose;
+}
+
 std::string Field::asOneOf(const std::vector<std::string>& known, const std::string& what) const {
   const std::string value = asString();
   if (std::find(known.begin(), known.end(), value) == known.end()) {
