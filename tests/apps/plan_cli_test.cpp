@@ -55,8 +55,20 @@ TEST(PlanCli, ASavedPerceptionGivesTheSamePlanAsTheScene) {
   const CliResult r = runPilepick("plan --perception " + perceived.string() + " --target mug --out " + saved.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json a = load(direct / "plan.json"), b = load(saved / "plan.json");
-  EXPECT_EQ(a["waypoints"], b["waypoints"]);
+  EXPECT_EQ(a["found"], b["found"]);
   EXPECT_EQ(a["reason"], b["reason"]);
+  ASSERT_EQ(a["waypoints"].size(), b["waypoints"].size());
+  // The folder holds what perceive made to a micrometre: the plan is the same to that.
+  for (std::size_t k = 0; k < a["waypoints"].size(); ++k) {
+    const json &wa = a["waypoints"][k], &wb = b["waypoints"][k];
+    EXPECT_EQ(wa["kind"], wb["kind"]) << k;
+    EXPECT_EQ(wa["holding"], wb["holding"]) << k;
+    EXPECT_NEAR(wa["time"].get<double>(), wb["time"].get<double>(), 1e-5) << k;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(wa["pose"]["position"][i].get<double>(), wb["pose"]["position"][i].get<double>(), 1e-5) << k;
+    for (int i = 0; i < 4; ++i)
+      EXPECT_NEAR(wa["pose"]["quaternion"][i].get<double>(), wb["pose"]["quaternion"][i].get<double>(), 1e-5) << k;
+  }
 }
 
 TEST(PlanCli, TheSameSeedGivesTheSamePathBytes) {

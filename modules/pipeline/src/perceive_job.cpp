@@ -276,7 +276,15 @@ OccupancyMap occupancyOf(const Perception& p, double resolution) {
   // Keep the region within a few million voxels: a recorded room is not a bin.
   const Eigen::Vector3d extent = p.bounds.max - p.bounds.min;
   while (extent.x() * extent.y() * extent.z() / std::pow(cfg.resolution, 3) > 8e6) cfg.resolution *= 2;
-  return OccupancyMap::fromDepth(p.fusion.depth, p.camera, p.fusion.owners, p.bounds, cfg);
+  return OccupancyMap::fromDepth(p.fusion.depth, p.camera, visibleOwners(p.fusion.segments, p.camera), p.bounds, cfg);
+}
+
+Image<std::uint16_t> visibleOwners(const Segments& segments, const CameraModel& camera) {
+  Image<std::uint16_t> owners(camera.width, camera.height, 1, 0);
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    for (std::size_t p = 0; p < owners.pixels() && p < segments[i].visible.data.size(); ++p)
+      if (segments[i].visible.data[p]) owners.data[p] = static_cast<std::uint16_t>(i + 1);
+  return owners;
 }
 
 int runPerceiveJob(const PerceiveJob& job) {

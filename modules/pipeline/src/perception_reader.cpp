@@ -1,5 +1,7 @@
 #include "pilepick/pipeline/perception_reader.h"
 
+#include "pilepick/pipeline/perceive_job.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -94,13 +96,9 @@ struct Reader {
 // The occupancy of the Z-depth `depth` with each voxel labelled by the segment whose
 // visible mask holds the pixel that sees it, or hides it.
 OccupancyMap labelledOccupancy(const Image<float>& depth, const PerceptionFolder& f, const Bounds3& bounds, double resolution) {
-  Image<std::uint16_t> owners(depth.width, depth.height, 1, 0);
-  for (std::size_t i = 0; i < f.segments.size(); ++i)
-    for (std::size_t p = 0; p < owners.pixels() && p < f.segments[i].visible.data.size(); ++p)
-      if (f.segments[i].visible.data[p]) owners.data[p] = static_cast<std::uint16_t>(i + 1);
   OccupancyConfig cfg;
   cfg.resolution = resolution;
-  return OccupancyMap::fromDepth(depth, f.camera, owners, bounds, cfg);
+  return OccupancyMap::fromDepth(depth, f.camera, visibleOwners(f.segments, f.camera), bounds, cfg);
 }
 
 PerceptionFolder readFolder(const std::string& dir_name) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <cmath>
 #include <sstream>
@@ -65,6 +66,19 @@ OrientedBox liftSlab(const OrientedBox& at_grasp, const Eigen::Vector3d& moved) 
   slab.size = Eigen::Vector3d(at_grasp.size[a], at_grasp.size[b], risen);
   slab.rotation = Eigen::AngleAxisd(std::atan2(r(1, a), r(0, a)), Eigen::Vector3d::UnitZ());
   return slab;
+}
+
+// The top of the pile but the grasped object: its segments' highest full-box tops (stable
+// against a voxel more or less), or the map's highest obstacle when there are no segments.
+double pileTop(const PlanningScene& scene, const CollisionWorld& world, int grasped) {
+  if (!scene.segments || scene.segments->empty()) return world.obstacleTop();
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scene.segments->size(); ++i) {
+    if (static_cast<int>(i) == grasped) continue;
+    const OrientedBox& b = (*scene.segments)[i].full_box;
+    top = std::max(top, b.center.z() + (b.rotation.toRotationMatrix().cwiseAbs() * (0.5 * b.size)).z());
+  }
+  return top;
 }
 
 // One attempt at a path: the robot's state while moving (jaw opening, what it holds)
@@ -338,7 +352,7 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
         const double below = c.pose.translation().z() - (carried.center.z() - (carried.rotation.toRotationMatrix().cwiseAbs() *
                                                                                 (0.5 * carried.size)).z());
         lifted.translation().z() = std::max({settings_.lift_height, c.pose.translation().z() + 0.02,
-                                             world.obstacleTop() + 0.02 + below});
+                                             pileTop(scene, world, g.segment) + 0.02 + below});
       }
       std::string lift_problem;
       const std::optional<Configuration> q_lift = attempt.lift(*q_grasp, lifted, lift_problem);

@@ -72,8 +72,13 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
 /// thresholds.
 std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job);
 
-/// \brief The occupancy of a perceived view over its bounds.
+/// \brief The occupancy of a perceived view over its bounds, its voxels labelled by the
+/// segments' visible masks.
 OccupancyMap occupancyOf(const Perception& perception, double resolution);
+
+/// \brief Per pixel, segment index + 1 of the visible mask holding it (0: none): the labels
+/// of an occupancy, the same whether the segments were just fused or read back from a folder.
+Image<std::uint16_t> visibleOwners(const Segments& segments, const CameraModel& camera);
 
 /// \brief Writes segments.json, occlusion.json, occlusion.dot, segments.pcd,
 /// occupancy.bt, occupancy.ot and overlay.png into `out`, and the inputs as fused:
