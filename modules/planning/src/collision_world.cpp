@@ -68,9 +68,7 @@ struct CollisionWorld::Impl {
     return p;
   }
   const fcl::OcTree<double>* tree(Obstacles which) const {
-    return which == Obstacles::All                                              ? all.get()
-           : which == Obstacles::AllButTarget || which == Obstacles::PileButTarget ? all_but_target.get()
-                                                                                   : nullptr;
+    return which == Obstacles::All ? all.get() : which == Obstacles::AllButTarget ? all_but_target.get() : nullptr;
   }
 };
 
@@ -99,9 +97,8 @@ bool CollisionWorld::collides(const std::vector<OrientedBox>& boxes, Obstacles w
     const OrientedBox p = Impl::padded(b, padding);
     const fcl::Boxd shape(p.size);
     const fcl::Transform3d tf = transformOf(p);
-    if (which != Obstacles::PileButTarget)
-      for (const auto& f : w.fixtures)
-        if (touches(shape, tf, f.shape, f.tf)) return true;
+    for (const auto& f : w.fixtures)
+      if (touches(shape, tf, f.shape, f.tf)) return true;
     if (tree && touches(*tree, fcl::Transform3d::Identity(), shape, tf)) return true;
   }
   return false;
@@ -118,14 +115,14 @@ std::vector<std::string> CollisionWorld::contacts(const std::vector<OrientedBox>
     const fcl::Boxd shape(p.size);
     const fcl::Transform3d tf = transformOf(p);
     for (const auto& f : w.fixtures)
-      if (which != Obstacles::PileButTarget && touches(shape, tf, f.shape, f.tf) &&
+      if (touches(shape, tf, f.shape, f.tf) &&
           std::find(fixtures.begin(), fixtures.end(), f.name) == fixtures.end())
         fixtures.push_back(f.name);
     const fcl::OcTree<double>* tree = w.tree(which);
     if (!tree || !touches(*tree, fcl::Transform3d::Identity(), shape, tf)) continue;
     // FCL says the box meets a voxel cube; the map names the voxels whose centres lie in
     // the box grown by half a voxel diagonal, which holds the centre of any cube it meets.
-    const int ignore = which == Obstacles::AllButTarget || which == Obstacles::PileButTarget ? w.target : -1;
+    const int ignore = which == Obstacles::AllButTarget ? w.target : -1;
     const double reach = 0.5 * std::sqrt(3.0) * w.scene.occupancy->resolution();
     const std::vector<int> who = w.scene.occupancy->occupants(Impl::padded(p, reach), ignore);
     if (who.empty()) unseen = true;
@@ -141,6 +138,12 @@ std::vector<std::string> CollisionWorld::contacts(const std::vector<OrientedBox>
   if (unseen && segments.empty()) segments.push_back("the unseen part of the pile");
   fixtures.insert(fixtures.end(), segments.begin(), segments.end());
   return fixtures;
+}
+
+std::vector<int> CollisionWorld::objectsIn(const OrientedBox& box, double padding) const {
+  ++impl_->checks;
+  if (!impl_->scene.occupancy) return {};
+  return impl_->scene.occupancy->occupants(Impl::padded(box, padding), impl_->target);
 }
 
 double CollisionWorld::obstacleTop() const { return impl_->top; }

@@ -85,8 +85,8 @@ double pileTop(const PlanningScene& scene, const CollisionWorld& world, int gras
 // and the checks of its configurations.
 class Attempt {
 public:
-  Attempt(const Robot& robot, const CollisionWorld& world, const PlannerSettings& settings)
-      : robot_(robot), world_(world), settings_(settings) {}
+  Attempt(const Robot& robot, const CollisionWorld& world, const PlanningScene& scene, const PlannerSettings& settings)
+      : robot_(robot), world_(world), scene_(scene), settings_(settings) {}
 
   double opening = 0;
   mutable const OrientedBox* held = nullptr;  // tool frame
@@ -149,15 +149,18 @@ public:
         break;
       }
       const std::vector<OrientedBox> gripper = boxesAt(*next);
-      const std::vector<OrientedBox> slab{liftSlab(at_grasp, pose.translation() - start.translation())};
+      const OrientedBox slab = liftSlab(at_grasp, pose.translation() - start.translation());
       if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding)) {
         problem = "going up the gripper meets " +
                   joined(world_.contacts(gripper, Obstacles::AllButTarget, settings_.contact_padding));
         break;
       }
-      if (world_.collides(slab, Obstacles::PileButTarget, settings_.contact_padding)) {
-        problem = "going up the object meets " +
-                  joined(world_.contacts(slab, Obstacles::PileButTarget, settings_.contact_padding));
+      if (const std::vector<int> met = world_.objectsIn(slab, settings_.contact_padding); !met.empty()) {
+        std::vector<std::string> names;
+        for (int s : met)
+          names.push_back("segment " + std::to_string(s) +
+                          (scene_.segments && s < static_cast<int>(scene_.segments->size()) ? " " + (*scene_.segments)[s].class_name : ""));
+        problem = "going up the object meets " + joined(names);
         break;
       }
       q = *next;
@@ -184,6 +187,7 @@ public:
 private:
   const Robot& robot_;
   const CollisionWorld& world_;
+  const PlanningScene& scene_;
   const PlannerSettings& settings_;
 };
 
@@ -240,7 +244,7 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
   const CollisionWorld world(scene, target);
   const double setup_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const PathValidator validator(scene, gripper_);
-  Attempt attempt(robot_, world, settings_);
+  Attempt attempt(robot_, world, scene, settings_);
   const std::optional<Configuration> home = robot_.configurationFor(settings_.home);
   const auto finish = [&](Path p) {
     p.stats.collision_checks = world.checks();
@@ -467,7 +471,7 @@ bool MotionPlanner::benchmarkFreeMotion(const Action& action, const PlanningScen
   if (action.kind == ActionKind::None) return false;
   const bool grasp = action.kind == ActionKind::Grasp;
   const CollisionWorld world(scene, grasp ? action.grasp.segment : -1);
-  Attempt attempt(robot_, world, settings_);
+  Attempt attempt(robot_, world, scene, settings_);
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
   if (grasp) {
     attempt.opening = action.grasp.opening;

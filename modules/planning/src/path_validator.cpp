@@ -53,11 +53,16 @@ std::string PathValidator::check(const Path& path) const {
       }
       for (const auto& [part, box] : parts) {
         std::string hit;
-        // A lifted object rises along the walls it lies against; only the gripper may not.
-        const bool rising = std::string(part) == "lifted object";
-        for (const Fixture& f : scene_.fixtures)
-          if (!rising && boxesOverlap(box, f.box)) hit = f.name;
-        if (hit.empty() && !map_free && scene_.occupancy &&
+        // A lifted object rises along the walls it lies against (fixtures, and the map's
+        // unlabelled voxels of their surfaces): only other objects stop it.
+        if (std::string(part) == "lifted object") {
+          const std::vector<int> who = scene_.occupancy ? scene_.occupancy->occupants(box, ignore) : std::vector<int>{};
+          if (!who.empty()) hit = "segment " + std::to_string(who.front());
+        } else {
+          for (const Fixture& f : scene_.fixtures)
+            if (boxesOverlap(box, f.box)) hit = f.name;
+        }
+        if (hit.empty() && !map_free && scene_.occupancy && std::string(part) != "lifted object" &&
             scene_.occupancy->blockedBelow(box, ignore, scene_.unseen_free_above)) {
           const std::vector<int> who = scene_.occupancy->occupants(box, ignore);
           hit = who.empty() ? "unseen space" : "segment " + std::to_string(who.front());

@@ -16,8 +16,7 @@ namespace pilepick {
 enum class Obstacles {
   All,           ///< the whole pile (occupied and unknown voxels) and the fixtures
   AllButTarget,  ///< the same without the grasped segment's voxels: the last approach, the lift, the transfer
-  FixturesOnly,  ///< walls, floor and table alone: a sweep may push objects
-  PileButTarget  ///< the pile without the target's voxels and without fixtures: where a lifted object rises
+  FixturesOnly   ///< walls, floor and table alone: a sweep may push objects
 };
 
 /// \brief Collision queries of padded boxes against a planning scene.
@@ -39,6 +38,12 @@ public:
   /// \brief What `boxes` touch, for people: fixture names, then "segment N class" for the
   /// map's labelled voxels (from the scene's occupancy) or "the unseen pile"; empty when clear.
   std::vector<std::string> contacts(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const;
+
+  /// \brief The segments other than the target whose voxels (occupied, or unknown and hidden
+  /// by them) have centres in `box` grown by `padding`, ascending: what a lifted object meets
+  /// as it rises. Unlabelled voxels (the bin's own surfaces) do not count: an object rises
+  /// along the walls it lies against.
+  std::vector<int> objectsIn(const OrientedBox& box, double padding) const;
 
   /// \brief Highest point of the pile's obstacles (the top of the highest occupied or unknown
   /// voxel), world z; -inf when there is none.
