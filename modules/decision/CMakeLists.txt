@@ -5,12 +5,14 @@ pilepick_module(decision
   src/blocking_model.cpp
   src/boosted_trees.cpp
   src/pair_check.cpp
+  src/pair_features.cpp
   src/decision_maker.cpp
   src/fitted_grasps.cpp
   src/footprint.cpp
   src/grasp_estimator.cpp
   src/grasp_ways.cpp
   src/likely_picks.cpp
+  src/pick_features.cpp
   src/picking_order.cpp
   src/shape_fit.cpp
   src/shape_heights.cpp

@@ -623,7 +623,7 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   EXPECT_NE(load(dir.path() / "root" / "decision.json").dump().find("the latter ^ 0.50"), std::string::npos);
 
   // A tree whose split sends a row back to its root.
-  const std::string loop = R"({"format": "pilepick blocking model 3", "features": ["occlusion"], "mean": [0], "scale": [1],
+  const std::string loop = R"({"format": "pilepick blocking model 3", "feature_schema": 1, "features": ["occlusion"], "mean": [0], "scale": [1],
     "base": 0, "trees": [[[0, 0.5, 0, 2], [1], [-1]]]})";
   const fs::path out = dir.path() / "bad";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("loop.json", loop) + " --out " + out.string(), dir);
@@ -729,20 +729,56 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   EXPECT_NE(r.err.find("bad.json: format"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // A model that takes a feature nobody computes.
-  const std::string unknown = R"({"format": "pilepick blocking model 1", "features": ["occlusion", "x_ray"], "hidden": 0,
+  const std::string unknown = R"({"format": "pilepick blocking model 1", "feature_schema": 1, "features": ["occlusion", "x_ray"], "hidden": 0,
     "mean": [0, 0], "scale": [1, 1], "w1": [], "b1": [], "w2": [1, 1], "b2": 0})";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("unknown.json", unknown) + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown.json: features: takes x_ray"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // A judge of two perceptrons whose second has too few weights.
-  const std::string short_member = R"({"format": "pilepick blocking model 2", "features": ["occlusion", "depth_gap"],
+  const std::string short_member = R"({"format": "pilepick blocking model 2", "feature_schema": 1, "features": ["occlusion", "depth_gap"],
     "mean": [0, 0], "scale": [1, 1], "members": [{"hidden": 0, "w1": [], "b1": [], "w2": [1, 1], "b2": 0},
     {"hidden": 0, "w1": [], "b1": [], "w2": [1], "b2": 0}]})";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("short.json", short_member) + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("short.json: members[1].w2: expected a list of 2 numbers"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A judge says what its features meant when it was trained: one of another feature schema,
+// or one that does not say, is refused rather than misread.
+TEST(TrainBlockingCli, AJudgeOfAnotherFeatureSchemaIsRejectedWithOneLine) {
+  const TempDir dir;
+  const json judge = load(sourcePath("datasets/models/blocking-net.json"));
+  ASSERT_EQ(judge["feature_schema"], 1);
+  ASSERT_EQ(judge["pick_ranker"]["feature_schema"], 1);
+  const fs::path out = dir.path() / "d";
+  auto rejects = [&](const json& j, const std::string& name, const std::string& what) {
+    const CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write(name, j.dump()) +
+                                        " --out " + out.string(),
+                                    dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(name + ": " + what), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  };
+  json newer = judge;
+  newer["feature_schema"] = 2;
+  rejects(newer, "newer.json", "feature_schema: 2, but this pilepick computes the pair features of schema 1; train it again");
+  json unsaid = judge;
+  unsaid.erase("feature_schema");
+  rejects(unsaid, "unsaid.json", "feature_schema: missing");
+  json text = judge;
+  text["feature_schema"] = "1";
+  rejects(text, "text.json", "feature_schema: must be an integer");
+  json ranker = judge;
+  ranker["pick_ranker"]["feature_schema"] = 0;
+  rejects(ranker, "ranker.json", "pick_ranker.feature_schema: 0, but this pilepick computes the pick features of schema 1");
+  // The committed judge itself decides.
+  const CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("same.json", judge.dump()) +
+                                      " --out " + out.string(),
+                                  dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 // The candidate picks of records train a pick ranker, which travels in the judge's file and
@@ -760,6 +796,7 @@ TEST(TrainPicksCli, RecordsTrainARankerThatTheJudgeCarriesIntoTheDecisions) {
   const json saved = load(judge), original = load(judge_in);
   ASSERT_TRUE(saved.contains("pick_ranker"));
   EXPECT_EQ(saved["pick_ranker"]["hidden"], 0);
+  EXPECT_EQ(saved["pick_ranker"]["feature_schema"], 1);
   EXPECT_EQ(saved["pick_ranker"]["features"].size(), saved["pick_ranker"]["w2"].size());
   json without = saved;
   without.erase("pick_ranker");

@@ -1,6 +1,7 @@
 // The learned blocking judge: its arithmetic, its fit, and how the blocking relation obeys it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -299,6 +300,17 @@ TEST(BlockingModel, EveryCandidatePairCarriesOneValuePerFeature) {
                     blockingFeatureNames().begin();
   EXPECT_GT(pairs[0].features[over], 0);
   EXPECT_EQ(pairs[1].features[over], 0);
+}
+
+// A judge finds its inputs by name: two measurements of one name would feed it the first
+// one's value for both.
+TEST(BlockingModel, EveryPairAndPickFeatureHasANameOfItsOwn) {
+  for (const auto* names : {&blockingFeatureNames(), &pickFeatureNames()}) {
+    std::vector<std::string> sorted = *names;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+    for (const auto& n : sorted) EXPECT_FALSE(n.empty());
+  }
 }
 
 TEST(BlockingModel, PairFeaturesTellWhatEachObjectIsAndHowHighItsSurfaceLies) {

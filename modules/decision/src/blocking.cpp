@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "pair_check.h"
+#include "pair_features.h"
 #include "pilepick/decision/blocking_model.h"
 #include "text.h"
 

@@ -6,21 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "pilepick/core/mask.h"
+#include "pick_features.h"
 #include "pilepick/decision/blocking_model.h"
 #include "pilepick/decision/shape_fit.h"
 
 namespace pilepick {
-
-const std::vector<std::string>& pickFeatureNames() {
-  static const std::vector<std::string> names = {
-      "log_free",          "log_useful",        "is_target",          "score",          "toward_score",
-      "hidden_fraction",   "toward_hidden",     "max_p_into",         "pairs_into",     "chain_steps",
-      "toward_log_free",   "log_rank_share",    "targets",            "top_below_highest", "log_full_px",
-      "log_visible_px",    "shape_fitted",      "fit_residual_mm",    "fit_outside_mask", "max_p_out",
-      "p_from_toward",     "candidates",        "top_height",         "log_free_weighted"};
-  return names;
-}
 
 std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segments& segments, const OcclusionGraph& graph,
                                     const BlockingParams& params) {
@@ -86,37 +76,27 @@ std::vector<LikelyPick> likelyPicks(const std::vector<int>& targets, const Segme
   std::stable_sort(out.begin(), out.end(), byRank);
   double highest = -1e9;
   for (const Segment& s : segments) highest = std::max(highest, s.top.z());
-  auto safeLog = [](double v) { return std::log(std::max(v, 1e-6)); };
   for (LikelyPick& c : out) {
-    const Segment& s = segments[c.segment];
-    const Segment& t = segments[c.toward];
-    const ShapeFit* fit = params.shape_fits && c.segment < static_cast<int>(params.shape_fits->fits.size())
-                              ? &params.shape_fits->fits[c.segment]
-                              : nullptr;
-    c.features = {safeLog(c.free),
-                  safeLog(c.useful),
-                  is_target[c.segment] ? 1.0 : 0.0,
-                  s.score,
-                  t.score,
-                  s.hidden_fraction,
-                  t.hidden_fraction,
-                  max_into[c.segment],
-                  static_cast<double>(pairs_into[c.segment]),
-                  static_cast<double>(steps[c.segment]),
-                  safeLog(picks[c.toward].free),
-                  safeLog(c.rank / std::max(out.front().rank, 1e-12)),
-                  static_cast<double>(targets.size()),
-                  highest - s.top.z(),
-                  std::log1p(static_cast<double>(countPixels(s.full))),
-                  std::log1p(static_cast<double>(countPixels(s.visible))),
-                  fit && fit->fitted ? 1.0 : 0.0,
-                  fit && fit->fitted ? 1000 * fit->residual : 0.0,
-                  fit && fit->fitted ? fit->outside_mask : 0.0,
-                  max_out[c.segment],
-                  p_of.count({c.toward, c.segment}) ? p_of.at({c.toward, c.segment}) : 0.0,
-                  static_cast<double>(out.size()),
-                  s.top.z(),
-                  log_free_weighted[c.segment]};
+    const auto from_toward = p_of.find({c.toward, c.segment});
+    const pick_features::PickView view{c,
+                                       segments[c.segment],
+                                       segments[c.toward],
+                                       params.shape_fits && c.segment < static_cast<int>(params.shape_fits->fits.size())
+                                           ? &params.shape_fits->fits[c.segment]
+                                           : nullptr,
+                                       is_target[c.segment] != 0,
+                                       max_into[c.segment],
+                                       max_out[c.segment],
+                                       pairs_into[c.segment],
+                                       steps[c.segment],
+                                       picks[c.toward].free,
+                                       out.front().rank,
+                                       static_cast<int>(targets.size()),
+                                       static_cast<int>(out.size()),
+                                       highest,
+                                       from_toward != p_of.end() ? from_toward->second : 0.0,
+                                       log_free_weighted[c.segment]};
+    c.features = pick_features::featuresOf(view);
   }
   if (const BlockingModel* ranker = params.model->pickRanker()) {
     for (LikelyPick& c : out) c.score = c.rank = ranker->probability(c.features);

@@ -1,7 +1,8 @@
 #pragma once
 // One candidate blocking pair, measured once: what the thresholds and a learned judge of
-// blocking.cpp both look at, and the features the judge takes.
+// blocking.cpp both look at (the judge's own measurements of it: pair_features.h).
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -40,6 +41,12 @@ struct PairCheck {
 // How near (m) one fitted shape may come beside another, at its top's height, and still be
 // worth the judge's look.
 constexpr double kShapesNear = 0.015;
+// One fitted shape above another: the truth's own 2 mm, a shape beside the other counted as
+// up at its height within 1 cm of its top.
+constexpr double kShapeMargin = 0.002;
+constexpr double kShapeElevated = 0.01;
+
+inline double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
 
 // The lift corridor: the blocked segment's footprint extruded upwards above its top. A
 // segment nothing of which is seen has no top of its own: whatever is seen over its
@@ -64,11 +71,6 @@ struct Alone {
   std::array<double, 3> class_sides{};   // its class's size, shortest first; zeros when not listed
 };
 std::vector<Alone> measureAlone(const Segments& segments, const BlockingParams& params);
-
-// The judge's inputs, in the order of blockingFeatureNames(), for blocker j and blocked i;
-// `alone` is what measureAlone() found of each segment.
-std::vector<double> featuresOf(const PairCheck& c, int j, int i, const Segments& segments, const std::vector<Alone>& alone,
-                               const BlockingParams& params);
 
 // Throw std::invalid_argument when a graph edge, or segment i, names no segment.
 void checkIndices(const Segments& segments, const OcclusionGraph& graph);

@@ -76,15 +76,29 @@ BoostedTrees treesOf(const nlohmann::json& j, const std::string& path, const std
   return trees;
 }
 
+// A model's inputs are found by name; its "feature_schema" says what the names meant when it
+// was trained, which must be what they mean to this pilepick (`schema`).
+void checkSchema(const nlohmann::json& j, const std::string& path, const std::string& where, int schema, const char* kind) {
+  const std::string field = where + "feature_schema";
+  if (!j.contains("feature_schema"))
+    throw InputError(path, field, std::string("missing, so what its ") + kind + " features meant is unknown; train it again");
+  const nlohmann::json& v = j["feature_schema"];
+  if (!v.is_number_integer()) throw InputError(path, field, "must be an integer");
+  if (v.get<long long>() != schema)
+    throw InputError(path, field, std::to_string(v.get<long long>()) + ", but this pilepick computes the " + kind +
+                                      " features of schema " + std::to_string(schema) + "; train it again");
+}
+
 // The model held by object `j` (the whole file, or its "pick_ranker"), over features that
-// must be among `names`; `where` prefixes its fields in errors.
+// must be among `names`, of feature schema `schema`; `where` prefixes its fields in errors.
 BlockingModel modelOf(const nlohmann::json& j, const std::string& path, const std::string& where,
-                      const std::vector<std::string>& names, const char* kind) {
+                      const std::vector<std::string>& names, int schema, const char* kind) {
   if (!j.is_object()) throw InputError(path, where, "expected an object");
   const std::string format = j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
   if (format != kFormat && format != kFormatMembers && format != kFormatTrees)
     throw InputError(path, where + "format", std::string("expected \"") + kFormat + "\", \"" + kFormatMembers + "\" or \"" +
                                                  kFormatTrees + "\"");
+  checkSchema(j, path, where, schema, kind);
   if (!j.contains("features") || !j["features"].is_array()) throw InputError(path, where + "features", "missing");
   std::vector<std::string> features;
   for (const auto& f : j["features"]) {
@@ -154,8 +168,11 @@ nlohmann::json nodesOf(const RegressionTree& t) {
 }
 
 // A model's file but for a tree model's trees, which saveBlockingModel lays out one per line.
-nlohmann::json headOf(const BlockingModel& model) {
-  nlohmann::json j = {{"features", model.features()}, {"mean", listOf(model.mean())}, {"scale", listOf(model.scale())}};
+nlohmann::json headOf(const BlockingModel& model, int schema) {
+  nlohmann::json j = {{"feature_schema", schema},
+                      {"features", model.features()},
+                      {"mean", listOf(model.mean())},
+                      {"scale", listOf(model.scale())}};
   if (model.usefulExponent()) j["useful_exponent"] = *model.usefulExponent();
   if (const BoostedTrees* trees = model.trees()) {
     j["format"] = kFormatTrees;
@@ -177,8 +194,9 @@ nlohmann::json headOf(const BlockingModel& model) {
 BlockingModel loadBlockingModel(const std::string& path) {
   const nlohmann::json j = nlohmann::json::parse(readWholeFile(path), nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path, "", "not JSON");
-  BlockingModel model = modelOf(j, path, "", blockingFeatureNames(), "pair");
-  if (j.contains("pick_ranker")) model.setPickRanker(modelOf(j["pick_ranker"], path, "pick_ranker.", pickFeatureNames(), "pick"));
+  BlockingModel model = modelOf(j, path, "", blockingFeatureNames(), kBlockingFeatureSchema, "pair");
+  if (j.contains("pick_ranker"))
+    model.setPickRanker(modelOf(j["pick_ranker"], path, "pick_ranker.", pickFeatureNames(), kPickFeatureSchema, "pick"));
   return model;
 }
 
@@ -191,11 +209,11 @@ void saveBlockingModel(const BlockingModel& model, const std::string& path) {
     return "[" + list + "\n ]";
   };
   const std::string own = "@trees@", ranker_own = "@pick_ranker.trees@";
-  nlohmann::json j = headOf(model);
+  nlohmann::json j = headOf(model, kBlockingFeatureSchema);
   if (model.trees()) j["trees"] = own;
   const BlockingModel* ranker = model.pickRanker();
   if (ranker) {
-    j["pick_ranker"] = headOf(*ranker);
+    j["pick_ranker"] = headOf(*ranker, kPickFeatureSchema);
     if (ranker->trees()) j["pick_ranker"]["trees"] = ranker_own;
   }
   std::string text = j.dump(1);

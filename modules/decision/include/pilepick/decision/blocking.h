@@ -70,6 +70,12 @@ struct BlockingPair {
 /// \brief The names of BlockingPair::features, in order.
 const std::vector<std::string>& blockingFeatureNames();
 
+/// \brief The version of what the names of blockingFeatureNames() mean. A judge file carries
+/// the version it was trained under and is refused under another, since a measurement may
+/// change its meaning and keep its name. Raised when one does; a measurement added needs no
+/// new version, since a judge picks its inputs by name (BlockingModel::readFrom).
+constexpr int kBlockingFeatureSchema = 1;
+
 /// \brief Every candidate pair of the frame, by blocked segment, then blocker. Throws
 /// std::invalid_argument when a graph edge names no segment.
 std::vector<BlockingPair> blockingCandidates(const Segments& segments, const OcclusionGraph& graph,

@@ -29,6 +29,10 @@ struct LikelyPick {
 /// \brief The names of LikelyPick::features, in order.
 const std::vector<std::string>& pickFeatureNames();
 
+/// \brief The version of what the names of pickFeatureNames() mean, as kBlockingFeatureSchema
+/// is for the pairs': a pick ranker trained under another is refused.
+constexpr int kPickFeatureSchema = 1;
+
 /// \brief The targets and every segment with a chain of candidate pairs into one of them, by
 /// rank, highest first (ties: a target, then the lower index). The targets are every segment
 /// of the wanted class: any of them is what the robot came for. Requires `params.model` and
