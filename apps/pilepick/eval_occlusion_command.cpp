@@ -31,16 +31,13 @@ void addEvalOcclusion(CLI::App& app) {
   cmd->add_option("--out", args->out, "Folder for occlusion_eval.json and occlusion_eval.md")->required();
   cmd->callback([args] {
     std::vector<std::pair<std::string, OcclusionTally>> runs;
-    std::string json = "[\n";
     for (const std::string& s : args->segmenters) {
       OcclusionEvalJob job = args->job;
       job.segmenter = s;
       runs.emplace_back(s, evaluateOcclusion(job));
-      json += (runs.size() > 1 ? ",\n" : "") + occlusionJson(runs.back().second, s);
     }
-    json += "]\n";
     const std::string md = occlusionMarkdown(runs);
-    writeFileAtomically(std::filesystem::path(args->out) / "occlusion_eval.json", json);
+    writeFileAtomically(std::filesystem::path(args->out) / "occlusion_eval.json", occlusionJson(runs));
     writeFileAtomically(std::filesystem::path(args->out) / "occlusion_eval.md", md);
     std::cout << md;
   });

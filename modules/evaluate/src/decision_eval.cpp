@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "percent.h"
 
 namespace pilepick {
@@ -32,29 +34,34 @@ DecisionTally& DecisionTally::operator+=(const DecisionTally& o) {
 double rate(int a, int b) { return b ? static_cast<double>(a) / b : 1.0; }
 
 std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "[\n";
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const DecisionTally& t = runs[k].second;
-    s << " {\"segmenter\": \"" << runs[k].first << "\", \"piles\": " << t.piles
-      << ", \"finds_target\": " << rate(t.found_visible, t.target_visible)
-      << ", \"finds_target_visible10\": " << rate(t.found_visible10, t.target_visible10)
-      << ", \"correct_object_to_pick\": " << rate(t.correct_pick, t.piles)
-      << ", \"false_sweeps\": " << rate(t.sweeps_when_visible, t.target_visible)
-      << ", \"sweeps_when_hidden\": " << rate(t.sweeps_when_hidden, t.hidden_piles)
-      << ", \"ltd_exact\": " << rate(t.ltd_exact, t.ltd_scored)
-      << ", \"valid_grasp_top3\": " << rate(t.valid_top3, t.grasps) << ", \"no_grasp\": " << rate(t.no_grasp, t.piles)
-      << ", \"counts\": {\"target_visible\": "
-      << t.target_visible << ", \"found_visible\": " << t.found_visible << ", \"target_visible10\": " << t.target_visible10
-      << ", \"found_visible10\": " << t.found_visible10 << ", \"correct_pick\": " << t.correct_pick
-      << ", \"sweeps_when_visible\": " << t.sweeps_when_visible << ", \"hidden_piles\": " << t.hidden_piles
-      << ", \"sweeps_when_hidden\": " << t.sweeps_when_hidden << ", \"ltd_scored\": " << t.ltd_scored
-      << ", \"ltd_exact\": " << t.ltd_exact << ", \"grasps\": " << t.grasps << ", \"valid_top3\": " << t.valid_top3
-      << ", \"no_grasp\": " << t.no_grasp << "}}" << (k + 1 < runs.size() ? "," : "") << "\n";
-  }
-  s << "]\n";
-  return s.str();
+  // Ordered: the rates first, in the markdown table's order, then the counts they come from.
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& [segmenter, t] : runs)
+    out.push_back({{"segmenter", segmenter},
+                   {"piles", t.piles},
+                   {"finds_target", rate(t.found_visible, t.target_visible)},
+                   {"finds_target_visible10", rate(t.found_visible10, t.target_visible10)},
+                   {"correct_object_to_pick", rate(t.correct_pick, t.piles)},
+                   {"false_sweeps", rate(t.sweeps_when_visible, t.target_visible)},
+                   {"sweeps_when_hidden", rate(t.sweeps_when_hidden, t.hidden_piles)},
+                   {"ltd_exact", rate(t.ltd_exact, t.ltd_scored)},
+                   {"valid_grasp_top3", rate(t.valid_top3, t.grasps)},
+                   {"no_grasp", rate(t.no_grasp, t.piles)},
+                   {"counts",
+                    {{"target_visible", t.target_visible},
+                     {"found_visible", t.found_visible},
+                     {"target_visible10", t.target_visible10},
+                     {"found_visible10", t.found_visible10},
+                     {"correct_pick", t.correct_pick},
+                     {"sweeps_when_visible", t.sweeps_when_visible},
+                     {"hidden_piles", t.hidden_piles},
+                     {"sweeps_when_hidden", t.sweeps_when_hidden},
+                     {"ltd_scored", t.ltd_scored},
+                     {"ltd_exact", t.ltd_exact},
+                     {"grasps", t.grasps},
+                     {"valid_top3", t.valid_top3},
+                     {"no_grasp", t.no_grasp}}}});
+  return out.dump(1) + "\n";
 }
 
 std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTally>>& runs) {

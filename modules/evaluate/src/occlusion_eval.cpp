@@ -4,6 +4,8 @@
 #include <sstream>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "percent.h"
 
 namespace pilepick {
@@ -53,16 +55,24 @@ OcclusionTally scoreOcclusion(const OcclusionGraph& predicted, const OcclusionGr
   return t;
 }
 
-std::string occlusionJson(const OcclusionTally& t, const std::string& label) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "{\n \"run\": \"" << label << "\",\n \"images\": " << t.images << ",\n \"edge_precision\": " << t.precision()
-    << ",\n \"edge_recall\": " << t.recall() << ",\n \"top_of_pile_accuracy\": " << t.topAccuracy()
-    << ",\n \"predicted_edges\": " << t.predicted_edges << ",\n \"correct_edges\": " << t.correct_edges
-    << ",\n \"true_edges\": " << t.true_edges << ",\n \"recalled_edges\": " << t.recalled_edges
-    << ",\n \"predicted_uncovered\": " << t.predicted_uncovered << ",\n \"correct_uncovered\": " << t.correct_uncovered
-    << ",\n \"overlap_pixels\": " << t.overlap_pixels << ",\n \"overlap_ownership\": " << t.ownership() << "\n}\n";
-  return s.str();
+std::string occlusionJson(const std::vector<std::pair<std::string, OcclusionTally>>& runs) {
+  // Ordered: a run's counts follow its rates, as the markdown table reads.
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& [label, t] : runs)
+    out.push_back({{"run", label},
+                   {"images", t.images},
+                   {"edge_precision", t.precision()},
+                   {"edge_recall", t.recall()},
+                   {"top_of_pile_accuracy", t.topAccuracy()},
+                   {"predicted_edges", t.predicted_edges},
+                   {"correct_edges", t.correct_edges},
+                   {"true_edges", t.true_edges},
+                   {"recalled_edges", t.recalled_edges},
+                   {"predicted_uncovered", t.predicted_uncovered},
+                   {"correct_uncovered", t.correct_uncovered},
+                   {"overlap_pixels", t.overlap_pixels},
+                   {"overlap_ownership", t.ownership()}});
+  return out.dump(1) + "\n";
 }
 
 std::string occlusionMarkdown(const std::vector<std::pair<std::string, OcclusionTally>>& runs) {

@@ -3,6 +3,7 @@
 /// \brief Scoring predicted occlusion graphs against the renderer's truth: edge precision
 /// and recall, and top-of-pile accuracy (is an object named uncovered really uncovered).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pilepick/core/occlusion_graph.h"
@@ -33,8 +34,8 @@ struct OcclusionTally {
 /// keep their edges, which count as missed.
 OcclusionTally scoreOcclusion(const OcclusionGraph& predicted, const OcclusionGraph& truth, const std::vector<int>& match);
 
-/// \brief The tally as JSON, with `label` naming the run.
-std::string occlusionJson(const OcclusionTally& tally, const std::string& label);
+/// \brief The tallies of several runs as a JSON list, each with its label as "run".
+std::string occlusionJson(const std::vector<std::pair<std::string, OcclusionTally>>& runs);
 
 /// \brief Markdown table rows for several runs side by side.
 std::string occlusionMarkdown(const std::vector<std::pair<std::string, OcclusionTally>>& runs);
