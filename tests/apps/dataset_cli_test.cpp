@@ -61,6 +61,7 @@ TEST(DatasetCli, BopFieldsAreConsistentAndCocoRleDecodesToTheMasks) {
     for (const char* key : {"segmentation", "visible_mask", "bbox", "visible_bbox", "area", "visible_area",
                             "occluded_rate", "category_id", "iscrowd", "ignore"})
       ASSERT_TRUE(a.contains(key)) << key;
+    EXPECT_EQ(a["iscrowd"], a["ignore"]);  // COCO's tools ignore what pilepick ignores
     const json& im = images.at(a["image_id"].get<long>());
     ASSERT_TRUE(fs::exists(out / im["depth_file_name"].get<std::string>()));
     const fs::path scene = out / fs::path(im["file_name"].get<std::string>()).parent_path().parent_path();

@@ -88,7 +88,9 @@ std::string writeBopScene(const std::filesystem::path& dir, const std::string& r
                              {"area", a.px_count_all},
                              {"visible_area", a.px_count_visib},
                              {"occluded_rate", 1.0 - a.visib_fract},
-                             {"iscrowd", 0},
+                             // COCO's evaluator takes what to ignore from iscrowd alone: an
+                             // ignored object is a crowd region there, so it scores as pilepick does.
+                             {"iscrowd", a.ignore ? 1 : 0},
                              {"ignore", a.ignore ? 1 : 0},
                              {"scene_gt_index", k}});
     }

@@ -22,7 +22,7 @@ struct ObjectAnnotation {
   std::size_t px_count_visib = 0;         ///< visible mask pixels
   PixelBox bbox_obj, bbox_visib;
   double visib_fract = 0;                 ///< px_count_visib / px_count_all (0 when not in view)
-  bool ignore = false;                    ///< visible part below the dataset's minimum
+  bool ignore = false;                    ///< visible part below the dataset's minimum (COCO: a crowd region)
   Eigen::Isometry3d camera_T_object = Eigen::Isometry3d::Identity();
 };
 
