@@ -4,7 +4,9 @@ find_package(PCL REQUIRED COMPONENTS common io)
 find_package(nlohmann_json 3 REQUIRED)
 
 pilepick_test(cli_test render_cli_test.cpp bad_input_cli_test.cpp pile_cli_test.cpp dataset_cli_test.cpp segment_cli_test.cpp perceive_cli_test.cpp decide_cli_test.cpp)
-target_link_libraries(cli_test PRIVATE pilepick::viz pilepick::scene pilepick::core nlohmann_json::nlohmann_json)
+# The segmenter and the renderer make the tests' own fixture model (fixture_model.h).
+target_link_libraries(cli_test PRIVATE pilepick::viz pilepick::scene pilepick::segment pilepick::sensor pilepick::core
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE PILEPICK_EXE="$<TARGET_FILE:pilepick>")
 add_dependencies(cli_test pilepick)
 

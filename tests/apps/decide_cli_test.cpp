@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "fixture_model.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
 #include "run_cli.h"
@@ -469,12 +470,12 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
   EXPECT_EQ(r4.exit_code, 2);
   EXPECT_NE(r4.err.find("no-such-model.pt: no such model file"), std::string::npos) << r4.err;
   EXPECT_FALSE(fs::exists(without));
-  const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + sourcePath("datasets/models/pick.pt"));
+  const std::string model = fixtureModel();
+  const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + model);
   ASSERT_EQ(r5.exit_code, 0) << r5.err;
   EXPECT_NE(readAll(with / "decisions_piles.jsonl").find("\"segmenter\":\"net\""), std::string::npos);
   // An ensemble of the model with itself averages to the model: the same records.
-  const std::string pick = sourcePath("datasets/models/pick.pt");
-  const auto [twice, r6] = run(lost, "twice", " --piles-from " + first.string() + " --model " + pick + "," + pick);
+  const auto [twice, r6] = run(lost, "twice", " --piles-from " + first.string() + " --model " + model + "," + model);
   ASSERT_EQ(r6.exit_code, 0) << r6.err;
   EXPECT_EQ(readAll(twice / "decisions_piles.jsonl"), readAll(with / "decisions_piles.jsonl"));
 
@@ -484,7 +485,7 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
       {" --blocking-model oracle", "'oracle' is not SEGMENTER=FILE"},
       {" --blocking-model oracle=" + (dir.path() / "missing.json").string(), "--blocking-model: oracle: file '"},
       {" --model " + (dir.path() / "missing.pt").string(), "--model: file '"},
-      {" --model " + sourcePath("datasets/models/pick.pt") + "," + (dir.path() / "second.pt").string(), "second.pt' does not exist"}};
+      {" --model " + model + "," + (dir.path() / "second.pt").string(), "second.pt' does not exist"}};
   for (const auto& [extra, message] : bad) {
     const auto [out, r] = run(judged, "bad", " --piles-from " + first.string() + extra);
     EXPECT_EQ(r.exit_code, 2) << extra;

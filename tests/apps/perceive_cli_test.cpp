@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "fixture_model.h"
 #include "pilepick/core/pcd_writer.h"
 #include "pilepick/core/rle.h"
 #include "run_cli.h"
@@ -157,7 +158,7 @@ TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
     const fs::path out = dir.path() / ("r" + reach);
     // A model without a seen head: the reach grows only masks that say nothing of what is seen.
     const CliResult r = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --model " +
-                                        sourcePath("datasets/models/pick.pt") + " --mask-reach " + reach + " --out " + out.string(),
+                                        fixtureModel() + " --mask-reach " + reach + " --out " + out.string(),
                                     dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     std::ifstream in(out / "segments.json");

@@ -8,10 +8,12 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "fixture_model.h"
 #include "mask_iou.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
+using pilepick::testing::fixtureModel;
 using pilepick::testing::maskIou;
 using pilepick::testing::TempDir;
 
@@ -22,15 +24,17 @@ Frame demoFrame() {
   return renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
 }
 
-std::string pickModel() { return pilepick::testing::sourcePath("datasets/models/pick.pt"); }
+// The model perception runs (kPerceptionModel): how an ensemble of one trained model at two
+// scales behaves is a property of a model that finds objects surely.
+std::string perceptionModel() { return pilepick::testing::sourcePath("datasets/models/pick-seen-px.pt"); }
 
-// pick.pt's weights behind another input size: the network is fully convolutional, so this
+// A model's weights behind another input size: the network is fully convolutional, so this
 // is a model that sees the same image at another scale.
-std::string pickAt(const TempDir& dir, int width, int height) {
-  net::CenterMaskNet m = net::loadModel(pickModel());
+std::string modelAt(const std::string& model, const TempDir& dir, int width, int height) {
+  net::CenterMaskNet m = net::loadModel(model);
   m->shape.input_width = width;
   m->shape.input_height = height;
-  const std::string path = (dir.path() / ("pick-" + std::to_string(width) + ".pt")).string();
+  const std::string path = (dir.path() / ("model-" + std::to_string(width) + ".pt")).string();
   net::saveModel(m, path);
   return path;
 }
@@ -48,8 +52,8 @@ double bestMatch(const Instance& i, const Instances& v) {
 // Averaging a model with itself changes nothing: the same instances, bit for bit.
 TEST(NetEnsemble, AModelTwiceIsThatModel) {
   const Frame f = demoFrame();
-  const Instances one = NetSegmenter(pickModel()).segment({&f.rgb, &f.depth, 0});
-  const Instances two = NetSegmenter(pickModel() + "," + pickModel()).segment({&f.rgb, &f.depth, 0});
+  const Instances one = NetSegmenter(fixtureModel()).segment({&f.rgb, &f.depth, 0});
+  const Instances two = NetSegmenter(fixtureModel() + "," + fixtureModel()).segment({&f.rgb, &f.depth, 0});
   ASSERT_GE(one.size(), 4u);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t k = 0; k < one.size(); ++k) {
@@ -67,7 +71,7 @@ TEST(NetEnsemble, AModelTwiceIsThatModel) {
 TEST(NetEnsemble, ModelsOfDifferentInputSizesAgreeWhicheverComesFirst) {
   TempDir dir;
   const Frame f = demoFrame();
-  const std::string small = pickModel(), large = pickAt(dir, 480, 360);
+  const std::string small = perceptionModel(), large = modelAt(small, dir, 480, 360);
   const Instances ab = NetSegmenter(small + "," + large).segment({&f.rgb, &f.depth, 0});
   const Instances ba = NetSegmenter(large + "," + small).segment({&f.rgb, &f.depth, 0});
   const Instances alone = NetSegmenter(large).segment({&f.rgb, &f.depth, 0});
@@ -87,15 +91,15 @@ TEST(NetEnsemble, ModelsOfDifferentInputSizesAgreeWhicheverComesFirst) {
 
 TEST(NetEnsemble, ModelsThatDisagreeOnInputOrClassesAreBadInput) {
   TempDir dir;
-  const std::string square = pickAt(dir, 320, 320);
-  NetShape fewer_classes = net::loadModel(pickModel())->shape;
+  const std::string square = modelAt(fixtureModel(), dir, 160, 160);
+  NetShape fewer_classes = net::loadModel(fixtureModel())->shape;
   fewer_classes.class_ids.pop_back();
   net::CenterMaskNet fewer(fewer_classes);
   const std::string fewer_path = (dir.path() / "fewer.pt").string();
   net::saveModel(fewer, fewer_path);
   for (const std::string& other : {square, fewer_path, (dir.path() / "missing.pt").string()}) {
     try {
-      NetSegmenter net(pickModel() + "," + other);
+      NetSegmenter net(fixtureModel() + "," + other);
       FAIL() << other;
     } catch (const InputError& e) {
       // Either the ensemble or the file that is no model is named.

@@ -9,10 +9,12 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/trainer.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "fixture_model.h"
 #include "mask_iou.h"
 #include "temp_dir.h"
 
 using namespace pilepick;
+using pilepick::testing::fixtureModel;
 using pilepick::testing::maskIou;
 using pilepick::testing::TempDir;
 
@@ -48,14 +50,7 @@ NetDecode wantedFarBelow() {
 }
 
 // The demo scene rendered and shrunk to the tiny network's input (or another size).
-TrainSample demoSample(int width = 128, int height = 96) {
-  const Frame& f = demoFrame();
-  TrainSample t;
-  t.rgb = resizeRgb(f.rgb, width, height);
-  t.depth = resizeDepth(f.depth, width, height);
-  for (const auto& o : f.objects) t.objects.push_back({o.class_id, resizeMask(o.full, width, height)});
-  return t;
-}
+TrainSample demoSample(int width = 128, int height = 96) { return pilepick::testing::demoTrainSample(demoFrame(), width, height); }
 
 // Fifteen epochs of the tiny network on four copies of the demo frame.
 TrainSettings tinyTraining() {
@@ -259,7 +254,7 @@ TEST(Net, MirrorAverageIsMirrorSymmetric) {
     NetDecode d;
     d.score_threshold = 0.1f;
     d.views = views;
-    NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), d);
+    NetSegmenter net(fixtureModel(), d);
     // At the network's input size, so that no resampling breaks the symmetry.
     const Image<std::uint8_t> rgb = resizeRgb(f.rgb, net.shape().input_width, net.shape().input_height), rgb_m = mirrored(rgb);
     const Image<float> depth = resizeDepth(f.depth, net.shape().input_width, net.shape().input_height), depth_m = mirrored(depth);
@@ -274,28 +269,35 @@ TEST(Net, MirrorAverageIsMirrorSymmetric) {
   }
   NetDecode three;
   three.views = 3;
-  EXPECT_THROW(NetSegmenter(pilepick::testing::sourcePath("datasets/models/full.pt"), three), std::invalid_argument);
+  EXPECT_THROW(NetSegmenter(fixtureModel(), three), std::invalid_argument);
 }
 
+// A mask cut low carries its sure part: inside it, and to the pixel the mask that a cut at
+// the sure threshold gives. Cut at the sure threshold itself, the whole mask is sure.
 TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
   const Frame& f = demoFrame();
-  NetDecode low;
-  low.mask_threshold = 0.2f;
-  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/full.pt"), low);
-  const Instances a = net.segment({&f.rgb, &f.depth, 0});
+  // Repeats kept: masks cut lower overlap more, and the two cuts are to hold the same detections.
+  NetDecode plain_decode;
+  plain_decode.mask_nms_iou = 1;
+  NetDecode low = plain_decode;
+  low.mask_threshold = 0.05f;
+  const Instances a = NetSegmenter(fixtureModel(), low).segment({&f.rgb, &f.depth, 0});
+  const Instances plain = NetSegmenter(fixtureModel(), plain_decode).segment({&f.rgb, &f.depth, 0});
   ASSERT_GE(a.size(), 4u);
-  for (const Instance& i : a) {
-    ASSERT_EQ(i.sure.width, i.full.width);
-    ASSERT_EQ(i.sure.height, i.full.height);
+  ASSERT_EQ(a.size(), plain.size());
+  std::size_t full = 0, sure = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].sure.width, a[k].full.width);
+    ASSERT_EQ(a[k].sure.height, a[k].full.height);
     std::size_t outside = 0;
-    for (std::size_t p = 0; p < i.full.pixels(); ++p) outside += i.sure.data[p] && !i.full.data[p];
-    EXPECT_EQ(outside, 0u);
-    EXPECT_LT(countPixels(i.sure), countPixels(i.full));
-    EXPECT_GT(countPixels(i.sure), countPixels(i.full) / 2);
+    for (std::size_t p = 0; p < a[k].full.pixels(); ++p) outside += a[k].sure.data[p] && !a[k].full.data[p];
+    EXPECT_EQ(outside, 0u) << "instance " << k;
+    EXPECT_EQ(a[k].sure.data, plain[k].full.data) << "instance " << k;
+    EXPECT_TRUE(plain[k].sure.empty()) << "instance " << k;
+    full += countPixels(a[k].full);
+    sure += countPixels(a[k].sure);
   }
-  // Cut at the sure threshold itself, the whole mask is sure: no separate part.
-  NetSegmenter plain(pilepick::testing::sourcePath("datasets/models/full.pt"), NetDecode{});
-  for (const Instance& i : plain.segment({&f.rgb, &f.depth, 0})) EXPECT_TRUE(i.sure.empty());
+  EXPECT_LT(sure, full);  // the low cut reaches further
 }
 
 // A wanted class is kept down to its own lower score, and nothing else changes: the same
@@ -303,12 +305,12 @@ TEST(Net, AMaskCutLowCarriesTheSurePartCutAtTheSureThreshold) {
 TEST(Net, AWantedClassIsKeptDownToItsOwnScoreAndNothingElseChanges) {
   const Frame& f = demoFrame();
   const NetDecode d = wantedFarBelow();
-  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
+  NetSegmenter net(fixtureModel(), d);
   const Instances strong = net.segment({&f.rgb, &f.depth, 0});
   // A class the strong detections lack but a 0.2 threshold finds.
   NetDecode all = d;
   all.score_threshold = 0.2f;
-  const Instances faint = NetSegmenter(pilepick::testing::sourcePath("datasets/models/pick.pt"), all).segment({&f.rgb, &f.depth, 0});
+  const Instances faint = NetSegmenter(fixtureModel(), all).segment({&f.rgb, &f.depth, 0});
   auto has = [](const Instances& v, int c) { return std::any_of(v.begin(), v.end(), [&](const Instance& i) { return i.class_id == c; }); };
   int wanted = 0;
   for (const Instance& i : faint)
@@ -342,7 +344,7 @@ TEST(Net, DecodingOnePassAgainGivesWhatASecondRunGives) {
   const Frame& f = demoFrame();
   NetDecode d = wantedFarBelow();
   d.wanted_first_below = 0.7f;
-  NetSegmenter net(pilepick::testing::sourcePath("datasets/models/pick.pt"), d);
+  NetSegmenter net(fixtureModel(), d);
   const auto pass = net.forward({&f.rgb, &f.depth, 0});
   std::vector<int> wanted = {0};
   for (const ObjectClass& c : demoCatalog().classes()) wanted.push_back(c.id);
