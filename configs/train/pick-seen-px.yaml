@@ -16,6 +16,6 @@ seed: 5
 seen_head: true
 seen_head_only: true
 seen_pixels: true
-init: datasets/models/pick-seen.pt
+init: data/models/pick-seen.pt  # configs/train/pick-seen.yaml makes it
 model: datasets/models/pick-seen-px.pt
 checkpoint: data/checkpoints/pick-seen-px.pt

@@ -1,7 +1,8 @@
 # pick.pt with a seen head: the part of each object the camera sees, learned beside the
 # frozen detector and full masks, on 3000 crowded piles pick.pt never saw (so the head
 # learns on features as perception meets them). Fusion takes the seen masks as each
-# object's own surface; the model perception runs (README, "A seen head"). Make the data first:
+# object's own surface (README, "A seen head"). Not kept: the start of pick-seen-px.pt, the
+# model perception runs. Make the data first:
 #   pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3
 name: pick-seen
 dataset: [data/crowded-train-3/coco_train.json]
@@ -17,5 +18,5 @@ seed: 4
 seen_head: true
 seen_head_only: true
 init: datasets/models/pick.pt
-model: datasets/models/pick-seen.pt
+model: data/models/pick-seen.pt
 checkpoint: data/checkpoints/pick-seen.pt
