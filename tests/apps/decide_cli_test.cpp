@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "fixture_model.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
 #include "run_cli.h"
@@ -487,12 +488,12 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
   EXPECT_EQ(r4.exit_code, 2);
   EXPECT_NE(r4.err.find("no-such-model.pt: no such model file"), std::string::npos) << r4.err;
   EXPECT_FALSE(fs::exists(without));
-  const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + sourcePath("datasets/models/pick.pt"));
+  const std::string model = fixtureModel();
+  const auto [with, r5] = run(lost, "with", " --piles-from " + first.string() + " --model " + model);
   ASSERT_EQ(r5.exit_code, 0) << r5.err;
   EXPECT_NE(readAll(with / "decisions_piles.jsonl").find("\"segmenter\":\"net\""), std::string::npos);
   // An ensemble of the model with itself averages to the model: the same records.
-  const std::string pick = sourcePath("datasets/models/pick.pt");
-  const auto [twice, r6] = run(lost, "twice", " --piles-from " + first.string() + " --model " + pick + "," + pick);
+  const auto [twice, r6] = run(lost, "twice", " --piles-from " + first.string() + " --model " + model + "," + model);
   ASSERT_EQ(r6.exit_code, 0) << r6.err;
   EXPECT_EQ(readAll(twice / "decisions_piles.jsonl"), readAll(with / "decisions_piles.jsonl"));
 
@@ -502,7 +503,7 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
       {" --blocking-model oracle", "'oracle' is not SEGMENTER=FILE"},
       {" --blocking-model oracle=" + (dir.path() / "missing.json").string(), "--blocking-model: oracle: file '"},
       {" --model " + (dir.path() / "missing.pt").string(), "--model: file '"},
-      {" --model " + sourcePath("datasets/models/pick.pt") + "," + (dir.path() / "second.pt").string(), "second.pt' does not exist"}};
+      {" --model " + model + "," + (dir.path() / "second.pt").string(), "second.pt' does not exist"}};
   for (const auto& [extra, message] : bad) {
     const auto [out, r] = run(judged, "bad", " --piles-from " + first.string() + extra);
     EXPECT_EQ(r.exit_code, 2) << extra;
@@ -641,7 +642,7 @@ TEST(TrainBlockingCli, BoostedTreesAreAJudgeToo) {
   EXPECT_NE(load(dir.path() / "root" / "decision.json").dump().find("the latter ^ 0.50"), std::string::npos);
 
   // A tree whose split sends a row back to its root.
-  const std::string loop = R"({"format": "pilepick blocking model 3", "features": ["occlusion"], "mean": [0], "scale": [1],
+  const std::string loop = R"({"format": "pilepick blocking model 3", "feature_schema": 1, "features": ["occlusion"], "mean": [0], "scale": [1],
     "base": 0, "trees": [[[0, 0.5, 0, 2], [1], [-1]]]})";
   const fs::path out = dir.path() / "bad";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("loop.json", loop) + " --out " + out.string(), dir);
@@ -747,20 +748,56 @@ TEST(TrainBlockingCli, BadTablesAndModelsAreRejectedWithOneLine) {
   EXPECT_NE(r.err.find("bad.json: format"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // A model that takes a feature nobody computes.
-  const std::string unknown = R"({"format": "pilepick blocking model 1", "features": ["occlusion", "x_ray"], "hidden": 0,
+  const std::string unknown = R"({"format": "pilepick blocking model 1", "feature_schema": 1, "features": ["occlusion", "x_ray"], "hidden": 0,
     "mean": [0, 0], "scale": [1, 1], "w1": [], "b1": [], "w2": [1, 1], "b2": 0})";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("unknown.json", unknown) + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown.json: features: takes x_ray"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // A judge of two perceptrons whose second has too few weights.
-  const std::string short_member = R"({"format": "pilepick blocking model 2", "features": ["occlusion", "depth_gap"],
+  const std::string short_member = R"({"format": "pilepick blocking model 2", "feature_schema": 1, "features": ["occlusion", "depth_gap"],
     "mean": [0, 0], "scale": [1, 1], "members": [{"hidden": 0, "w1": [], "b1": [], "w2": [1, 1], "b2": 0},
     {"hidden": 0, "w1": [], "b1": [], "w2": [1], "b2": 0}]})";
   r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("short.json", short_member) + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("short.json: members[1].w2: expected a list of 2 numbers"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A judge says what its features meant when it was trained: one of another feature schema,
+// or one that does not say, is refused rather than misread.
+TEST(TrainBlockingCli, AJudgeOfAnotherFeatureSchemaIsRejectedWithOneLine) {
+  const TempDir dir;
+  const json judge = load(sourcePath("datasets/models/blocking-net.json"));
+  ASSERT_EQ(judge["feature_schema"], 1);
+  ASSERT_EQ(judge["pick_ranker"]["feature_schema"], 1);
+  const fs::path out = dir.path() / "d";
+  auto rejects = [&](const json& j, const std::string& name, const std::string& what) {
+    const CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write(name, j.dump()) +
+                                        " --out " + out.string(),
+                                    dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(name + ": " + what), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  };
+  json newer = judge;
+  newer["feature_schema"] = 2;
+  rejects(newer, "newer.json", "feature_schema: 2, but this pilepick computes the pair features of schema 1; train it again");
+  json unsaid = judge;
+  unsaid.erase("feature_schema");
+  rejects(unsaid, "unsaid.json", "feature_schema: missing");
+  json text = judge;
+  text["feature_schema"] = "1";
+  rejects(text, "text.json", "feature_schema: must be an integer");
+  json ranker = judge;
+  ranker["pick_ranker"]["feature_schema"] = 0;
+  rejects(ranker, "ranker.json", "pick_ranker.feature_schema: 0, but this pilepick computes the pick features of schema 1");
+  // The committed judge itself decides.
+  const CliResult r = runPilepick("decide " + kDemo + " --target bowl --blocking-model " + dir.write("same.json", judge.dump()) +
+                                      " --out " + out.string(),
+                                  dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 // The candidate picks of records train a pick ranker, which travels in the judge's file and
@@ -778,6 +815,7 @@ TEST(TrainPicksCli, RecordsTrainARankerThatTheJudgeCarriesIntoTheDecisions) {
   const json saved = load(judge), original = load(judge_in);
   ASSERT_TRUE(saved.contains("pick_ranker"));
   EXPECT_EQ(saved["pick_ranker"]["hidden"], 0);
+  EXPECT_EQ(saved["pick_ranker"]["feature_schema"], 1);
   EXPECT_EQ(saved["pick_ranker"]["features"].size(), saved["pick_ranker"]["w2"].size());
   json without = saved;
   without.erase("pick_ranker");
