@@ -4,7 +4,8 @@
 # simulated pile (out/pile/), generates the smoke dataset with its statistics
 # (out/smoke/), segments the default scene with the trained model (out/segment/),
 # perceives it with the learned masks (out/perceive/: 3D segments, occlusion graph,
-# OctoMap) and decides how to fetch the bowl (out/decide/).
+# OctoMap), decides how to fetch the bowl (out/decide/) and plans the gripper's
+# collision-free motion for that decision (out/plan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -20,5 +21,7 @@ $pilepick dataset stats out/smoke
 $pilepick segment datasets/scenes/demo.yaml --out out/segment
 $pilepick perceive datasets/scenes/demo.yaml --segmenter net --out out/perceive
 $pilepick decide --perception out/perceive --target bowl --out out/decide
+$pilepick plan --perception out/perceive --target bowl --out out/plan
 echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html, out/segment/overlays/0.png,"
-echo "     out/perceive/overlay.png (octovis out/perceive/occupancy.ot) and out/decide/decision.png"
+echo "     out/perceive/overlay.png (octovis out/perceive/occupancy.ot), out/decide/decision.png"
+echo "     and out/plan/plan.png (out/plan/path.ply in MeshLab or Open3D)"

@@ -1,5 +1,7 @@
 #include "pilepick/evaluate/decision_eval.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,9 @@ namespace pilepick {
 namespace {
 
 std::string pct(int a, int b) { return percent(rate(a, b)) + " (" + std::to_string(a) + "/" + std::to_string(b) + ")"; }
+
+// For rates of what should not happen: none of none is no rate at all.
+std::string pctOfSome(int a, int b) { return b ? pct(a, b) : "— (0/0)"; }
 
 }  // namespace
 
@@ -28,10 +33,23 @@ DecisionTally& DecisionTally::operator+=(const DecisionTally& o) {
   grasps += o.grasps;
   valid_top3 += o.valid_top3;
   no_grasp += o.no_grasp;
+  plans_asked += o.plans_asked;
+  plans_found += o.plans_found;
+  grasp_paths += o.grasp_paths;
+  grasp_paths_touching += o.grasp_paths_touching;
+  sweep_paths += o.sweep_paths;
+  sweep_paths_touching += o.sweep_paths_touching;
+  planning_seconds.insert(planning_seconds.end(), o.planning_seconds.begin(), o.planning_seconds.end());
   return *this;
 }
 
 double rate(int a, int b) { return b ? static_cast<double>(a) / b : 1.0; }
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, static_cast<std::size_t>(p * (values.size() - 1) + 0.5))];
+}
 
 std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
   // Ordered: the rates first, in the markdown table's order, then the counts they come from.
@@ -47,6 +65,11 @@ std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>
                    {"ltd_exact", rate(t.ltd_exact, t.ltd_scored)},
                    {"valid_grasp_top3", rate(t.valid_top3, t.grasps)},
                    {"no_grasp", rate(t.no_grasp, t.piles)},
+                   {"plan_found", rate(t.plans_found, t.plans_asked)},
+                   {"grasp_paths_touching", rate(t.grasp_paths_touching, t.grasp_paths)},
+                   {"sweep_paths_touching", rate(t.sweep_paths_touching, t.sweep_paths)},
+                   {"planning_ms_median", 1000 * percentile(t.planning_seconds, 0.5)},
+                   {"planning_ms_p95", 1000 * percentile(t.planning_seconds, 0.95)},
                    {"counts",
                     {{"target_visible", t.target_visible},
                      {"found_visible", t.found_visible},
@@ -60,7 +83,13 @@ std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>
                      {"ltd_exact", t.ltd_exact},
                      {"grasps", t.grasps},
                      {"valid_top3", t.valid_top3},
-                     {"no_grasp", t.no_grasp}}}});
+                     {"no_grasp", t.no_grasp},
+                     {"plans_asked", t.plans_asked},
+                     {"plans_found", t.plans_found},
+                     {"grasp_paths", t.grasp_paths},
+                     {"grasp_paths_touching", t.grasp_paths_touching},
+                     {"sweep_paths", t.sweep_paths},
+                     {"sweep_paths_touching", t.sweep_paths_touching}}}});
   return out.dump(1) + "\n";
 }
 
@@ -84,6 +113,17 @@ std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTa
   row("false sweeps (target visible)", [](const DecisionTally& t) { return pct(t.sweeps_when_visible, t.target_visible); });
   row("sweeps when the target is hidden", [](const DecisionTally& t) { return pct(t.sweeps_when_hidden, t.hidden_piles); });
   row("picking order (LTD) exact", [](const DecisionTally& t) { return pct(t.ltd_exact, t.ltd_scored); });
+  row("a path planned for the grasp or sweep", [](const DecisionTally& t) { return pct(t.plans_found, t.plans_asked); });
+  row("planned grasp paths touching another true object or a fixture",
+      [](const DecisionTally& t) { return pctOfSome(t.grasp_paths_touching, t.grasp_paths); });
+  row("planned sweep paths touching a wall, the floor or the table",
+      [](const DecisionTally& t) { return pctOfSome(t.sweep_paths_touching, t.sweep_paths); });
+  row("planning time, median / 95th percentile", [](const DecisionTally& t) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.1f / %.1f ms", 1000 * percentile(t.planning_seconds, 0.5),
+                  1000 * percentile(t.planning_seconds, 0.95));
+    return std::string(b);
+  });
   return s.str();
 }
 

@@ -62,6 +62,16 @@ PathTruth checkPathOnTruth(const Path& path, const GripperModel& gripper, int gr
                            double spacing) {
   SampleGrid grid(0.02);
   for (std::size_t i = 0; i < objects.size(); ++i) grid.add(sampleSurface(objects[i], spacing), static_cast<int>(i));
+  // The carried object's true surface, moved with the tool from the grasp on.
+  const std::vector<Eigen::Vector3d> carried = grasped >= 0 && grasped < static_cast<int>(objects.size())
+                                                   ? sampleSurface(objects[grasped], 2 * spacing)
+                                                   : std::vector<Eigen::Vector3d>{};
+  Eigen::Isometry3d grasp_pose = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 1; k < path.waypoints.size(); ++k)
+    if (path.waypoints[k].holding) {
+      grasp_pose = path.waypoints[k - 1].pose;
+      break;
+    }
   const bool sweep = path.action == ActionKind::Sweep;
   PathTruth truth;
   const auto& wps = path.waypoints;
@@ -78,13 +88,22 @@ PathTruth checkPathOnTruth(const Path& path, const GripperModel& gripper, int gr
       Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
       tcp.translation() = p0 + u * (p1 - p0);
       tcp.linear() = q0.slerp(u, q1).toRotationMatrix();
-      std::vector<OrientedBox> boxes{gripper.palmBox(tcp), gripper.fingerBox(tcp, to.opening, +1),
-                                     gripper.fingerBox(tcp, to.opening, -1)};
-      if (to.holding) {
-        OrientedBox held = path.held_box;
-        held.center = tcp * path.held_box.center;
-        held.rotation = Eigen::Quaterniond(tcp.linear()) * path.held_box.rotation;
-        boxes.push_back(held);
+      const std::vector<OrientedBox> boxes{gripper.palmBox(tcp), gripper.fingerBox(tcp, to.opening, +1),
+                                           gripper.fingerBox(tcp, to.opening, -1)};
+      // Carried to the drop-off, the true object may not meet a fixture either (on the lift
+      // it rises along the walls it lay against).
+      if (to.holding && to.kind == WaypointKind::Transfer && !truth.touches) {
+        const Eigen::Isometry3d moved = tcp * grasp_pose.inverse();
+        for (const Eigen::Vector3d& p : carried) {
+          const Eigen::Vector3d q = moved * p;
+          if (std::none_of(fixtures.begin(), fixtures.end(), [&](const OrientedBox& f) { return f.contains(q); })) continue;
+          truth.touches = true;
+          truth.fixture = true;
+          truth.waypoint = static_cast<int>(k);
+          truth.what = "the carried object meets a fixture on the way to waypoint " + std::to_string(k) + " (transfer)";
+          break;
+        }
+        if (truth.touches) break;
       }
       for (const OrientedBox& b : boxes) {
         std::optional<int> hit;

@@ -12,6 +12,7 @@
 
 #include "pilepick/config/decision_eval_config.h"
 #include "pilepick/config/gripper_config.h"
+#include "pilepick/config/planner_config.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
@@ -19,6 +20,7 @@
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/decision/grasp_ways.h"
+#include "pilepick/evaluate/path_truth.h"
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
@@ -26,6 +28,8 @@
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
+#include "pilepick/pipeline/plan_job.h"
+#include "pilepick/planning/motion_planner.h"
 #include "pilepick/pipeline/truth_ablation.h"
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
@@ -141,7 +145,30 @@ int objectOf(const std::vector<int>& object_of, int s) {
 struct PileScore {
   DecisionTally tally;
   std::vector<std::string> grasp_failures;  // why each of the top three grasps fails, when none holds
+  Path path;                                // the planned motion of the action, if it moves
+  PathTruth truth;                          // what that path touches on the true shapes
 };
+
+// Whether a path was found and what it touches of the true shapes: for a grasp any object
+// but the grasped one, for a sweep the fixtures.
+void scorePath(const Pile& pile, const std::vector<int>& object_of, const Path& path, const GripperModel& gripper,
+               const PlanningSetup& setup, PileScore& score) {
+  DecisionTally& t = score.tally;
+  t.plans_asked = 1;
+  t.planning_seconds.push_back(path.stats.planning_time);
+  if (!path.found) return;
+  t.plans_found = 1;
+  std::vector<OrientedBox> fixtures;
+  for (const Fixture& f : setup.scene.fixtures) fixtures.push_back(f.box);
+  score.truth = checkPathOnTruth(path, gripper, objectOf(object_of, path.segment), pile.meshes, fixtures);
+  if (path.action == ActionKind::Grasp) {
+    t.grasp_paths = 1;
+    t.grasp_paths_touching = score.truth.touches;
+  } else {
+    t.sweep_paths = 1;
+    t.sweep_paths_touching = score.truth.touches;
+  }
+}
 
 PileScore scorePile(const Pile& pile, const std::vector<int>& object_of, const Decision& d, const GripperModel& gripper) {
   PileScore score;
@@ -261,13 +288,21 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
     edges.push_back({{"blocker", a}, {"blocked", b}, {"reason", toString(e.reason)}, {"dropped", e.cycle_broken},
                      {"true", real}, {"evidence", e.evidence}});
   }
+  // No times: the records are the same whatever the machine and its load.
+  nlohmann::json plan = nullptr;
+  if (d.action.kind != ActionKind::None)
+    plan = {{"found", score.path.found},
+            {"reason", score.path.reason},
+            {"waypoints", score.path.waypoints.size()},
+            {"touches", score.path.found ? nlohmann::json(score.truth.what) : nlohmann::json(nullptr)}};
   return nlohmann::json({{"pile", index}, {"segmenter", segmenter}, {"target", pile.target},
                          {"target_visible", t.target_visible == 1}, {"found", t.found_visible == 1},
                          {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
                          {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", score.grasp_failures},
-                         {"target_segment", d.target}, {"segment_objects", object_of}, {"likely_picks", picks}})
+                         {"target_segment", d.target}, {"segment_objects", object_of}, {"likely_picks", picks},
+                         {"plan", plan}})
       .dump();
 }
 
@@ -315,6 +350,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     else cfg.blocking_models[segmenter] = file;
   }
   const GripperModel gripper = loadGripperConfig(dataFile("configs/gripper.yaml"));
+  const PlannerSettings planner = loadPlannerConfig(dataFile("configs/planner.yaml"), plannerNames());
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;
   if (cfg.score_threshold) job.score_threshold = static_cast<float>(*cfg.score_threshold);
@@ -377,7 +413,15 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       const DecisionMaker maker(gripper, bin, pile_params);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
       const std::vector<int> object_of = objectsOfSegments(p);
-      const PileScore score = scorePile(pile, object_of, d, gripper);
+      PileScore score = scorePile(pile, object_of, d, gripper);
+      if (d.action.kind != ActionKind::None) {
+        // The motion on the perceived occupancy, then swept against the true shapes.
+        if (fits.fits.empty()) fits = fitter.fitAll(p.fusion.segments, {&p.camera, &p.fusion.depth}, &bin);
+        const PlanningSetup setup = planningSetup(p.bin, &occupancy, p.fusion.segments, fits, planner);
+        const Path path = planAction(d.action, gripper, setup);
+        score.path = path;
+        scorePath(pile, object_of, path, gripper, setup, score);
+      }
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
       if (records.pairs) {
         // The same grasp ways the decision-maker weighed.

@@ -43,16 +43,21 @@ OrientedBox fittedBox(const ShapeFit& fit) {
 }  // namespace
 
 PlanningSetup planningSetup(const DecidedView& view, const PlannerSettings& settings) {
+  return planningSetup(view.bin, view.occupancy ? &*view.occupancy : nullptr, view.segments, view.fits, settings);
+}
+
+PlanningSetup planningSetup(const std::optional<Bin>& bin, const OccupancyMap* occupancy, const Segments& segments,
+                            const ShapeFits& fits, const PlannerSettings& settings) {
   PlanningSetup s;
   s.settings = settings;
-  s.scene.occupancy = view.occupancy ? &*view.occupancy : nullptr;
-  s.scene.segments = &view.segments;
-  for (const ShapeFit& fit : view.fits.fits) s.scene.carried.push_back(fittedBox(fit));
-  if (view.bin) {
-    s.scene.fixtures = binFixtures(*view.bin);
-    s.scene.unseen_free_above = wallTop(*view.bin);
-  } else if (view.occupancy) {
-    const Bounds3& b = view.occupancy->bounds();
+  s.scene.occupancy = occupancy;
+  s.scene.segments = &segments;
+  for (const ShapeFit& fit : fits.fits) s.scene.carried.push_back(fittedBox(fit));
+  if (bin) {
+    s.scene.fixtures = binFixtures(*bin);
+    s.scene.unseen_free_above = wallTop(*bin);
+  } else if (occupancy) {
+    const Bounds3& b = occupancy->bounds();
     const double top = std::max(CollisionWorld(s.scene, -1).obstacleTop(), b.min.z());
     const Eigen::Vector3d centre = 0.5 * (b.min + b.max);
     s.settings.home.translation() = Eigen::Vector3d(centre.x(), centre.y(), top + 0.25);
@@ -61,9 +66,9 @@ PlanningSetup planningSetup(const DecidedView& view, const PlannerSettings& sett
   }
   Eigen::Vector3d lo = s.settings.home.translation().cwiseMin(s.settings.drop_off.translation());
   Eigen::Vector3d hi = s.settings.home.translation().cwiseMax(s.settings.drop_off.translation());
-  if (view.occupancy) {
-    lo = lo.cwiseMin(view.occupancy->bounds().min);
-    hi = hi.cwiseMax(view.occupancy->bounds().max);
+  if (occupancy) {
+    lo = lo.cwiseMin(occupancy->bounds().min);
+    hi = hi.cwiseMax(occupancy->bounds().max);
   }
   s.workspace_min = lo - Eigen::Vector3d::Constant(kWorkspaceMargin);
   s.workspace_max = hi + Eigen::Vector3d::Constant(kWorkspaceMargin);
@@ -71,8 +76,12 @@ PlanningSetup planningSetup(const DecidedView& view, const PlannerSettings& sett
 }
 
 Path planDecision(const DecidedView& view, const PlanningSetup& setup) {
-  const FreeGripper robot(view.gripper, setup.workspace_min, setup.workspace_max);
-  return MotionPlanner(robot, view.gripper, setup.settings).plan(view.decision.action, setup.scene);
+  return planAction(view.decision.action, view.gripper, setup);
+}
+
+Path planAction(const Action& action, const GripperModel& gripper, const PlanningSetup& setup) {
+  const FreeGripper robot(gripper, setup.workspace_min, setup.workspace_max);
+  return MotionPlanner(robot, gripper, setup.settings).plan(action, setup.scene);
 }
 
 std::string encodePlanJson(const Path& path, const DecidedView& view, const PlannerSettings& settings) {

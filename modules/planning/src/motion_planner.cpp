@@ -68,11 +68,14 @@ OrientedBox liftSlab(const OrientedBox& at_grasp, const Eigen::Vector3d& moved) 
   return slab;
 }
 
-// The top of the pile but the grasped object: its segments' highest full-box tops (stable
-// against a voxel more or less), or the map's highest obstacle when there are no segments.
+// What a lifted object must clear: the other segments' highest full-box top (stable against
+// a voxel more or less; the map's highest obstacle when there are no segments) and the
+// fixtures' tops (the bin's walls).
 double pileTop(const PlanningScene& scene, const CollisionWorld& world, int grasped) {
-  if (!scene.segments || scene.segments->empty()) return world.obstacleTop();
   double top = -std::numeric_limits<double>::infinity();
+  for (const Fixture& f : scene.fixtures)
+    top = std::max(top, f.box.center.z() + (f.box.rotation.toRotationMatrix().cwiseAbs() * (0.5 * f.box.size)).z());
+  if (!scene.segments || scene.segments->empty()) return std::max(top, world.obstacleTop());
   for (std::size_t i = 0; i < scene.segments->size(); ++i) {
     if (static_cast<int>(i) == grasped) continue;
     const OrientedBox& b = (*scene.segments)[i].full_box;

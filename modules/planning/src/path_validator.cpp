@@ -41,13 +41,18 @@ std::string PathValidator::check(const Path& path) const {
         held.center = at * path.held_box.center;
         held.rotation = Eigen::Quaterniond(at.linear()) * path.held_box.rotation;
         if (lifting) {
-          // The region above the object's top it has risen through: a world-aligned box
-          // around its footprint (wider than the planner's turned one, never narrower).
-          const Eigen::Vector3d half = held.rotation.toRotationMatrix().cwiseAbs() * (0.5 * held.size);
+          // The region above the object's top it has risen through: its footprint (the
+          // extents along its two most level axes, turned as the first of them) over the rise.
+          const Eigen::Matrix3d axes = held.rotation.toRotationMatrix();
+          Eigen::Index up = 0;
+          axes.row(2).cwiseAbs().maxCoeff(&up);
+          const int a = (static_cast<int>(up) + 1) % 3, b = (static_cast<int>(up) + 2) % 3;
+          const double top = held.center.z() + 0.5 * axes.row(2).cwiseAbs().dot(held.size);
           const Eigen::Vector3d moved = tcp.translation() - p0;
-          held.center += Eigen::Vector3d(moved.x(), moved.y(), half.z() + 0.5 * moved.z());
-          held.size = Eigen::Vector3d(2 * half.x(), 2 * half.y(), std::max(0.0, moved.z()));
-          held.rotation = Eigen::Quaterniond::Identity();
+          const double rise = std::max(0.0, moved.z());
+          held.center = Eigen::Vector3d(held.center.x() + moved.x(), held.center.y() + moved.y(), top + 0.5 * rise);
+          held.size = Eigen::Vector3d(held.size[a], held.size[b], rise);
+          held.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(axes(1, a), axes(0, a)), Eigen::Vector3d::UnitZ()));
         }
         parts.push_back({lifting ? "lifted object" : "held object", held});
       }

@@ -22,12 +22,20 @@ struct DecisionTally {
   /// Piles whose decision names an object to take but finds no grasp on it: no action.
   /// They are outside `grasps`, so the valid-grasp rate alone does not show them.
   int no_grasp = 0;
+  // Planning, for every pile whose action grasps or sweeps.
+  int plans_asked = 0, plans_found = 0;           ///< actions that move / a path was found
+  int grasp_paths = 0, grasp_paths_touching = 0;  ///< found grasp paths / touching a true object but the grasped one
+  int sweep_paths = 0, sweep_paths_touching = 0;  ///< found sweep paths / touching a wall, the floor or the table
+  std::vector<double> planning_seconds;           ///< of every plan asked, found or not
 
   DecisionTally& operator+=(const DecisionTally& o);
 };
 
 /// \brief a / b, 1 when b is 0.
 double rate(int a, int b);
+
+/// \brief The value below which a share `p` (0..1) of `values` lies (nearest rank); 0 when empty.
+double percentile(std::vector<double> values, double p);
 
 /// \brief The tallies of several runs as JSON.
 std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>>& runs);

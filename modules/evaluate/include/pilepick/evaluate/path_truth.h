@@ -20,12 +20,13 @@ struct PathTruth {
   std::string what;              ///< "object 3 on the way to waypoint 2 (free)", empty when clean
 };
 
-/// \brief Sweeps the gripper's boxes (palm and fingers at each waypoint's opening) and,
-/// while holding, the carried box along `path` in steps of at most 2 mm and 1 degree, and
-/// looks for surface samples (about `spacing` apart) of the true meshes inside them.
-/// The fixtures (walls, floor, table) are boxes in the simulator too and are tested as
-/// boxes. For a grasp every object but `grasped` counts, and the fixtures; for a sweep only
-/// the fixtures (objects are there to be pushed), and objects on its free motion from home.
+/// \brief Sweeps the gripper's boxes (palm and fingers at each waypoint's opening) along
+/// `path` in steps of at most 2 mm and 1 degree and looks for surface samples (about
+/// `spacing` apart) of the true meshes inside them; the fixtures (walls, floor, table) are
+/// boxes in the simulator too and are tested as boxes. For a grasp every object but
+/// `grasped` counts, and the fixtures; for a sweep only the fixtures (objects are there to
+/// be pushed), and objects on its free motion from home. On the transfer the grasped
+/// object's true surface, carried rigidly with the tool, must stay out of the fixtures.
 PathTruth checkPathOnTruth(const Path& path, const GripperModel& gripper, int grasped,
                            const std::vector<TriangleMesh>& objects, const std::vector<OrientedBox>& fixtures,
                            double spacing = 0.0025);

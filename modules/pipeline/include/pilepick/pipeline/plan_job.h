@@ -32,8 +32,16 @@ struct PlanningSetup {
 /// \brief The planning setup of `view` (pointers into it) with `settings` as configured.
 PlanningSetup planningSetup(const DecidedView& view, const PlannerSettings& settings);
 
+/// \brief The same from the parts of a view (pointers into them): the bin when known, the
+/// occupancy, the segments and the class shapes fitted to them.
+PlanningSetup planningSetup(const std::optional<Bin>& bin, const OccupancyMap* occupancy, const Segments& segments,
+                            const ShapeFits& fits, const PlannerSettings& settings);
+
 /// \brief Plans the view's decided action with the free-flying gripper.
 Path planDecision(const DecidedView& view, const PlanningSetup& setup);
+
+/// \brief Plans `action` with the free-flying gripper `gripper`.
+Path planAction(const Action& action, const GripperModel& gripper, const PlanningSetup& setup);
 
 /// \brief plan.json: the action, the waypoints (pose, kind, time, opening, holding), the
 /// planner's settings and statistics, and the reason when there is no path.
