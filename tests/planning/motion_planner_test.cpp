@@ -142,6 +142,15 @@ TEST(MotionPlanner, TheTargetsOwnVoxelsBlockOnlyUntilTheApproach) {
   EXPECT_NE(r.reason.find("segment 0 tall"), std::string::npos) << r.reason;
 }
 
+TEST(MotionPlanner, AnObjectOverTheTargetsEndStopsTheLiftThoughTheFingersPass) {
+  Query f;
+  const int box = f.world.object({-0.015, -0.06, 0}, {0.015, 0.06, 0.06});  // long along y
+  f.world.object({-0.05, 0.03, 0.08}, {0.05, 0.08, 0.09}, "plank");        // over its +y end, beside the jaws
+  const Path p = f.plan(graspOf(f.world, box));
+  EXPECT_FALSE(p.found);
+  EXPECT_EQ(p.reason.rfind("the lift is blocked: going up the object meets segment 1 plank", 0), 0u) << p.reason;
+}
+
 // A post between the bin and the drop-off, `top` high, across the whole workspace.
 std::vector<pilepick::Fixture> withPost(double top) {
   std::vector<pilepick::Fixture> fixtures = binFixtures(Bin{});
