@@ -55,7 +55,7 @@ PlanningSetup planningSetup(const std::optional<Bin>& bin, const OccupancyMap* o
   for (const ShapeFit& fit : fits.fits) s.scene.carried.push_back(fittedBox(fit));
   if (bin) {
     s.scene.fixtures = binFixtures(*bin);
-    s.scene.unseen_free_above = wallTop(*bin);
+    s.scene.wall_top = wallTop(*bin);
   } else if (occupancy) {
     const Bounds3& b = occupancy->bounds();
     const double top = std::max(CollisionWorld(s.scene, -1).obstacleTop(), b.min.z());

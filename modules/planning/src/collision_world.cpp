@@ -78,7 +78,7 @@ CollisionWorld::CollisionWorld(const PlanningScene& scene, int target) : impl_(s
   w.target = target;
   if (scene.occupancy) {
     const double res = scene.occupancy->resolution();
-    const double free_above = scene.unseen_free_above;
+    const double free_above = scene.wall_top;
     w.all = octreeOf(scene.occupancy->obstacleTreeBytes(-1, free_above), res, &w.top);
     w.all_but_target = target >= 0 ? octreeOf(scene.occupancy->obstacleTreeBytes(target, free_above), res) : w.all;
   }
@@ -89,7 +89,8 @@ CollisionWorld::CollisionWorld(const PlanningScene& scene, int target) : impl_(s
 
 CollisionWorld::~CollisionWorld() = default;
 
-bool CollisionWorld::collides(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const {
+bool CollisionWorld::collides(const std::vector<OrientedBox>& boxes, Obstacles which, double padding,
+                              bool voxel_centres) const {
   const Impl& w = *impl_;
   ++w.checks;
   const fcl::OcTree<double>* tree = w.tree(which);
@@ -99,7 +100,12 @@ bool CollisionWorld::collides(const std::vector<OrientedBox>& boxes, Obstacles w
     const fcl::Transform3d tf = transformOf(p);
     for (const auto& f : w.fixtures)
       if (touches(shape, tf, f.shape, f.tf)) return true;
-    if (tree && touches(*tree, fcl::Transform3d::Identity(), shape, tf)) return true;
+    if (voxel_centres && tree) {
+      if (w.scene.occupancy->blockedBelow(p, which == Obstacles::AllButTarget ? w.target : -1, w.scene.wall_top))
+        return true;
+    } else if (tree && touches(*tree, fcl::Transform3d::Identity(), shape, tf)) {
+      return true;
+    }
   }
   return false;
 }

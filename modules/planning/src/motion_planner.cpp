@@ -70,11 +70,9 @@ OrientedBox liftSlab(const OrientedBox& at_grasp, const Eigen::Vector3d& moved) 
 
 // What a lifted object must clear: the other segments' highest full-box top (stable against
 // a voxel more or less; the map's highest obstacle when there are no segments) and the
-// fixtures' tops (the bin's walls).
+// bin's walls.
 double pileTop(const PlanningScene& scene, const CollisionWorld& world, int grasped) {
-  double top = -std::numeric_limits<double>::infinity();
-  for (const Fixture& f : scene.fixtures)
-    top = std::max(top, f.box.center.z() + (f.box.rotation.toRotationMatrix().cwiseAbs() * (0.5 * f.box.size)).z());
+  double top = std::isfinite(scene.wall_top) ? scene.wall_top : -std::numeric_limits<double>::infinity();
   if (!scene.segments || scene.segments->empty()) return std::max(top, world.obstacleTop());
   for (std::size_t i = 0; i < scene.segments->size(); ++i) {
     if (static_cast<int>(i) == grasped) continue;
@@ -105,8 +103,8 @@ public:
     }
     return boxes;
   }
-  bool clear(const Configuration& q, Obstacles which, double padding) const {
-    return !world_.collides(boxesAt(q), which, padding);
+  bool clear(const Configuration& q, Obstacles which, double padding, bool voxel_centres = false) const {
+    return !world_.collides(boxesAt(q), which, padding, voxel_centres);
   }
   std::vector<std::string> contacts(const Configuration& q, Obstacles which, double padding) const {
     return world_.contacts(boxesAt(q), which, padding);
@@ -121,7 +119,7 @@ public:
     Configuration q = from;
     for (const Eigen::Isometry3d& pose : straightLine(robot_.toolPose(from), to, settings_.check_resolution, robot_.reach())) {
       std::optional<Configuration> next = robot_.configurationFor(pose, &q);
-      if (!next || !clear(*next, which, padding)) {
+      if (!next || !clear(*next, which, padding, /*voxel_centres=*/true)) {
         blocked_at = next ? next : q;
         if (stop_short) return q;
         return std::nullopt;
@@ -153,7 +151,7 @@ public:
       }
       const std::vector<OrientedBox> gripper = boxesAt(*next);
       const OrientedBox slab = liftSlab(at_grasp, pose.translation() - start.translation());
-      if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding)) {
+      if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding, /*voxel_centres=*/true)) {
         problem = "going up the gripper meets " +
                   joined(world_.contacts(gripper, Obstacles::AllButTarget, settings_.contact_padding));
         break;
@@ -170,7 +168,7 @@ public:
     }
     if (problem.empty()) result = q;
     held = carried;
-    if (result && !clear(*result, Obstacles::AllButTarget, settings_.contact_padding)) {
+    if (result && !clear(*result, Obstacles::AllButTarget, settings_.contact_padding, /*voxel_centres=*/true)) {
       problem = "lifted, the object still meets " +
                 joined(contacts(*result, Obstacles::AllButTarget, settings_.contact_padding));
       result.reset();

@@ -68,7 +68,7 @@ std::string PathValidator::check(const Path& path) const {
             if (boxesOverlap(box, f.box)) hit = f.name;
         }
         if (hit.empty() && !map_free && scene_.occupancy && std::string(part) != "lifted object" &&
-            scene_.occupancy->blockedBelow(box, ignore, scene_.unseen_free_above)) {
+            scene_.occupancy->blockedBelow(box, ignore, scene_.wall_top)) {
           const std::vector<int> who = scene_.occupancy->occupants(box, ignore);
           hit = who.empty() ? "unseen space" : "segment " + std::to_string(who.front());
         }

@@ -32,8 +32,12 @@ public:
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
   /// \brief True when any of `boxes`, grown by `padding` (m) on every side, touches the
-  /// obstacles of `which`.
-  bool collides(const std::vector<OrientedBox>& boxes, Obstacles which, double padding) const;
+  /// obstacles of `which`. The map's voxels count as whole cubes (FCL's octree), or with
+  /// `voxel_centres` only when their centres lie in a box: the rule grasp estimation
+  /// judged the grasp by, which contact motions keep (cubes overstate a 5 mm voxel by up to
+  /// 2.5 mm a side, more than the fingers' slack).
+  bool collides(const std::vector<OrientedBox>& boxes, Obstacles which, double padding,
+                bool voxel_centres = false) const;
 
   /// \brief What `boxes` touch, for people: fixture names, then "segment N class" for the
   /// map's labelled voxels (from the scene's occupancy) or "the unseen pile"; empty when clear.

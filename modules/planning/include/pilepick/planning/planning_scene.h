@@ -28,16 +28,16 @@ struct PlanningScene {
   /// missing or empty: the segment's full box.
   std::vector<OrientedBox> carried;
   std::vector<Fixture> fixtures;
-  /// Unknown voxels no segment hides count as free above this height (world z): above a
-  /// bin's walls they are only the space outside the camera's image (OccupancyMap::blockedBelow).
-  double unseen_free_above = std::numeric_limits<double>::infinity();
+  /// The top of the bin's walls (world z; infinite without a bin). A lifted object clears it;
+  /// above it unknown voxels no segment hides count as free, as they are only the space
+  /// outside the camera's image (OccupancyMap::blockedBelow).
+  double wall_top = std::numeric_limits<double>::infinity();
 };
 
 /// \brief The bin's floor, its four walls and the table under it, as fixtures.
 std::vector<Fixture> binFixtures(const Bin& bin);
 
-/// \brief The height of the bin's wall tops (world z): where PlanningScene::unseen_free_above
-/// goes for a bin.
+/// \brief The height of the bin's wall tops (world z): PlanningScene::wall_top.
 double wallTop(const Bin& bin);
 
 }  // namespace pilepick
