@@ -16,7 +16,8 @@
 # Paths are relative to the top of the source tree; pilepick must be built
 # (tools/run-demo.sh builds it). About an hour and a half on two cores the first time (more
 # with --train or --oracle-judge), most of it dropping piles; the piles are saved under
-# WORK/piles (default out/train-model/piles) and read back by later runs.
+# WORK/piles (default out/train-model/piles), one file per pile named by its index, and read
+# back by later runs and by any part of a run that covers piles already dropped.
 set -euo pipefail
 
 usage() {
@@ -42,11 +43,14 @@ cd "$(dirname "$0")/.."
 P=build/release/apps/pilepick/pilepick
 [[ -x $P ]] || { echo "train-model.sh: $P is not built (tools/run-demo.sh builds it)" >&2; exit 1; }
 
-# The judge's piles: 3600 piles of blocking-train's seed, another seed than the tuning piles
-# (decisions-val*) and thesis-test, in four runs of 900 so that each can be read back alone.
-# Piles 0..1799 (the first two) and 1800..3599 (the last two) are the halves for the ranker.
-half_a=(configs/eval/blocking-train-seen.yaml configs/eval/blocking-train-seen-3.yaml)
-half_b=(configs/eval/blocking-train-seen-2.yaml configs/eval/blocking-train-seen-4.yaml)
+# The judge's piles: piles 0..3599 of configs/eval/blocking-train.yaml, another seed than the
+# tuning piles (decisions-val*) and thesis-test, in four parts of 900 (FIRST:COUNT, given to
+# eval-decisions as --first-pile and --piles). Piles 0..1799 (half a) and 1800..3599 (half b)
+# are the halves for the ranker. The config also decides with the true masks; only the
+# `net` rows of its tables and records are read here.
+judge_config=configs/eval/blocking-train.yaml
+half_a=(0:900 900:900)
+half_b=(1800:900 2700:900)
 # The committed recipes. The judge: 1500 boosted trees, and only the pairs whose two segments
 # both score 0.5 or more, since in most pairs with a doubtful segment that segment is no true
 # object, and those pairs teach the detector's mistakes rather than how objects lie. The
@@ -59,20 +63,30 @@ run=$work/$name
 piles=$work/piles
 mkdir -p "$run" "$piles"
 
-# eval-decisions on a config's piles: dropped and saved the first time (the drop is most of
-# a run's time), read back after that, which gives the same records byte for byte.
+# eval-decisions on piles FIRST..FIRST+COUNT-1 of a config (PART is FIRST:COUNT): dropped
+# and saved the first time (the drop is most of a run's time), read back once every pile of
+# the part is saved, which gives the same records byte for byte. A config's piles are kept
+# in one folder, each file named by the pile's index, so parts that overlap (the oracle's
+# two of 1800 and the network's four of 900) drop each pile once.
 decide() {
-  local config=$1 out=$2 saved
-  shift 2
+  local config=$1 part=$2 out=$3 saved first count k
+  shift 3
+  first=${part%:*} count=${part#*:}
   saved=$piles/$(basename "$config" .yaml)
-  if [[ -d $saved/piles ]]; then
-    "$P" eval-decisions --config "$config" --piles-from "$saved" --out "$out" "$@"
-  else
-    "$P" eval-decisions --config "$config" --scenes --out "$out" "$@"
-    mkdir -p "$saved"
-    mv "$out/piles" "$saved/piles"
-  fi
+  for ((k = first; k < first + count; ++k)); do
+    if [[ ! -f $(printf '%s/piles/pile_%03d.yaml' "$saved" "$k") ]]; then
+      "$P" eval-decisions --config "$config" --first-pile "$first" --piles "$count" --scenes --out "$out" "$@"
+      mkdir -p "$saved/piles"
+      find "$out/piles" -maxdepth 1 -name 'pile_*.yaml' -exec mv -f -t "$saved/piles" {} +
+      rmdir "$out/piles"
+      return
+    fi
+  done
+  "$P" eval-decisions --config "$config" --first-pile "$first" --piles "$count" --piles-from "$saved" --out "$out" "$@"
 }
+
+# The output folder of a part: PREFIX/blocking-train-FIRST-COUNT.
+part_dir() { echo "$1/$(basename "$judge_config" .yaml)-${2%:*}-${2#*:}"; }
 
 # 1. The network, when a training config is given. --resume: training takes hours, and a
 #    run that was stopped goes on from its last epoch.
@@ -87,26 +101,28 @@ fi
 [[ -f $model ]] || { echo "train-model.sh: no model file $model" >&2; exit 2; }
 
 # 2. The true masks' judge, when asked: a perceptron of 16 tanh units on the oracle's pairs
-#    of blocking-train and blocking-train-2 (the same 3600 piles). It does not depend on the
-#    network, but these configs also run their own network, whose pairs go unused here.
+#    of the same 3600 piles, in two parts of 1800 as the committed judge learned them. It
+#    does not depend on the network, but the config also runs the default network, whose
+#    pairs go unused here.
 if [[ -n $oracle_judge ]]; then
-  for config in configs/eval/blocking-train.yaml configs/eval/blocking-train-2.yaml; do
-    decide "$config" "$work/oracle/$(basename "$config" .yaml)" --pairs
+  oracle_tables=()
+  for part in 0:1800 1800:1800; do
+    decide "$judge_config" "$part" "$(part_dir "$work/oracle" "$part")" --pairs
+    oracle_tables+=("$(part_dir "$work/oracle" "$part")/blocking_pairs.csv")
   done
-  "$P" train-blocking --segmenter oracle --out "$oracle_judge" \
-    --pairs "$work/oracle/blocking-train/blocking_pairs.csv" "$work/oracle/blocking-train-2/blocking_pairs.csv"
+  "$P" train-blocking --segmenter oracle --out "$oracle_judge" --pairs "${oracle_tables[@]}"
 fi
 
 # 3. Every candidate blocking pair of the 3600 piles, seen with this network's masks, with
 #    whether the true meshes agree.
 tables_a=() tables_b=()
-for config in "${half_a[@]}"; do
-  decide "$config" "$run/pairs/$(basename "$config" .yaml)" --pairs --model "$model"
-  tables_a+=("$run/pairs/$(basename "$config" .yaml)/blocking_pairs.csv")
+for part in "${half_a[@]}"; do
+  decide "$judge_config" "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
+  tables_a+=("$(part_dir "$run/pairs" "$part")/blocking_pairs.csv")
 done
-for config in "${half_b[@]}"; do
-  decide "$config" "$run/pairs/$(basename "$config" .yaml)" --pairs --model "$model"
-  tables_b+=("$run/pairs/$(basename "$config" .yaml)/blocking_pairs.csv")
+for part in "${half_b[@]}"; do
+  decide "$judge_config" "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
+  tables_b+=("$(part_dir "$run/pairs" "$part")/blocking_pairs.csv")
 done
 
 # 4. The judge of all 3600 piles, and one judge per half. The ranker must learn from picks
@@ -119,13 +135,13 @@ done
 # 5. Each half decided by the other half's judge; the records hold every candidate pick with
 #    whether taking it would have been right.
 records=()
-for config in "${half_a[@]}"; do
-  decide "$config" "$run/picks/$(basename "$config" .yaml)" --model "$model" --blocking-model "net=$run/judge-b.json"
-  records+=("$run/picks/$(basename "$config" .yaml)/decisions_piles.jsonl")
+for part in "${half_a[@]}"; do
+  decide "$judge_config" "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-b.json"
+  records+=("$(part_dir "$run/picks" "$part")/decisions_piles.jsonl")
 done
-for config in "${half_b[@]}"; do
-  decide "$config" "$run/picks/$(basename "$config" .yaml)" --model "$model" --blocking-model "net=$run/judge-a.json"
-  records+=("$run/picks/$(basename "$config" .yaml)/decisions_piles.jsonl")
+for part in "${half_b[@]}"; do
+  decide "$judge_config" "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-a.json"
+  records+=("$(part_dir "$run/picks" "$part")/decisions_piles.jsonl")
 done
 
 # 6. The pick ranker, fitted on both halves' candidates (the records' net rows) and written
@@ -138,5 +154,6 @@ cp "$run/judge.json" "$judge"
 # 7. The model and its judge on the tuning piles, which neither has seen. thesis-test stays
 #    for the figures reported once a model is adopted:
 #    pilepick eval-decisions --config configs/eval/thesis-test.yaml --model MODEL --blocking-model net=JUDGE --out DIR
-decide configs/eval/decisions-val-300.yaml "$run/decisions-val-300" --model "$model" --blocking-model "net=$judge"
+#    0:300 is the config's own piles.
+decide configs/eval/decisions-val-300.yaml 0:300 "$run/decisions-val-300" --model "$model" --blocking-model "net=$judge"
 echo "judge: $judge; decisions on decisions-val-300: $run/decisions-val-300/decisions_eval.md"

@@ -8,5 +8,6 @@ classes: all
 seed: 78
 hidden_target_share: 0.1
 segmenters: [net, net+true-masks, net+missed, net+true-masks+missed, net+true-seen, net+true-hidden, oracle]
-# Learned blocking judges, both from the piles of blocking-train.yaml (README).
+# Learned blocking judges, both from the piles of blocking-train.yaml (docs/models.md,
+# "The judges"); the paths are inside the data folder (PILEPICK_DATA_DIR or the source tree).
 blocking_models: {oracle: datasets/models/blocking-oracle.json, net: datasets/models/blocking-net.json}

@@ -1,7 +1,7 @@
 # A third round, measured and not adopted: pick.pt tuned on 3000 crowded piles it has never
 # seen (crowded-train-3, a third seed). Its masks score a little better on thesis-test, its
-# decisions worse (README, "Full-shape segmentation"), so perception keeps pick.pt. Make the
-# data first:
+# decisions worse (docs/segmentation-log.md, "The model perception runs"), so perception
+# keeps pick.pt. Make the data first:
 #   pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3
 name: pick-2
 dataset: [data/crowded-train-3/coco_train.json]

@@ -1,7 +1,8 @@
 # pick.pt's weights at a finer input, 512x384 instead of 320x240: thin slivers of objects
 # and the edges of full masks get 1.6 times the pixels across. The network is fully convolutional,
 # so the tuning starts from pick.pt; 2.56 times the compute per image. Not adopted: after its
-# 2 epochs (48 min here) it finds fewer faint objects than pick.pt (README, "Full-shape segmentation").
+# 2 epochs (48 min here) it finds fewer faint objects than pick.pt
+# (docs/segmentation-log.md, "The model perception runs").
 name: pick-512
 dataset: [data/crowded-train/coco_train.json, data/crowded-train-2/coco_train.json]
 annotation: full

@@ -2,7 +2,8 @@
 # box (mask_occluded_weight): there a full mask must be inferred, not read off the image, and
 # the decisions need masks that reach under what lies on an object. Same data and schedule
 # as configs/train/pick.yaml. Not adopted: its masks blur the edges of the objects in plain
-# sight and reach no further under occluders (README, "Full-shape segmentation"). Data:
+# sight and reach no further under occluders (docs/segmentation-log.md, "The model perception
+# runs"). Data:
 #   pilepick dataset generate --config configs/datagen/crowded-train.yaml --out data/crowded-train
 #   pilepick dataset generate --config configs/datagen/crowded-train-2.yaml --out data/crowded-train-2
 name: pick-occluded

@@ -1,8 +1,10 @@
 # pick.pt with a seen head: the part of each object the camera sees, learned beside the
 # frozen detector and full masks, on 3000 crowded piles pick.pt never saw (so the head
 # learns on features as perception meets them). Fusion takes the seen masks as each
-# object's own surface (README, "A seen head"). Not kept: the start of pick-seen-px.pt, the
-# model perception runs. Make the data first:
+# object's own surface (docs/segmentation-log.md, "A seen head"). Not kept in datasets/models/:
+# it is only the start of pick-seen-px.pt, the model perception runs, whose config
+# (pick-seen-px.yaml) reads it from data/models/ (docs/models.md, "pick-seen.pt"). Make the
+# data first:
 #   pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3
 name: pick-seen
 dataset: [data/crowded-train-3/coco_train.json]
