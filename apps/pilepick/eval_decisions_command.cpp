@@ -92,7 +92,7 @@ void addEvalDecisions(CLI::App& app) {
     const std::string md = decisionMarkdown(runs);
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.json", decisionJson(runs));
     writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.md", md);
-    std::cout << md;
+    std::cout << md << planningTimes(runs);
   });
 }
 

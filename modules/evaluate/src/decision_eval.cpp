@@ -68,8 +68,6 @@ std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>
                    {"plan_found", rate(t.plans_found, t.plans_asked)},
                    {"grasp_paths_touching", rate(t.grasp_paths_touching, t.grasp_paths)},
                    {"sweep_paths_touching", rate(t.sweep_paths_touching, t.sweep_paths)},
-                   {"planning_ms_median", 1000 * percentile(t.planning_seconds, 0.5)},
-                   {"planning_ms_p95", 1000 * percentile(t.planning_seconds, 0.95)},
                    {"counts",
                     {{"target_visible", t.target_visible},
                      {"found_visible", t.found_visible},
@@ -91,6 +89,18 @@ std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>
                      {"sweep_paths", t.sweep_paths},
                      {"sweep_paths_touching", t.sweep_paths_touching}}}});
   return out.dump(1) + "\n";
+}
+
+std::string planningTimes(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
+  std::ostringstream s;
+  for (const auto& [segmenter, t] : runs) {
+    char b[160];
+    std::snprintf(b, sizeof b, "planning, %s masks: %zu plans, median %.1f ms, 95th percentile %.1f ms\n",
+                  segmenter.c_str(), t.planning_seconds.size(), 1000 * percentile(t.planning_seconds, 0.5),
+                  1000 * percentile(t.planning_seconds, 0.95));
+    s << b;
+  }
+  return s.str();
 }
 
 std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTally>>& runs) {
@@ -118,12 +128,7 @@ std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTa
       [](const DecisionTally& t) { return pctOfSome(t.grasp_paths_touching, t.grasp_paths); });
   row("planned sweep paths touching a wall, the floor or the table",
       [](const DecisionTally& t) { return pctOfSome(t.sweep_paths_touching, t.sweep_paths); });
-  row("planning time, median / 95th percentile", [](const DecisionTally& t) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.1f / %.1f ms", 1000 * percentile(t.planning_seconds, 0.5),
-                  1000 * percentile(t.planning_seconds, 0.95));
-    return std::string(b);
-  });
+
   return s.str();
 }
 

@@ -136,16 +136,11 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   return out.dump(1) + "\n";
 }
 
-DecidedView decideView(const DecideJob& job) {
+DecidedView perceiveView(const DecideJob& job) {
   const Catalog catalog = Catalog::load(job.perceive.catalog);
   const TargetSpec target = targetOf(catalog, job.target);
   DecidedView v;
   v.gripper = loadGripperConfig(job.gripper);
-
-  std::string segmenter;  // what made the masks: it picks the blocking judge
-  OcclusionGraph graph;
-  Image<float> depth;
-  std::string second_look;
   if (!job.perception.empty()) {
     PerceptionFolder folder = readPerceptionFolder(job.perception);
     if (!job.perceive.scene.empty()) {
@@ -153,52 +148,64 @@ DecidedView decideView(const DecideJob& job) {
       checkSameCamera(scene.camera, folder.camera, (fs::path(job.perception) / "segments.json").string());
       if (!folder.bin) folder.bin = scene.bin;
     }
-    segmenter = folder.segmenter;
+    v.segmenter = folder.segmenter;
     v.camera = folder.camera;
     v.bin = folder.bin;
     v.segments = std::move(folder.segments);
-    graph = std::move(folder.graph);
+    v.graph = std::move(folder.graph);
     v.rgb = std::move(folder.rgb);
-    depth = std::move(folder.depth);
+    v.depth = std::move(folder.depth);
     v.occupancy = std::move(folder.occupancy);
   } else {
     PerceiveJob looking = job.perceive;
     looking.wanted_class = target.class_id;
     Perception p = perceive(looking, catalog);
-    second_look = p.second_look;
+    v.second_look = p.second_look;
     v.occupancy = occupancyOf(p, job.perceive.resolution);
-    segmenter = p.segmenter;
+    v.segmenter = p.segmenter;
     v.camera = p.camera;
     v.bin = p.bin;
     v.segments = std::move(p.fusion.segments);
-    graph = std::move(p.fusion.graph);
+    v.graph = std::move(p.fusion.graph);
     v.rgb = std::move(p.rgb);
-    depth = std::move(p.fusion.depth);
+    v.depth = std::move(p.fusion.depth);
   }
   const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
   if (v.segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
+  // The judge weighs the fitted shapes; planning carries a grasped object as its fitted shape.
+  const BinGeometry bin_geometry = v.bin ? binGeometry(*v.bin) : BinGeometry{};
+  v.fits = shapeFitterOf(catalog).fitAll(v.segments, {&v.camera, v.depth.empty() ? nullptr : &v.depth},
+                                         v.bin ? &bin_geometry : nullptr);
+  if (v.rgb.empty()) v.rgb = Image<std::uint8_t>(v.camera.width, v.camera.height, 3, 60);
+  return v;
+}
 
+void decideIn(DecidedView& v, const DecideJob& job) {
+  const Catalog catalog = Catalog::load(job.perceive.catalog);
+  const TargetSpec target = targetOf(catalog, job.target);
   std::string judge_file = job.blocking_model;
   if (judge_file.empty()) {
-    const auto known = job.blocking_models.find(segmenter);
+    const auto known = job.blocking_models.find(v.segmenter);
     if (known != job.blocking_models.end()) judge_file = known->second;
   }
   std::optional<BlockingModel> judge;
   if (!judge_file.empty() && judge_file != "none") judge.emplace(loadBlockingModel(judge_file));
   const BinGeometry bin_geometry = v.bin ? binGeometry(*v.bin) : BinGeometry{};
   DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
-  // The judge weighs the fitted shapes; planning carries a grasped object as its fitted shape.
-  v.fits = shapeFitterOf(catalog).fitAll(v.segments, {&v.camera, depth.empty() ? nullptr : &depth},
-                                         v.bin ? &bin_geometry : nullptr);
   if (judge) params.blocking.shape_fits = &v.fits;
   const DecisionMaker maker(v.gripper, bin_geometry, params);
+  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
   try {
-    v.decision = maker.decide(target, v.segments, graph, v.occupancy ? &*v.occupancy : nullptr);
+    v.decision = maker.decide(target, v.segments, v.graph, v.occupancy ? &*v.occupancy : nullptr);
   } catch (const std::invalid_argument& e) {
     throw InputError(source, "", e.what());
   }
-  if (!second_look.empty()) v.decision.evidence.insert(v.decision.evidence.begin(), second_look);
-  if (v.rgb.empty()) v.rgb = Image<std::uint8_t>(v.camera.width, v.camera.height, 3, 60);
+  if (!v.second_look.empty()) v.decision.evidence.insert(v.decision.evidence.begin(), v.second_look);
+}
+
+DecidedView decideView(const DecideJob& job) {
+  DecidedView v = perceiveView(job);
+  decideIn(v, job);
   return v;
 }
 

@@ -168,9 +168,10 @@ public:
     }
     if (problem.empty()) result = q;
     held = carried;
-    if (result && !clear(*result, Obstacles::AllButTarget, settings_.contact_padding, /*voxel_centres=*/true)) {
-      problem = "lifted, the object still meets " +
-                joined(contacts(*result, Obstacles::AllButTarget, settings_.contact_padding));
+    // The transfer starts here: the free motions' rule (padding, whole voxels) applies.
+    if (result && !clear(*result, Obstacles::AllButTarget, settings_.padding)) {
+      problem = "lifted, the gripper or the object still meets " +
+                joined(contacts(*result, Obstacles::AllButTarget, settings_.padding));
       result.reset();
     }
     return result;

@@ -26,7 +26,9 @@ struct DecisionTally {
   int plans_asked = 0, plans_found = 0;           ///< actions that move / a path was found
   int grasp_paths = 0, grasp_paths_touching = 0;  ///< found grasp paths / touching a true object but the grasped one
   int sweep_paths = 0, sweep_paths_touching = 0;  ///< found sweep paths / touching a wall, the floor or the table
-  std::vector<double> planning_seconds;           ///< of every plan asked, found or not
+  /// Of every plan asked, found or not: machine-dependent, so reported apart from the
+  /// tallies (planningTimes), which are the same on every machine.
+  std::vector<double> planning_seconds;
 
   DecisionTally& operator+=(const DecisionTally& o);
 };
@@ -39,6 +41,9 @@ double percentile(std::vector<double> values, double p);
 
 /// \brief The tallies of several runs as JSON.
 std::string decisionJson(const std::vector<std::pair<std::string, DecisionTally>>& runs);
+
+/// \brief One line per run: how many plans, and their median and 95th-percentile time.
+std::string planningTimes(const std::vector<std::pair<std::string, DecisionTally>>& runs);
 
 /// \brief The tallies side by side as a markdown table, one column per run.
 std::string decisionMarkdown(const std::vector<std::pair<std::string, DecisionTally>>& runs);

@@ -52,17 +52,29 @@ std::string headline(const Decision& decision, const Segments& segments);
 
 /// \brief A decision with the view it was made on: what planning and the pictures need.
 struct DecidedView {
+  std::string segmenter;                  ///< what made the masks: it picks the blocking judge
   CameraModel camera;
   std::optional<Bin> bin;                 ///< known for scenes and for perceptions of scenes
   Segments segments;
+  OcclusionGraph graph;
   Image<std::uint8_t> rgb;                ///< the camera image, or grey when there is none
+  Image<float> depth;                     ///< Z-depth of the view; empty when a folder has no cloud
+  std::string second_look;                ///< what looking again for the target found (net); empty when it did not look
   std::optional<OccupancyMap> occupancy;
   GripperModel gripper;
   ShapeFits fits;                         ///< the class shapes fitted to the segments (with a learned judge)
   Decision decision;
 };
 
-/// \brief Perceives the scene (or reads the perception folder) and decides; writes nothing.
+/// \brief Perceives the scene (or reads the perception folder) and fits the class shapes,
+/// without deciding: one view can then be decided on for several targets. (The net's second
+/// look is for `job.target`.) Writes nothing.
+DecidedView perceiveView(const DecideJob& job);
+
+/// \brief Decides on a perceived view for `job.target`, with `job`'s judges.
+void decideIn(DecidedView& view, const DecideJob& job);
+
+/// \brief perceiveView + decideIn; writes nothing.
 DecidedView decideView(const DecideJob& job);
 
 /// \brief Writes decision.json and decision.png of `view` into `out`.
