@@ -15,6 +15,7 @@
 #include "fixture_model.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
+#include "read_back.h"
 #include "run_cli.h"
 
 using namespace pilepick::testing;
@@ -23,17 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-json load(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
-
 const std::string kDemo = sourcePath("datasets/scenes/demo.yaml");
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 // The candidate blocking pairs of the smoke piles, written by eval-decisions --pairs.
 fs::path smokePairs(const TempDir& dir) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "read_back.h"
 #include "run_cli.h"
 
 using namespace pilepick::testing;
@@ -16,16 +17,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-json load(const fs::path& p) {
-  std::ifstream in(p);
-  return json::parse(in);
-}
-
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 const std::string kDemo = sourcePath("datasets/scenes/demo.yaml");
 
@@ -44,7 +35,7 @@ TEST(PlanCli, TheDefaultScenesGraspOfTheBowlIsPlannedAndDrawn) {
   EXPECT_EQ(plan["waypoints"].back()["kind"], "transfer");
   EXPECT_EQ(plan["statistics"]["validator_rejections"], 0);
   for (const char* f : {"path.ply", "plan.png", "decision.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
-  EXPECT_EQ(bytesOf(out / "path.ply").rfind("ply\nformat ascii 1.0\n", 0), 0u);
+  EXPECT_EQ(readAll(out / "path.ply").rfind("ply\nformat ascii 1.0\n", 0), 0u);
 }
 
 TEST(PlanCli, ASavedPerceptionGivesTheSamePlanAsTheScene) {
@@ -76,7 +67,7 @@ TEST(PlanCli, TheSameSeedGivesTheSamePathBytes) {
   const auto plan = [&](const std::string& name) {
     const fs::path out = dir.path() / name;
     EXPECT_EQ(runPilepick("plan " + kDemo + " --target mug --seed 5 --out " + out.string(), dir).exit_code, 0);
-    return bytesOf(out / "path.ply");
+    return readAll(out / "path.ply");
   };
   const std::string first = plan("a");
   EXPECT_FALSE(first.empty());

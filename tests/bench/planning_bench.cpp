@@ -75,15 +75,18 @@ const Queries& queries() {
       writeFileAtomically(file, encodeScene(scene));
       std::vector<int> grasped;
       bool swept = false;
+      DecideJob job;
+      job.perceive.scene = file.string();
+      job.perceive.segmenter = "oracle";
+      job.perceive.catalog = kSource + "/configs/catalog.yaml";
+      job.target = pool.front();
+      job.gripper = kSource + "/configs/gripper.yaml";
+      job.blocking_models["oracle"] = kSource + "/datasets/models/blocking-oracle.json";
+      const DecidedView perceived = perceiveView(job);  // the oracle's masks are the same for every target
       for (const std::string& target : pool) {
-        DecideJob job;
-        job.perceive.scene = file.string();
-        job.perceive.segmenter = "oracle";
-        job.perceive.catalog = kSource + "/configs/catalog.yaml";
         job.target = target;
-        job.gripper = kSource + "/configs/gripper.yaml";
-        job.blocking_models["oracle"] = kSource + "/datasets/models/blocking-oracle.json";
-        auto view = std::make_shared<DecidedView>(decideView(job));
+        auto view = std::make_shared<DecidedView>(perceived);
+        decideIn(*view, job);
         const Action& a = view->decision.action;
         const std::string label = "pile " + std::to_string(seed) + " " + target;
         if (a.kind == ActionKind::Grasp && static_cast<int>(out.grasps.size()) < want_grasps &&
