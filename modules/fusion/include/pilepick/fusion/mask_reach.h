@@ -8,8 +8,8 @@
 /// target's own surface. So the ownership flood gets a ring around each learned mask to
 /// claim as well, as an unsure edge: a pixel there is the object's only where its surface
 /// runs on smoothly, or where it wins the flood over a neighbour's. Each mask then takes
-/// in what its object was found to own. Perception leaves it off: on the tuning piles it
-/// corrects about a third of the misowned pixels but not the picks (docs/decision-maker-log.md).
+/// in what its object was found to own. Perception leaves it off: it corrects misowned
+/// pixels but did not raise the correct picks (docs/decision-maker-log.md).
 #include <cstdint>
 #include <optional>
 

@@ -19,8 +19,8 @@ constexpr int kPredictedMaskMargin = 3;
 constexpr float kPerceptionMaskThreshold = 0.2f;
 
 /// \brief The lowest detection score perception keeps. Lower than the segmenter's 0.3: a
-/// faint blocker missed is a wrong pick, and the judge weighs a faint false one's pairs.
-/// Chosen on decisions-val-300: 90.0 % correct picks against 88.3 % at 0.3.
+/// faint blocker missed is a wrong pick, and the judge weighs a faint false one's pairs
+/// (the choice on the tuning piles: docs/decision-maker-log.md).
 constexpr float kPerceptionScoreThreshold = 0.2f;
 
 /// \brief The second look for the target runs when no detection of its class scores this.

@@ -36,9 +36,9 @@ struct NetDecode {
   float score_threshold = 0.3f;
   /// \brief Detections of SegmentInput::wanted_class are kept down to this score: when the
   /// robot knows what it looks for, a faint sign of it is worth more than none: even a
-  /// detection too faint to outline the target well tells under what it lies. Chosen on
-  /// decisions-val-300 and 1800 training piles: lower, false detections are grasped where
-  /// the target is hidden; higher, visible targets are swept over.
+  /// detection too faint to outline the target well tells under what it lies. Lower, false
+  /// detections are grasped where the target is hidden; higher, visible targets are swept
+  /// over (the choice: docs/decision-maker-log.md).
   float wanted_score = 0.05f;
   /// \brief When looking for SegmentInput::wanted_class, its detections go before the other
   /// classes' that score below this in the mask NMS (mask_nms_iou): on pixels the net is
