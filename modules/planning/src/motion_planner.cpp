@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <optional>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -48,6 +48,26 @@ std::vector<Eigen::Isometry3d> straightLine(const Eigen::Isometry3d& a, const Ei
     out.push_back(p);
   }
   return out;
+}
+
+// The tool at a sweep's start: pointing down, its jaws (tool y) along the sweep (which must
+// have a horizontal direction).
+Eigen::Isometry3d sweepPose(const SweepAction& sweep) {
+  const Eigen::Vector3d dir = Eigen::Vector3d(sweep.direction.x(), sweep.direction.y(), 0).normalized();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(2) = Eigen::Vector3d(0, 0, -1);
+  pose.linear().col(1) = dir;
+  pose.linear().col(0) = dir.cross(Eigen::Vector3d(0, 0, -1));
+  pose.translation() = sweep.start;
+  return pose;
+}
+
+// Free motions are checked every 2 x padding when that is the longer step: the padded boxes
+// at two checked states then cover the unpadded robot between them.
+PlannerSettings freeMotionSettings(const PlannerSettings& settings) {
+  PlannerSettings s = settings;
+  s.check_resolution = std::max(settings.check_resolution, 2 * settings.padding);
+  return s;
 }
 
 // Where a held object goes on a lift that has moved it by `moved` from `at_grasp`: the
@@ -177,13 +197,9 @@ public:
     return result;
   }
 
-  // Free motions are checked every 2 x padding when that is the longer step: the padded
-  // boxes at two checked states then cover the unpadded robot between them.
   FreeMotion free(const Configuration& from, const Configuration& to, Obstacles which, std::uint32_t seed) const {
     const auto valid = [&](const Configuration& q) { return clear(q, which, settings_.padding); };
-    PlannerSettings s = settings_;
-    s.check_resolution = std::max(settings_.check_resolution, 2 * settings_.padding);
-    return planning_detail::planFreeMotion(robot_, valid, from, to, s, seed);
+    return planning_detail::planFreeMotion(robot_, valid, from, to, freeMotionSettings(settings_), seed);
   }
 
 private:
@@ -398,17 +414,13 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
     tries.push_back(path);
     Path& t = tries.back();
     attempt.opening = 0;  // jaws closed: the fingers push as one
-    const Eigen::Vector3d dir = Eigen::Vector3d(s.direction.x(), s.direction.y(), 0).normalized();
-    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d z(0, 0, -1), y = dir, x = y.cross(z);
-    start.linear().col(0) = x, start.linear().col(1) = y, start.linear().col(2) = z;
-    start.translation() = s.start;
+    const Eigen::Isometry3d start = sweepPose(s);
     Eigen::Isometry3d above = start, end = start;
     above.translation().z() = std::max(settings_.lift_height, s.start.z() + gripper_.approach_clearance);
     end.translation() = Eigen::Vector3d(s.end.x(), s.end.y(), s.start.z());
     const std::optional<Configuration> q_above = robot_.configurationFor(above);
     std::optional<Configuration> blocked;
-    if (!dir.allFinite()) {
+    if (!(Eigen::Vector2d(s.direction.x(), s.direction.y()).norm() > 1e-9)) {
       t.reason = "no sweep direction: the sweep line has no horizontal extent";
     } else if (!attempt.clear(*home, Obstacles::All, settings_.padding)) {
       t.reason = "no path from home: the gripper at home meets " + joined(attempt.contacts(*home, Obstacles::All, settings_.padding));
@@ -479,21 +491,16 @@ bool MotionPlanner::benchmarkFreeMotion(const Action& action, const PlanningScen
     attempt.opening = action.grasp.opening;
     goal = action.grasp.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
   } else {
-    const Eigen::Vector3d dir = Eigen::Vector3d(action.sweep.direction.x(), action.sweep.direction.y(), 0).normalized();
-    goal.linear().col(2) = Eigen::Vector3d(0, 0, -1);
-    goal.linear().col(1) = dir;
-    goal.linear().col(0) = dir.cross(Eigen::Vector3d(0, 0, -1));
-    goal.translation() = action.sweep.start;
+    goal = sweepPose(action.sweep);
     goal.translation().z() = std::max(settings_.lift_height, action.sweep.start.z() + gripper_.approach_clearance);
   }
   const std::optional<Configuration> from = robot_.configurationFor(settings_.home), to = robot_.configurationFor(goal);
   if (!from || !to || !attempt.clear(*from, Obstacles::All, settings_.padding) ||
       !attempt.clear(*to, Obstacles::All, settings_.padding))
     return false;
-  PlannerSettings s = settings_;
-  s.check_resolution = std::max(settings_.check_resolution, 2 * settings_.padding);
   const auto valid = [&](const Configuration& q) { return attempt.clear(q, Obstacles::All, settings_.padding); };
-  planning_detail::benchmarkFreeMotion(robot_, valid, *from, *to, s, planners, runs, name, log_file);
+  planning_detail::benchmarkFreeMotion(robot_, valid, *from, *to, freeMotionSettings(settings_), planners, runs, name,
+                                       log_file);
   return true;
 }
 
