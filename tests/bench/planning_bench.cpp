@@ -82,11 +82,11 @@ const Queries& queries() {
       job.target = pool.front();
       job.gripper = kSource + "/configs/gripper.yaml";
       job.blocking_models["oracle"] = kSource + "/datasets/models/blocking-oracle.json";
-      const DecidedView perceived = perceiveView(job);  // the oracle's masks are the same for every target
+      const DecidedView perceived = perceiveView(job, catalog);  // the oracle's masks are the same for every target
       for (const std::string& target : pool) {
         job.target = target;
         auto view = std::make_shared<DecidedView>(perceived);
-        decideIn(*view, job);
+        decideIn(*view, job, catalog);
         const Action& a = view->decision.action;
         const std::string label = "pile " + std::to_string(seed) + " " + target;
         if (a.kind == ActionKind::Grasp && static_cast<int>(out.grasps.size()) < want_grasps &&

@@ -136,8 +136,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   return out.dump(1) + "\n";
 }
 
-DecidedView perceiveView(const DecideJob& job) {
-  const Catalog catalog = Catalog::load(job.perceive.catalog);
+DecidedView perceiveView(const DecideJob& job, const Catalog& catalog) {
   const TargetSpec target = targetOf(catalog, job.target);
   DecidedView v;
   v.gripper = loadGripperConfig(job.gripper);
@@ -180,8 +179,7 @@ DecidedView perceiveView(const DecideJob& job) {
   return v;
 }
 
-void decideIn(DecidedView& v, const DecideJob& job) {
-  const Catalog catalog = Catalog::load(job.perceive.catalog);
+void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) {
   const TargetSpec target = targetOf(catalog, job.target);
   std::string judge_file = job.blocking_model;
   if (judge_file.empty()) {
@@ -204,8 +202,9 @@ void decideIn(DecidedView& v, const DecideJob& job) {
 }
 
 DecidedView decideView(const DecideJob& job) {
-  DecidedView v = perceiveView(job);
-  decideIn(v, job);
+  const Catalog catalog = Catalog::load(job.perceive.catalog);
+  DecidedView v = perceiveView(job, catalog);
+  decideIn(v, job, catalog);
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "free_motion.h"
+#include "lift_slab.h"
 #include "pilepick/planning/collision_world.h"
 #include "pilepick/planning/path_validator.h"
 
@@ -16,6 +17,7 @@ namespace pilepick {
 namespace {
 
 using planning_detail::FreeMotion;
+using planning_detail::liftSlab;
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -70,24 +72,6 @@ PlannerSettings freeMotionSettings(const PlannerSettings& settings) {
   return s;
 }
 
-// Where a held object goes on a lift that has moved it by `moved` from `at_grasp`: the
-// slab over its footprint between its top then and its top now. The footprint is the box's
-// two most level axes, turned about world z as they are.
-OrientedBox liftSlab(const OrientedBox& at_grasp, const Eigen::Vector3d& moved) {
-  const Eigen::Matrix3d r = at_grasp.rotation.toRotationMatrix();
-  int up = 0;
-  for (int k = 1; k < 3; ++k)
-    if (std::abs(r(2, k)) > std::abs(r(2, up))) up = k;
-  const int a = (up + 1) % 3, b = (up + 2) % 3;
-  const double reach_z = (r.cwiseAbs() * (0.5 * at_grasp.size)).z();
-  const double risen = std::max(0.0, moved.z());
-  OrientedBox slab;
-  slab.center = at_grasp.center + Eigen::Vector3d(moved.x(), moved.y(), reach_z + 0.5 * risen);
-  slab.size = Eigen::Vector3d(at_grasp.size[a], at_grasp.size[b], risen);
-  slab.rotation = Eigen::AngleAxisd(std::atan2(r(1, a), r(0, a)), Eigen::Vector3d::UnitZ());
-  return slab;
-}
-
 // What a lifted object must clear: the other segments' highest full-box top (stable against
 // a voxel more or less; the map's highest obstacle when there are no segments) and the
 // bin's walls.
@@ -97,7 +81,7 @@ double pileTop(const PlanningScene& scene, const CollisionWorld& world, int gras
   for (std::size_t i = 0; i < scene.segments->size(); ++i) {
     if (static_cast<int>(i) == grasped) continue;
     const OrientedBox& b = (*scene.segments)[i].full_box;
-    top = std::max(top, b.center.z() + (b.rotation.toRotationMatrix().cwiseAbs() * (0.5 * b.size)).z());
+    top = std::max(top, b.center.z() + b.alignedHalfExtent().z());
   }
   return top;
 }
@@ -110,16 +94,13 @@ public:
       : robot_(robot), world_(world), scene_(scene), settings_(settings) {}
 
   double opening = 0;
-  mutable const OrientedBox* held = nullptr;  // tool frame
+  const OrientedBox* held = nullptr;  // tool frame
 
   std::vector<OrientedBox> boxesAt(const Configuration& q) const {
     std::vector<OrientedBox> boxes = robot_.collisionBoxes(q, opening);
     if (held) {
       const Eigen::Isometry3d tcp = robot_.toolPose(q);
-      OrientedBox h = *held;
-      h.center = tcp * held->center;
-      h.rotation = Eigen::Quaterniond(tcp.linear()) * held->rotation;
-      boxes.push_back(h);
+      boxes.push_back(held->movedBy(tcp));
     }
     return boxes;
   }
@@ -154,12 +135,8 @@ public:
   // where it lies now it touches its support and its neighbours by nature; lifted, all of it
   // must be clear. Sets `problem` and returns nothing when blocked.
   std::optional<Configuration> lift(const Configuration& from, const Eigen::Isometry3d& to, std::string& problem) const {
-    const OrientedBox* carried = held;
-    held = nullptr;
     const Eigen::Isometry3d start = robot_.toolPose(from);
-    OrientedBox at_grasp = *carried;
-    at_grasp.center = start * carried->center;
-    at_grasp.rotation = Eigen::Quaterniond(start.linear()) * carried->rotation;
+    const OrientedBox at_grasp = held->movedBy(start);
     Configuration q = from;
     std::optional<Configuration> result;
     problem.clear();
@@ -169,7 +146,7 @@ public:
         problem = "the lifted pose lies outside the robot's workspace";
         break;
       }
-      const std::vector<OrientedBox> gripper = boxesAt(*next);
+      const std::vector<OrientedBox> gripper = robot_.collisionBoxes(*next, opening);
       const OrientedBox slab = liftSlab(at_grasp, pose.translation() - start.translation());
       if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding, /*voxel_centres=*/true)) {
         problem = "going up the gripper meets " +
@@ -187,7 +164,6 @@ public:
       q = *next;
     }
     if (problem.empty()) result = q;
-    held = carried;
     // The transfer starts here: the free motions' rule (padding, whole voxels) applies.
     if (result && !clear(*result, Obstacles::AllButTarget, settings_.padding)) {
       problem = "lifted, the gripper or the object still meets " +
@@ -323,9 +299,7 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
       const GraspCandidate& c = candidates[ci];
       Path p = path;
       p.segment = g.segment;
-      p.held_box.size = held.size;
-      p.held_box.center = c.pose.inverse() * held.center;
-      p.held_box.rotation = Eigen::Quaterniond(c.pose.linear()).conjugate() * held.rotation;
+      p.held_box = held.movedBy(c.pose.inverse());
       tries.push_back(p);
       Path& t = tries.back();
       attempt.opening = c.opening;
@@ -368,11 +342,8 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
       // lift_height: a long object hangs far below the tool.
       Eigen::Isometry3d lifted = c.pose;
       {
-        OrientedBox carried = t.held_box;
-        carried.center = c.pose * t.held_box.center;
-        carried.rotation = Eigen::Quaterniond(c.pose.linear()) * t.held_box.rotation;
-        const double below = c.pose.translation().z() - (carried.center.z() - (carried.rotation.toRotationMatrix().cwiseAbs() *
-                                                                                (0.5 * carried.size)).z());
+        const OrientedBox carried = t.held_box.movedBy(c.pose);
+        const double below = c.pose.translation().z() - (carried.center.z() - carried.alignedHalfExtent().z());
         lifted.translation().z() = std::max({settings_.lift_height, c.pose.translation().z() + 0.02,
                                              pileTop(scene, world, g.segment) + 0.02 + below});
       }

@@ -1,5 +1,7 @@
 #include "pilepick/planning/path_validator.h"
 
+#include "lift_slab.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -37,23 +39,8 @@ std::string PathValidator::check(const Path& path) const {
         // (where it lay, it touches its support and neighbours).
         const bool lifting = to.kind == WaypointKind::Lift;
         const Eigen::Isometry3d& at = lifting ? from.pose : tcp;
-        OrientedBox held = path.held_box;
-        held.center = at * path.held_box.center;
-        held.rotation = Eigen::Quaterniond(at.linear()) * path.held_box.rotation;
-        if (lifting) {
-          // The region above the object's top it has risen through: its footprint (the
-          // extents along its two most level axes, turned as the first of them) over the rise.
-          const Eigen::Matrix3d axes = held.rotation.toRotationMatrix();
-          Eigen::Index up = 0;
-          axes.row(2).cwiseAbs().maxCoeff(&up);
-          const int a = (static_cast<int>(up) + 1) % 3, b = (static_cast<int>(up) + 2) % 3;
-          const double top = held.center.z() + 0.5 * axes.row(2).cwiseAbs().dot(held.size);
-          const Eigen::Vector3d moved = tcp.translation() - p0;
-          const double rise = std::max(0.0, moved.z());
-          held.center = Eigen::Vector3d(held.center.x() + moved.x(), held.center.y() + moved.y(), top + 0.5 * rise);
-          held.size = Eigen::Vector3d(held.size[a], held.size[b], rise);
-          held.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(axes(1, a), axes(0, a)), Eigen::Vector3d::UnitZ()));
-        }
+        OrientedBox held = path.held_box.movedBy(at);
+        if (lifting) held = planning_detail::liftSlab(held, tcp.translation() - p0);
         parts.push_back({lifting ? "lifted object" : "held object", held});
       }
       for (const auto& [part, box] : parts) {

@@ -26,12 +26,7 @@ Rgb colourOf(WaypointKind k) {
 constexpr Rgb kHeld{200, 200, 200};
 
 // The held object in the world at a waypoint (the path keeps it in the tool frame).
-OrientedBox heldAt(const Path& path, const Waypoint& w) {
-  OrientedBox b = path.held_box;
-  b.center = w.pose * path.held_box.center;
-  b.rotation = Eigen::Quaterniond(w.pose.linear()) * path.held_box.rotation;
-  return b;
-}
+OrientedBox heldAt(const Path& path, const Waypoint& w) { return path.held_box.movedBy(w.pose); }
 
 std::vector<OrientedBox> gripperAt(const GripperModel& g, const Waypoint& w) {
   return {g.palmBox(w.pose), g.fingerBox(w.pose, w.opening, +1), g.fingerBox(w.pose, w.opening, -1)};

@@ -17,6 +17,14 @@ struct OrientedBox {
     const Eigen::Vector3d local = rotation.conjugate() * (p - center);
     return (local.cwiseAbs() - 0.5 * size).maxCoeff() <= 1e-12;
   }
+
+  /// \brief The box moved by `pose`: a box given in a frame, seen from the frame's parent.
+  OrientedBox movedBy(const Eigen::Isometry3d& pose) const {
+    return {pose * center, size, Eigen::Quaterniond(pose.linear()) * rotation};
+  }
+
+  /// \brief Half the edge lengths of the axis-aligned box around it.
+  Eigen::Vector3d alignedHalfExtent() const { return rotation.normalized().toRotationMatrix().cwiseAbs() * (0.5 * size); }
 };
 
 /// \brief True when two boxes overlap (the 15-axis separating-axis test of Gottschalk et

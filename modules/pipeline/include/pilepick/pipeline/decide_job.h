@@ -68,13 +68,14 @@ struct DecidedView {
 
 /// \brief Perceives the scene (or reads the perception folder) and fits the class shapes,
 /// without deciding: one view can then be decided on for several targets. (The net's second
-/// look is for `job.target`.) Writes nothing.
-DecidedView perceiveView(const DecideJob& job);
+/// look is for `job.target`.) `catalog` is job.perceive.catalog loaded. Writes nothing.
+DecidedView perceiveView(const DecideJob& job, const Catalog& catalog);
 
-/// \brief Decides on a perceived view for `job.target`, with `job`'s judges.
-void decideIn(DecidedView& view, const DecideJob& job);
+/// \brief Decides on a perceived view for `job.target`, with `job`'s judges; `catalog` is
+/// job.perceive.catalog loaded (once, by the caller: a view may be decided on many times).
+void decideIn(DecidedView& view, const DecideJob& job, const Catalog& catalog);
 
-/// \brief perceiveView + decideIn; writes nothing.
+/// \brief perceiveView + decideIn with job.perceive.catalog; writes nothing.
 DecidedView decideView(const DecideJob& job);
 
 /// \brief Writes decision.json and decision.png of `view` into `out`.
