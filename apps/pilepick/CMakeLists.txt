@@ -15,5 +15,6 @@ add_executable(pilepick
   train_blocking_command.cpp
   train_picks_command.cpp
   train_command.cpp
+  view_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)

@@ -29,5 +29,6 @@ void addEvalOcclusion(CLI::App& app);
 void addDecide(CLI::App& app);
 void addEvalDecisions(CLI::App& app);
 void addPlan(CLI::App& app);
+void addView(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addDecide(app);
   pilepick::cli::addEvalDecisions(app);
   pilepick::cli::addPlan(app);
+  pilepick::cli::addView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,8 @@ pilepick_module(occupancy
   src/bt_reader.cpp
   src/occupancy_map.cpp
   src/octree_conversion.cpp
+  src/octree_file.cpp
+  src/octree_format.cpp
   src/projective_update.cpp
   src/ray_insertion.cpp
   src/voxel_grid.cpp

@@ -17,6 +17,8 @@ pilepick_module(pipeline
   src/segment_job.cpp
   src/train_job.cpp
   src/truth_ablation.cpp
+  src/plan_file.cpp
+  src/view_job.cpp
 )
 target_link_libraries(pilepick_pipeline
   PUBLIC pilepick::core pilepick::config pilepick::scene pilepick::sensor pilepick::viz pilepick::dataset pilepick::physics pilepick::segment pilepick::evaluate pilepick::fusion pilepick::occupancy pilepick::decision pilepick::planning

@@ -56,6 +56,14 @@ OccupancyMap OccupancyMap::readBt(const std::filesystem::path& path, const Bound
   return OccupancyMap(std::make_unique<Impl>(occupancy_detail::readBtFile(path, bounds)));
 }
 
+OccupancyMap OccupancyMap::withLabelsOf(const OccupancyMap& labelled) const {
+  const VoxelGrid& from = labelled.impl_->grid;
+  VoxelGrid g = impl_->grid;
+  if (!g.sameVoxels(from)) throw std::invalid_argument("occupancy: labels from a map of other voxels");
+  for (std::size_t i = 0; i < g.size(); ++i) g.label[i] = g.state[i] == VoxelState::Free ? 0 : from.label[i];
+  return OccupancyMap(std::make_unique<Impl>(std::move(g)));
+}
+
 VoxelState OccupancyMap::state(const Eigen::Vector3d& p) const {
   std::size_t i;
   return impl_->grid.find(p, i) ? impl_->grid.state[i] : VoxelState::Unknown;

@@ -11,6 +11,7 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
+#include "pilepick/core/label_palette.h"
 #include "voxel_grid.h"
 
 namespace pilepick::occupancy_detail {
@@ -108,12 +109,6 @@ std::unique_ptr<Tree> build(const VoxelGrid& g, std::vector<std::uint32_t> leave
   return tree;
 }
 
-// Fixed palette for segment labels (Trubetskoy's distinct colours), grey for unlabelled.
-constexpr std::uint8_t kPalette[12][3] = {{230, 25, 75},  {0, 130, 200},  {60, 180, 75},  {245, 130, 48},
-                                          {145, 30, 180}, {70, 240, 240}, {255, 225, 25}, {240, 50, 230},
-                                          {170, 110, 40}, {210, 245, 60}, {0, 0, 128},    {0, 128, 128}};
-constexpr std::uint8_t kUnlabelled[3] = {128, 128, 128};
-
 }  // namespace
 
 std::unique_ptr<octomap::OcTree> toOcTree(const VoxelGrid& g) {
@@ -165,7 +160,7 @@ std::unique_ptr<octomap::ColorOcTree> toColorOcTree(const VoxelGrid& g) {
         }
         n->setLogOdds(occupied);
         const std::uint32_t label = code - kOccupied;
-        const std::uint8_t* c = label == 0 ? kUnlabelled : kPalette[(label - 1) % 12];
+        const auto c = labelColour(static_cast<int>(label) - 1);
         n->setColor(c[0], c[1], c[2]);
       },
       [](octomap::ColorOcTreeNode* n) {

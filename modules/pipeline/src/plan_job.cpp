@@ -110,7 +110,16 @@ std::string encodePlanJson(const Path& path, const DecidedView& view, const Plan
                      {"size", vec(path.held_box.size)},
                      {"quaternion", json_numbers::quaternion(path.held_box.rotation.normalized())},
                      {"frame", "tool"}};
-  if (view.occupancy) j["occupancy_resolution"] = number(view.occupancy->resolution());
+  if (view.occupancy) {
+    j["occupancy_resolution"] = number(view.occupancy->resolution());
+    // What a viewer checks an octree against: a plan drawn over another scene misleads.
+    j["occupancy_occupied_voxels"] = view.occupancy->counts().occupied;
+  }
+  const GripperModel& g = view.gripper;
+  j["gripper"] = {{"max_opening", number(g.max_opening)},         {"finger_width", number(g.finger_width)},
+                  {"finger_thickness", number(g.finger_thickness)}, {"finger_length", number(g.finger_length)},
+                  {"palm_width", number(g.palm_width)},           {"palm_depth", number(g.palm_depth)},
+                  {"palm_height", number(g.palm_height)},         {"approach_clearance", number(g.approach_clearance)}};
   j["planner"] = {{"name", settings.planner},
                   {"seed", settings.seed},
                   {"time_limit", number(settings.time_limit)},

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -14,22 +12,10 @@
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
 #include "pilepick/sensor/depth_noise.h"
+#include "embree_device.h"
 
 namespace pilepick {
 namespace {
-
-// One Embree device per configuration for the process: creating one costs milliseconds.
-RTCDevice device(const std::string& config) {
-  static std::mutex mutex;
-  static std::map<std::string, RTCDevice> devices;
-  const std::lock_guard<std::mutex> lock(mutex);
-  RTCDevice& dev = devices[config];
-  if (!dev) {
-    dev = rtcNewDevice(config.empty() ? nullptr : config.c_str());
-    if (!dev) throw std::runtime_error("Embree: cannot create a device with config '" + config + "'");
-  }
-  return dev;
-}
 
 int threadCount(int requested) {
   return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -213,7 +199,7 @@ DepthCamera::DepthCamera(const CameraModel& camera, std::vector<Body> bodies, co
   // Three structures over the same geometry ids: everything (first hits, the bare
   // reference), the backdrop alone (where each ray ends), and all else (the all-hits
   // walk, cut at the backdrop so it never visits the floor's underside or the table).
-  const RTCDevice dev = device(embree_config);
+  const RTCDevice dev = sensor_detail::embreeDevice(embree_config);
   m.scene = rtcNewScene(dev);
   m.backdrop_scene = rtcNewScene(dev);
   m.foreground_scene = rtcNewScene(dev);

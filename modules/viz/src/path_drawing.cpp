@@ -9,8 +9,6 @@
 namespace pilepick {
 namespace {
 
-using Rgb = std::array<std::uint8_t, 3>;
-
 Rgb colourOf(WaypointKind k) {
   switch (k) {
     case WaypointKind::Free: return {0, 220, 255};
@@ -24,6 +22,7 @@ Rgb colourOf(WaypointKind k) {
 }
 
 constexpr Rgb kHeld{200, 200, 200};
+constexpr float kTrackRadius = 0.002f;  // m
 
 // The held object in the world at a waypoint (the path keeps it in the tool frame).
 OrientedBox heldAt(const Path& path, const Waypoint& w) { return path.held_box.movedBy(w.pose); }
@@ -66,26 +65,37 @@ Image<std::uint8_t> drawPath(const Image<std::uint8_t>& rgb, const CameraModel& 
   return out;
 }
 
-std::string encodePathPly(const Path& path, const GripperModel& gripper) {
-  struct Box {
-    OrientedBox box;
-    Rgb colour;
-  };
-  std::vector<Box> boxes;
+ViewLayer pathLayer(const Path& path, const GripperModel& gripper) {
+  ViewLayer layer;
+  layer.name = "path";
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
     const Waypoint& w = path.waypoints[k];
-    for (const OrientedBox& b : gripperAt(gripper, w)) boxes.push_back({b, colourOf(w.kind)});
-    if (w.holding) boxes.push_back({heldAt(path, w), kHeld});
+    for (const OrientedBox& b : gripperAt(gripper, w)) layer.boxes.push_back({b, colourOf(w.kind)});
+    if (w.holding) layer.boxes.push_back({heldAt(path, w), kHeld});
     if (k == 0) continue;
-    // The track: a thin box from the previous tool centre to this one.
     const Eigen::Vector3d a = path.waypoints[k - 1].pose.translation(), b = w.pose.translation();
+    if ((b - a).norm() < 1e-9) continue;
+    ViewTube tube;
+    tube.points = {a.cast<float>(), b.cast<float>()};
+    tube.radius = kTrackRadius;
+    tube.colour = colourOf(w.kind);
+    layer.tubes.push_back(tube);
+  }
+  return layer;
+}
+
+std::string encodePathPly(const Path& path, const GripperModel& gripper) {
+  const ViewLayer layer = pathLayer(path, gripper);
+  std::vector<ViewBox> boxes = layer.boxes;
+  // The track: a thin box from one tool centre to the next.
+  for (const ViewTube& t : layer.tubes) {
+    const Eigen::Vector3d a = t.points[0].cast<double>(), b = t.points[1].cast<double>();
     const double length = (b - a).norm();
-    if (length < 1e-9) continue;
     OrientedBox tube;
     tube.center = 0.5 * (a + b);
-    tube.size = Eigen::Vector3d(0.003, 0.003, length);
+    tube.size = Eigen::Vector3d(2 * t.radius, 2 * t.radius, length);
     tube.rotation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length);
-    boxes.push_back({tube, colourOf(w.kind)});
+    boxes.push_back({tube, t.colour});
   }
   std::ostringstream out;
   out << "ply\nformat ascii 1.0\ncomment pilepick path: " << toString(path.action)
@@ -93,7 +103,7 @@ std::string encodePathPly(const Path& path, const GripperModel& gripper) {
       << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
          "property uchar blue\nelement face "
       << 12 * boxes.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Box& b : boxes)
+  for (const ViewBox& b : boxes)
     for (int i = 0; i < 8; ++i) {
       const Eigen::Vector3d local(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
       const Eigen::Vector3d p = b.box.center + b.box.rotation * local.cwiseProduct(b.box.size);

@@ -70,6 +70,13 @@ public:
   /// problem) on a missing, empty, truncated or corrupt file.
   static OccupancyMap readBt(const std::filesystem::path& path, const Bounds3& bounds);
 
+  /// \brief This map's states with the labels of `labelled`, a map of the same voxels: how
+  /// a map read from a .bt, which keeps no labels, gets them back from a recomputation
+  /// without taking its states (a camera pose rounded in a file moves surfaces that lie on
+  /// voxel boundaries, the floor of an upright bin, into the next voxel). Free voxels stay
+  /// unlabelled. Throws std::invalid_argument unless both cover the same voxels.
+  OccupancyMap withLabelsOf(const OccupancyMap& labelled) const;
+
   OccupancyMap(const OccupancyMap& other);  ///< \brief Deep copy (the OcTree is rebuilt on use).
   OccupancyMap(OccupancyMap&&) noexcept;    ///< \brief Takes the other's storage.
   OccupancyMap& operator=(const OccupancyMap& other);  ///< \brief Deep copy.

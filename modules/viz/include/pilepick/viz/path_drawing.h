@@ -9,6 +9,7 @@
 #include "pilepick/core/gripper.h"
 #include "pilepick/core/image.h"
 #include "pilepick/core/path.h"
+#include "pilepick/core/view_scene.h"
 
 namespace pilepick {
 
@@ -19,7 +20,11 @@ namespace pilepick {
 Image<std::uint8_t> drawPath(const Image<std::uint8_t>& rgb, const CameraModel& camera, const GripperModel& gripper,
                              const Path& path);
 
-/// \brief ASCII PLY, metres, world frame, vertex colours as in drawPath: a 3 mm tube
+/// \brief The path as a view layer named "path": the gripper's boxes (and the held
+/// object's) at every waypoint, coloured as in drawPath, and a 4 mm tube along the track.
+ViewLayer pathLayer(const Path& path, const GripperModel& gripper);
+
+/// \brief ASCII PLY, metres, world frame, vertex colours as in drawPath: a 4 mm tube
 /// along the track and the gripper's boxes (and the held object's) at every waypoint.
 std::string encodePathPly(const Path& path, const GripperModel& gripper);
 
