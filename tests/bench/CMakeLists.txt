@@ -33,3 +33,12 @@ add_executable(planning_bench planning_bench.cpp)
 target_include_directories(planning_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(planning_bench PRIVATE pilepick::pipeline benchmark::benchmark)
 target_compile_definitions(planning_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Embree and OctoMap for the floor and the large tree only.
+find_package(embree 3 REQUIRED)
+find_package(octomap REQUIRED)
+add_executable(view_bench view_bench.cpp)
+target_include_directories(view_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(view_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(view_bench PRIVATE pilepick::pipeline benchmark::benchmark embree ${OCTOMAP_LIBRARIES})
+target_compile_definitions(view_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

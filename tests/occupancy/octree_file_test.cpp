@@ -1,5 +1,7 @@
 // Any OctoMap file opens for drawing: trees OctoMap itself wrote (binary and full, plain
 // and coloured), pruned leaves kept whole, the unknown space between, and bad files refused.
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -107,6 +109,39 @@ TEST(OctreeFile, AColourTreeKeepsItsColours) {
   };
   EXPECT_EQ(colourAt(0.005f), (std::array<std::uint8_t, 3>{230, 25, 75}));
   EXPECT_EQ(colourAt(0.035f), (std::array<std::uint8_t, 3>{0, 130, 200}));
+}
+
+// Every leaf where OctoMap's own iterator puts it, for a tree with pruned nodes at many
+// levels, in both formats.
+TEST(OctreeFile, LeavesAreWhereOctoMapPutsThem) {
+  const pilepick::testing::TempDir dir;
+  octomap::OcTree tree(0.01);
+  std::uint32_t state = 12345;
+  const auto next = [&] { return state = state * 1664525u + 1013904223u; };
+  for (int i = 0; i < 3000; ++i) {
+    const float x = static_cast<int>(next() % 40) * 0.01f - 0.2f + 0.005f, y = static_cast<int>(next() % 40) * 0.01f - 0.2f + 0.005f,
+                z = static_cast<int>(next() % 8) * 0.01f + 0.005f;
+    tree.updateNode(octomap::point3d(x, y, z), next() % 3 != 0);
+  }
+  for (int x = 0; x < 16; ++x)  // and a solid block that prunes
+    for (int y = 0; y < 16; ++y)
+      for (int z = 0; z < 16; ++z) tree.updateNode(octomap::point3d(0.3f + 0.01f * x + 0.005f, 0.01f * y + 0.005f, 0.01f * z + 0.005f), true);
+  tree.prune();
+  std::vector<std::array<float, 4>> expected;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    if (tree.isNodeOccupied(*it)) expected.push_back({it.getX(), it.getY(), it.getZ(), static_cast<float>(it.getSize())});
+  std::sort(expected.begin(), expected.end());
+  ASSERT_TRUE(tree.writeBinary((dir.path() / "random.bt").string()));
+  ASSERT_TRUE(tree.write((dir.path() / "random.ot").string()));
+  for (const char* name : {"random.bt", "random.ot"}) {
+    const OctreeContents c = readOctreeFile(dir.path() / name);
+    std::vector<std::array<float, 4>> got;
+    for (const OctreeBlock& b : c.occupied) got.push_back({b.centre.x(), b.centre.y(), b.centre.z(), b.size.x()});
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got.size(), expected.size()) << name;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      for (int k = 0; k < 4; ++k) ASSERT_NEAR(got[i][k], expected[i][k], 1e-6) << name << " leaf " << i;
+  }
 }
 
 void expectRefused(const std::filesystem::path& file, const std::string& field, const std::string& words) {

@@ -51,19 +51,29 @@ TEST(ViewRenderer, AVoxelAppearsAtThePixelTheCameraModelProjectsItTo) {
   EXPECT_TRUE(isBackground(img, (px->x() + blue->x()) / 2, (px->y() + blue->y()) / 2));
 }
 
-TEST(ViewRenderer, FacesBetweenEqualNeighboursAreLeftOut) {
+TEST(ViewRenderer, BlocksInsideASolidAreLeftOut) {
   std::vector<ViewBlock> cube;
-  for (int x = 0; x < 3; ++x)
-    for (int y = 0; y < 3; ++y)
-      for (int z = 0; z < 3; ++z) cube.push_back(voxel(0.005f * (x + 0.5f), 0.005f * (y + 0.5f), 0.005f * (z + 0.5f), 0.005f, {9, 9, 9}));
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z) cube.push_back(voxel(0.005f * (x + 0.5f), 0.005f * (y + 0.5f), 0.005f * (z + 0.5f), 0.005f, {9, 9, 9}));
   ViewScene scene;
   scene.layers.push_back(blocksLayer("occupied", cube));
-  // 27 voxels, 162 faces; only the 54 on the outside can be seen.
-  EXPECT_EQ(ViewRenderer(scene).primitives(), 54u);
-  // Blocks off the grid of their size keep every face.
+  // 125 voxels; the 27 inside cannot be seen from anywhere.
+  const ViewRenderer solid(scene);
+  EXPECT_EQ(solid.primitives(), 98u);
+  // Blocks off the grid of their size (cloud points) are all kept.
   ViewScene loose;
   loose.layers.push_back(blocksLayer("cloud", {voxel(0.0011f, 0, 0, 0.003f, {9, 9, 9}), voxel(0.0041f, 0, 0, 0.003f, {9, 9, 9})}));
-  EXPECT_EQ(ViewRenderer(loose).primitives(), 12u);
+  EXPECT_EQ(ViewRenderer(loose).primitives(), 2u);
+  // What is left out changes nothing in the picture: the same solid with every voxel kept
+  // (each a hair longer along x, so none is a cube of the grid any more) looks the same.
+  for (ViewBlock& b : scene.layers[0].blocks) b.size.x() *= 1.0001f;
+  const CameraModel iso = standardViews(scene.bounds(), {"iso"}, 120, 90).front();
+  EXPECT_EQ(ViewRenderer(scene).primitives(), 125u);
+  const Image<std::uint8_t> a = solid.render(iso), b = ViewRenderer(scene).render(iso);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.data.size(); ++i) differ += a.data[i] != b.data[i];
+  EXPECT_LT(differ, a.data.size() / 200);
 }
 
 TEST(ViewRenderer, AFaintLayerVeilsWithoutHiding) {

@@ -189,6 +189,7 @@ void addOctree(const Loaded::Octree& o, ViewScene& scene, std::map<int, bool>& l
   const OctreeContents& c = o.contents;
   ViewLayer occupied;
   occupied.name = "occupied";
+  occupied.blocks.reserve(c.occupied.size());
   const double z0 = c.occupied_bounds.min.z(), z1 = c.occupied_bounds.max.z();
   for (const OctreeBlock& b : c.occupied) {
     ViewBlock k;

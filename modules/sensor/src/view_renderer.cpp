@@ -5,7 +5,6 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
 
 #include <embree3/rtcore.h>
 
@@ -28,10 +27,17 @@ struct QuadInfo {
 };
 
 // One Embree geometry and what its primitives look like.
+// An opaque block as Embree's user geometry sees it.
+struct BlockInfo {
+  float lo[3], hi[3];
+  Rgb colour;
+};
+
 struct Part {
-  bool curves = false;
-  std::vector<QuadInfo> quads;  // per primitive (quads)
-  std::vector<Rgb> segments;    // per primitive (curves)
+  enum Kind { Quads, Curves, Blocks } kind = Quads;
+  std::vector<QuadInfo> quads;    // per primitive (quads)
+  std::vector<Rgb> segments;      // per primitive (curves)
+  std::vector<BlockInfo> blocks;  // per primitive (blocks); Embree reads them in place
 };
 
 // A faint layer in the haze scene: how much each of its surfaces hides.
@@ -46,12 +52,26 @@ struct QuadSoup {
   std::vector<unsigned> indices;  // 4 per quad
   std::vector<QuadInfo> info;
 
+  void reserve(std::size_t corners, std::size_t quads) {
+    vertices.reserve(vertices.size() + 3 * corners + 1);
+    indices.reserve(indices.size() + 4 * quads);
+    info.reserve(info.size() + quads);
+  }
+
   void addBox(const Eigen::Vector3f corners[8], const Rgb& colour, const bool keep[6]) {
-    const auto first = static_cast<unsigned>(vertices.size() / 3);
-    for (int k = 0; k < 8; ++k) vertices.insert(vertices.end(), {corners[k].x(), corners[k].y(), corners[k].z()});
+    // Only the corners of kept faces: a voxel of a surface shows one or two faces.
+    int index[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     for (int f = 0; f < 6; ++f) {
       if (!keep[f]) continue;
-      for (int i = 0; i < 4; ++i) indices.push_back(first + static_cast<unsigned>(kFaces[f][i]));
+      for (int i = 0; i < 4; ++i) {
+        int& k = index[kFaces[f][i]];
+        if (k < 0) {
+          k = static_cast<int>(vertices.size() / 3);
+          const Eigen::Vector3f& c = corners[kFaces[f][i]];
+          vertices.insert(vertices.end(), {c.x(), c.y(), c.z()});
+        }
+        indices.push_back(static_cast<unsigned>(k));
+      }
       info.push_back({colour, (corners[kFaces[f][1]] - corners[kFaces[f][0]]).norm(),
                       (corners[kFaces[f][3]] - corners[kFaces[f][0]]).norm()});
     }
@@ -60,53 +80,88 @@ struct QuadSoup {
 
 // Blocks on the grid of their own size (octree leaves, voxels) are keyed by their cell;
 // a face between two equal blocks of a layer is hidden from every side.
-struct CellKey {
-  std::uint64_t bits;
-  bool operator==(const CellKey& o) const { return bits == o.bits; }
-};
-struct CellHash {
-  std::size_t operator()(const CellKey& k) const { return std::hash<std::uint64_t>()(k.bits * 0x9e3779b97f4a7c15ull); }
-};
-
 bool gridCell(const ViewBlock& b, std::int64_t cell[3]) {
   for (int a = 0; a < 3; ++a) {
     const double s = b.size[a];
     if (!(s > 0) || s != b.size[0]) return false;
     const double x = b.centre[a] / s - 0.5;
     const double r = std::round(x);
-    if (std::abs(x - r) > 1e-3 || std::abs(r) >= (1 << 19)) return false;
+    if (std::abs(x - r) > 1e-3 || std::abs(r) >= (1 << 19) - 1) return false;
     cell[a] = static_cast<std::int64_t>(r);
   }
   return true;
 }
 
-CellKey keyOf(const std::int64_t cell[3], float size) {
-  std::uint32_t size_bits = 0;
-  std::memcpy(&size_bits, &size, sizeof size_bits);
-  std::uint64_t k = size_bits & 0x3fffffu;  // the mantissa tells octree levels apart
-  for (int a = 0; a < 3; ++a) k = k * 0x100000u + static_cast<std::uint64_t>(cell[a] + (1 << 19));
-  return {k ^ (static_cast<std::uint64_t>(size_bits >> 23) << 58)};
+// 20 bits per axis and 4 for the block's edge, one of the first 16 edges met (octree
+// levels, point sizes); blocks of further edges keep all their faces.
+std::uint64_t keyOf(const std::int64_t cell[3], unsigned edge_index) {
+  std::uint64_t k = edge_index;
+  for (int a = 0; a < 3; ++a) k = k << 20 | static_cast<std::uint64_t>(cell[a] + (1 << 19));
+  return k;
+}
+
+// Which faces of each block a neighbour of equal size covers: the blocks' keys sorted, the
+// key of a face's neighbour differs from the block's by a constant, so one pointer per
+// face direction walks the sorted keys once (no hashing, no cache misses).
+std::vector<std::uint8_t> hiddenFaces(const std::vector<ViewBlock>& blocks) {
+  std::vector<std::uint8_t> hidden(blocks.size(), 0);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys;
+  keys.reserve(blocks.size());
+  std::vector<float> edges;  // the distinct edges met, at most 16
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    std::int64_t cell[3];
+    if (!gridCell(blocks[i], cell)) continue;
+    const auto edge = static_cast<unsigned>(std::find(edges.begin(), edges.end(), blocks[i].size[0]) - edges.begin());
+    if (edge == 16) continue;
+    if (edge == edges.size()) edges.push_back(blocks[i].size[0]);
+    keys.push_back({keyOf(cell, edge), static_cast<std::uint32_t>(i)});
+  }
+  std::sort(keys.begin(), keys.end());
+  for (int f = 0; f < 6; ++f) {
+    const std::uint64_t step = std::uint64_t{1} << (20 * (2 - kFaceAxis[f]));
+    if (kFaceSide[f] > 0) {
+      std::size_t j = 0;
+      for (const auto& [key, i] : keys) {
+        const std::uint64_t want = key + step;
+        while (j < keys.size() && keys[j].first < want) ++j;
+        if (j < keys.size() && keys[j].first == want) hidden[i] |= 1u << f;
+      }
+    } else {
+      std::size_t j = keys.size();
+      for (auto it = keys.rbegin(); it != keys.rend(); ++it) {
+        const std::uint64_t want = it->first - step;
+        while (j > 0 && keys[j - 1].first > want) --j;
+        if (j > 0 && keys[j - 1].first == want) hidden[it->second] |= 1u << f;
+      }
+    }
+  }
+  return hidden;
+}
+
+// Corners of the faces a mask of kept faces (bit f: face f) uses.
+int cornersOf(unsigned kept) {
+  unsigned used = 0;
+  for (int f = 0; f < 6; ++f)
+    if (kept & (1u << f))
+      for (int i = 0; i < 4; ++i) used |= 1u << kFaces[f][i];
+  return __builtin_popcount(used);
 }
 
 void addBlocks(const std::vector<ViewBlock>& blocks, QuadSoup& soup) {
-  std::unordered_set<CellKey, CellHash> cells;
-  cells.reserve(blocks.size());
-  std::vector<char> on_grid(blocks.size());
-  std::vector<std::int64_t> cell_of(3 * blocks.size());
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
-    on_grid[i] = gridCell(blocks[i], &cell_of[3 * i]);
-    if (on_grid[i]) cells.insert(keyOf(&cell_of[3 * i], blocks[i].size[0]));
+  const std::vector<std::uint8_t> hidden = hiddenFaces(blocks);
+  int corners_of[64];
+  for (unsigned m = 0; m < 64; ++m) corners_of[m] = cornersOf(m);
+  std::size_t corners = 0, quads = 0;
+  for (std::uint8_t h : hidden) {
+    corners += static_cast<std::size_t>(corners_of[~h & 0x3f]);
+    quads += static_cast<std::size_t>(6 - __builtin_popcount(h));
   }
+  soup.reserve(corners, quads);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
+    if (hidden[i] == 0x3f) continue;
     const ViewBlock& b = blocks[i];
-    bool keep[6] = {true, true, true, true, true, true};
-    if (on_grid[i])
-      for (int f = 0; f < 6; ++f) {
-        std::int64_t n[3] = {cell_of[3 * i], cell_of[3 * i + 1], cell_of[3 * i + 2]};
-        n[kFaceAxis[f]] += kFaceSide[f];
-        keep[f] = !cells.count(keyOf(n, b.size[0]));
-      }
-    if (std::none_of(keep, keep + 6, [](bool k) { return k; })) continue;
+    bool keep[6];
+    for (int f = 0; f < 6; ++f) keep[f] = !(hidden[i] & (1u << f));
     Eigen::Vector3f corners[8];
     for (int k = 0; k < 8; ++k)
       corners[k] = b.centre + 0.5f * Eigen::Vector3f((k & 1) ? b.size.x() : -b.size.x(), (k & 2) ? b.size.y() : -b.size.y(),
@@ -117,6 +172,7 @@ void addBlocks(const std::vector<ViewBlock>& blocks, QuadSoup& soup) {
 
 void addBoxes(const std::vector<ViewBox>& boxes, QuadSoup& soup) {
   const bool keep[6] = {true, true, true, true, true, true};
+  soup.reserve(8 * boxes.size(), 6 * boxes.size());
   for (const ViewBox& x : boxes) {
     const Eigen::Matrix3d r = x.box.rotation.normalized().toRotationMatrix();
     Eigen::Vector3f corners[8];
@@ -126,6 +182,56 @@ void addBoxes(const std::vector<ViewBox>& boxes, QuadSoup& soup) {
       corners[k] = (x.box.center + r * local).cast<float>();
     }
     soup.addBox(corners, x.colour, keep);
+  }
+}
+
+// Opaque blocks are Embree user primitives, one box each: a million voxels would be several
+// million quads, whose build would cost far more than the slab test below.
+void blockBounds(const RTCBoundsFunctionArguments* args) {
+  const BlockInfo& b = static_cast<const BlockInfo*>(args->geometryUserPtr)[args->primID];
+  RTCBounds* o = args->bounds_o;
+  o->lower_x = b.lo[0], o->lower_y = b.lo[1], o->lower_z = b.lo[2];
+  o->upper_x = b.hi[0], o->upper_y = b.hi[1], o->upper_z = b.hi[2];
+}
+
+// The ray's entry into the block (a ray starting inside sees none of it): t, the entry
+// face's normal and (u, v) across that face, as Embree reports a quad's.
+void blockIntersect(const RTCIntersectFunctionNArguments* args) {
+  const BlockInfo& b = static_cast<const BlockInfo*>(args->geometryUserPtr)[args->primID];
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const float o[3] = {RTCRayN_org_x(ray, args->N, i), RTCRayN_org_y(ray, args->N, i), RTCRayN_org_z(ray, args->N, i)};
+    const float d[3] = {RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i), RTCRayN_dir_z(ray, args->N, i)};
+    float t0 = -std::numeric_limits<float>::infinity(), t1 = std::numeric_limits<float>::infinity();
+    int axis = -1;
+    bool miss = false;
+    for (int a = 0; a < 3 && !miss; ++a) {
+      if (d[a] == 0.f) {
+        miss = o[a] < b.lo[a] || o[a] > b.hi[a];
+        continue;
+      }
+      const float inv = 1.f / d[a];
+      float near = (b.lo[a] - o[a]) * inv, far = (b.hi[a] - o[a]) * inv;
+      if (near > far) std::swap(near, far);
+      if (near > t0) t0 = near, axis = a;
+      t1 = std::min(t1, far);
+      miss = t0 > t1;
+    }
+    if (miss || axis < 0 || t0 < RTCRayN_tnear(ray, args->N, i) || t0 >= RTCRayN_tfar(ray, args->N, i)) continue;
+    RTCRayN_tfar(ray, args->N, i) = t0;
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    float ng[3] = {0, 0, 0};
+    ng[axis] = d[axis] > 0 ? -1.f : 1.f;
+    RTCHitN_Ng_x(hit, args->N, i) = ng[0];
+    RTCHitN_Ng_y(hit, args->N, i) = ng[1];
+    RTCHitN_Ng_z(hit, args->N, i) = ng[2];
+    RTCHitN_u(hit, args->N, i) = (o[a1] + t0 * d[a1] - b.lo[a1]) / (b.hi[a1] - b.lo[a1]);
+    RTCHitN_v(hit, args->N, i) = (o[a2] + t0 * d[a2] - b.lo[a2]) / (b.hi[a2] - b.lo[a2]);
+    RTCHitN_primID(hit, args->N, i) = args->primID;
+    RTCHitN_geomID(hit, args->N, i) = args->geomID;
+    RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
   }
 }
 
@@ -154,6 +260,8 @@ struct ViewRenderer::Impl {
   RTCScene haze = nullptr;
   std::vector<Part> parts;  // by geometry id of `opaque`
   std::vector<Haze> hazes;  // by geometry id of `haze`
+  std::vector<std::vector<float>> buffers;     // corners Embree shares
+  std::vector<std::vector<unsigned>> indices;  // quads Embree shares
   std::size_t primitives = 0;
 
   ~Impl() {
@@ -161,21 +269,36 @@ struct ViewRenderer::Impl {
     if (haze) rtcReleaseScene(haze);
   }
 
+  // Embree reads the soup's arrays where they are (no copy): they live as long as the scene.
   unsigned attachQuads(RTCScene scene, QuadSoup& soup, RTCFilterFunctionN filter = nullptr) {
     const RTCDevice dev = sensor_detail::embreeDevice();
     RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_QUAD);
     const std::size_t corners = soup.vertices.size() / 3;
-    auto* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), corners));
-    std::copy(soup.vertices.begin(), soup.vertices.end(), v);
-    auto* q = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
-                                                             4 * sizeof(unsigned), soup.info.size()));
-    std::copy(soup.indices.begin(), soup.indices.end(), q);
+    soup.vertices.push_back(0.f);  // Embree loads the last corner as 16 bytes
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, soup.vertices.data(), 0,
+                               3 * sizeof(float), corners);
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, soup.indices.data(), 0,
+                               4 * sizeof(unsigned), soup.info.size());
     if (filter) rtcSetGeometryIntersectFilterFunction(g, filter);
     rtcCommitGeometry(g);
     const unsigned id = rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
     primitives += soup.info.size();
+    buffers.push_back(std::move(soup.vertices));
+    indices.push_back(std::move(soup.indices));
+    return id;
+  }
+
+  unsigned attachBlocks(RTCScene scene, Part& part) {
+    RTCGeometry g = rtcNewGeometry(sensor_detail::embreeDevice(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(part.blocks.size()));
+    rtcSetGeometryUserData(g, part.blocks.data());
+    rtcSetGeometryBoundsFunction(g, blockBounds, part.blocks.data());
+    rtcSetGeometryIntersectFunction(g, blockIntersect);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    primitives += part.blocks.size();
     return id;
   }
 
@@ -213,17 +336,41 @@ ViewRenderer::ViewRenderer(const ViewScene& scene) : impl_(std::make_unique<Impl
   impl_->haze = rtcNewScene(dev);
   for (const ViewLayer& layer : scene.layers) {
     if (!layer.visible) continue;
-    QuadSoup soup;
-    addBlocks(layer.blocks, soup);
-    addBoxes(layer.boxes, soup);
     if (layer.opacity < 1.f) {
       // Tubes of a faint layer are left out: a haze has no lines.
+      QuadSoup soup;
+      addBlocks(layer.blocks, soup);
+      addBoxes(layer.boxes, soup);
       if (soup.info.empty() || !(layer.opacity > 0.f) || impl_->hazes.size() == kMaxHazeLayers) continue;
       const unsigned id = impl_->attachQuads(impl_->haze, soup, countCrossing);
       impl_->hazes.resize(id + 1);
       impl_->hazes[id] = {soup.info.front().colour, layer.opacity};
       continue;
     }
+    const std::vector<std::uint8_t> hidden = hiddenFaces(layer.blocks);
+    Part blocks;
+    blocks.kind = Part::Blocks;
+    for (std::size_t i = 0; i < layer.blocks.size(); ++i) {
+      const ViewBlock& b = layer.blocks[i];
+      if (hidden[i] == 0x3f || !(b.size.array() > 0.f).all()) continue;  // inside a solid, or flat
+      BlockInfo info;
+      // A hair larger than the block: neighbours overlap by it, so a ray along their
+      // shared edge cannot slip between two float slab tests.
+      for (int a = 0; a < 3; ++a) {
+        const float half = 0.5f * b.size[a] * (1.f + 2e-4f);
+        info.lo[a] = b.centre[a] - half;
+        info.hi[a] = b.centre[a] + half;
+      }
+      info.colour = b.colour;
+      blocks.blocks.push_back(info);
+    }
+    if (!blocks.blocks.empty()) {
+      const unsigned id = impl_->attachBlocks(impl_->opaque, blocks);
+      impl_->parts.resize(id + 1);
+      impl_->parts[id] = std::move(blocks);  // the vector's storage, which Embree reads, stays put
+    }
+    QuadSoup soup;
+    addBoxes(layer.boxes, soup);
     if (!soup.info.empty()) {
       const unsigned id = impl_->attachQuads(impl_->opaque, soup);
       Part part;
@@ -235,7 +382,7 @@ ViewRenderer::ViewRenderer(const ViewScene& scene) : impl_(std::make_unique<Impl
                                    [](const ViewTube& t) { return t.points.size() >= 2 && t.radius > 0; });
     if (tubes) {
       Part part;
-      part.curves = true;
+      part.kind = Part::Curves;
       std::vector<ViewTube> drawn;
       for (const ViewTube& t : layer.tubes)
         if (t.points.size() >= 2 && t.radius > 0) drawn.push_back(t);
@@ -244,6 +391,8 @@ ViewRenderer::ViewRenderer(const ViewScene& scene) : impl_(std::make_unique<Impl
       impl_->parts[id] = std::move(part);
     }
   }
+  // Beyond a million primitives a quick build beats a tight one: the pictures are few.
+  if (impl_->primitives > 1000000) rtcSetSceneBuildQuality(impl_->opaque, RTC_BUILD_QUALITY_LOW);
   rtcCommitScene(impl_->opaque);
   rtcCommitScene(impl_->haze);
 }
@@ -306,17 +455,26 @@ Image<std::uint8_t> ViewRenderer::render(const CameraModel& camera, const ViewRe
         if (n.dot(d) > 0) n = -n;
         float shade = 0.30f + 0.55f * std::max(0.f, n.dot(light)) + 0.15f * std::abs(n.dot(d.normalized()));
         Rgb colour;
-        if (part.curves) {
+        float u_length = 0, v_length = 0;
+        if (part.kind == Part::Curves) {
           colour = part.segments[rh.hit.primID];
+        } else if (part.kind == Part::Blocks) {
+          const BlockInfo& b = part.blocks[rh.hit.primID];
+          colour = b.colour;
+          const int axis = std::abs(rh.hit.Ng_x) > 0.5f ? 0 : std::abs(rh.hit.Ng_y) > 0.5f ? 1 : 2;
+          u_length = b.hi[(axis + 1) % 3] - b.lo[(axis + 1) % 3];
+          v_length = b.hi[(axis + 2) % 3] - b.lo[(axis + 2) % 3];
         } else {
           const QuadInfo& q = part.quads[rh.hit.primID];
           colour = q.colour;
-          const float px = pixel * depth;  // one pixel, in metres, at the hit
-          if (options.outlines && q.u_length >= 3 * px && q.v_length >= 3 * px) {
-            const float edge = std::min({rh.hit.u * q.u_length, (1 - rh.hit.u) * q.u_length, rh.hit.v * q.v_length,
-                                         (1 - rh.hit.v) * q.v_length});
-            if (edge < 0.75f * px) shade *= 0.6f;
-          }
+          u_length = q.u_length;
+          v_length = q.v_length;
+        }
+        const float px = pixel * depth;  // one pixel, in metres, at the hit
+        if (options.outlines && part.kind != Part::Curves && u_length >= 3 * px && v_length >= 3 * px) {
+          const float edge = std::min({rh.hit.u * u_length, (1 - rh.hit.u) * u_length, rh.hit.v * v_length,
+                                       (1 - rh.hit.v) * v_length});
+          if (edge < 0.75f * px) shade *= 0.6f;
         }
         for (int k = 0; k < 3; ++k) c[k] = std::min(255.f, colour[k] * shade);
       }

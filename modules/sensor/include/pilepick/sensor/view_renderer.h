@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// \brief Pictures of a ViewScene without a display or a GPU: Embree ray casting of its
-/// blocks and boxes (as quads) and tubes (as round curves), Lambert shading, cell outlines,
-/// and faint layers as a haze that deepens with every one of their surfaces a ray crosses.
+/// blocks (user primitives, a slab test each), boxes (quads) and tubes (round curves),
+/// Lambert shading, cell outlines, and faint layers as a haze that deepens with every one of
+/// their surfaces a ray crosses.
 #include <memory>
 #include <string>
 #include <utility>
@@ -26,8 +27,9 @@ struct ViewRenderOptions {
 /// \brief The visible layers of one scene, ready to be seen from any camera.
 class ViewRenderer {
 public:
-  /// \brief Builds the ray-casting structures. Faces that two equal blocks of one layer
-  /// share are left out, so a voxel pile costs its surface, not its volume.
+  /// \brief Builds the ray-casting structures. Blocks whose six neighbours in their layer
+  /// are blocks of their size are left out (nothing can see them); so are the faces two
+  /// equal blocks of a faint layer share.
   explicit ViewRenderer(const ViewScene& scene);
   ~ViewRenderer();
   ViewRenderer(const ViewRenderer&) = delete;
@@ -40,7 +42,7 @@ public:
   /// primitives and rays, storing only the distance.
   void castBare(const CameraModel& camera, std::vector<float>& t, int threads = 0) const;
 
-  /// \brief Quads and curve segments handed to Embree.
+  /// \brief Blocks, quads and curve segments handed to Embree.
   std::size_t primitives() const;
 
 private:
