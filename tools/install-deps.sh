@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian package pilepick needs. Non-interactive and idempotent:
-# packages already present are skipped, so a second run costs a few dpkg queries.
+# Installs every Debian package pilepick needs; with --tests also what only the tests
+# use (a headless browser that opens the 3D page `pilepick view` writes). Non-interactive
+# and idempotent: packages already present are skipped, so a second run costs a few
+# dpkg queries.
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,9 @@ packages=(
   libpcl-dev liboctomap-dev libompl-dev libfcl-dev libtorch-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

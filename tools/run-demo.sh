@@ -4,8 +4,9 @@
 # simulated pile (out/pile/), generates the smoke dataset with its statistics
 # (out/smoke/), segments the default scene with the trained model (out/segment/),
 # perceives it with the learned masks (out/perceive/: 3D segments, occlusion graph,
-# OctoMap), decides how to fetch the bowl (out/decide/) and plans the gripper's
-# collision-free motion for that decision (out/plan/).
+# OctoMap), decides how to fetch the bowl (out/decide/), plans the gripper's
+# collision-free motion for that decision (out/plan/) and draws the OctoMap with the plan
+# (out/view/: a tiled PNG and a 3D page).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -22,6 +23,8 @@ $pilepick segment datasets/scenes/demo.yaml --out out/segment
 $pilepick perceive datasets/scenes/demo.yaml --segmenter net --out out/perceive
 $pilepick decide --perception out/perceive --target bowl --out out/decide
 $pilepick plan --perception out/perceive --target bowl --out out/plan
+$pilepick view out/perceive/occupancy.ot out/plan/plan.json --out out/view/view.png --html out/view/view.html
 echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html, out/segment/overlays/0.png,"
 echo "     out/perceive/overlay.png (octovis out/perceive/occupancy.ot), out/decide/decision.png"
-echo "     and out/plan/plan.png (out/plan/path.ply in MeshLab or Open3D)"
+echo "     out/plan/plan.png (out/plan/path.ply in MeshLab or Open3D), out/view/view.png"
+echo "     and out/view/view.html in a browser"
