@@ -361,8 +361,12 @@ void runViewJob(const ViewJob& job) {
   std::string png, html;
   if (!job.png.empty()) png = encodePng(renderViewSheet(scene, job.views, job.width, job.height, camera, job.threads));
   if (!job.html.empty()) html = encodeViewPage(scene);
-  if (!png.empty()) writeFileAtomically(job.png, png);
-  if (!html.empty()) writeFileAtomically(job.html, html);
+  for (const auto& [file, bytes] : {std::pair{&job.png, &png}, {&job.html, &html}}) {
+    if (file->empty()) continue;
+    const fs::path parent = fs::path(*file).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
+    writeFileAtomically(*file, *bytes);
+  }
 }
 
 }  // namespace pilepick
