@@ -24,7 +24,7 @@ function(pilepick_module name)
 endfunction()
 
 # Modules in floor order: each depends only on floors below it.
-foreach(module core config scene viz dataset segment evaluate fusion occupancy decision sensor physics planning pipeline)
+foreach(module core config scene viz dataset segment evaluate fusion occupancy decision sensor physics planning pipeline loop)
   add_subdirectory(modules/${module})
 endforeach()
 add_subdirectory(apps/pilepick)

@@ -5,8 +5,9 @@
 # (out/smoke/), segments the default scene with the trained model (out/segment/),
 # perceives it with the learned masks (out/perceive/: 3D segments, occlusion graph,
 # OctoMap), decides how to fetch the bowl (out/decide/), plans the gripper's
-# collision-free motion for that decision (out/plan/) and draws the OctoMap with the plan
-# (out/view/: a tiled PNG and a 3D page).
+# collision-free motion for that decision (out/plan/), draws the OctoMap with the plan
+# (out/view/: a tiled PNG and a 3D page) and runs the closed loop on the default scene in
+# Bullet until the bowl is out or the loop gives up (out/episode/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -24,7 +25,9 @@ $pilepick perceive datasets/scenes/demo.yaml --segmenter net --out out/perceive
 $pilepick decide --perception out/perceive --target bowl --out out/decide
 $pilepick plan --perception out/perceive --target bowl --out out/plan
 $pilepick view out/perceive/occupancy.ot out/plan/plan.json --out out/view/view.png --html out/view/view.html
+rm -rf out/episode
+$pilepick episode datasets/scenes/demo.yaml --target bowl --segmenter net --out out/episode
 echo "open out/demo/overlay.png, out/pile/overlay.png, out/smoke/stats.html, out/segment/overlays/0.png,"
 echo "     out/perceive/overlay.png (octovis out/perceive/occupancy.ot), out/decide/decision.png"
 echo "     out/plan/plan.png (out/plan/path.ply in MeshLab or Open3D), out/view/view.png"
-echo "     and out/view/view.html in a browser"
+echo "     out/view/view.html in a browser and out/episode/contact.png"

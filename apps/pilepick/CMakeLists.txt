@@ -16,5 +16,6 @@ add_executable(pilepick
   train_picks_command.cpp
   train_command.cpp
   view_command.cpp
+  episode_command.cpp
 )
-target_link_libraries(pilepick PRIVATE pilepick::pipeline CLI11::CLI11)
+target_link_libraries(pilepick PRIVATE pilepick::pipeline pilepick::loop CLI11::CLI11)

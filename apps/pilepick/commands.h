@@ -30,5 +30,6 @@ void addDecide(CLI::App& app);
 void addEvalDecisions(CLI::App& app);
 void addPlan(CLI::App& app);
 void addView(CLI::App& app);
+void addEpisode(CLI::App& app);
 
 }  // namespace pilepick::cli

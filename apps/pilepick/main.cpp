@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addEvalDecisions(app);
   pilepick::cli::addPlan(app);
   pilepick::cli::addView(app);
+  pilepick::cli::addEpisode(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 find_package(Bullet REQUIRED)
 
 pilepick_module(physics
+  src/path_execution.cpp
   src/pile_simulator.cpp
 )
 target_include_directories(pilepick_physics SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})

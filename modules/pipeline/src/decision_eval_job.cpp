@@ -39,14 +39,6 @@
 namespace pilepick {
 namespace {
 
-// The frame object each segment shows: the oracle knows; for others the full masks match.
-std::vector<int> objectsOfSegments(const Perception& p) {
-  if (!p.frame_object.empty()) return p.frame_object;
-  std::vector<const Mask*> truth;
-  for (const auto& o : p.frame->objects) truth.push_back(&o.full);
-  return matchByIou(p.instances, truth);
-}
-
 struct Pile {
   std::string scene_text;  // the scene file: what the pile is, to the last digit
   Scene scene;
@@ -412,7 +404,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       }
       const DecisionMaker maker(gripper, bin, pile_params);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
-      const std::vector<int> object_of = objectsOfSegments(p);
+      const std::vector<int> object_of = frameObjectsOf(p);
       PileScore score = scorePile(pile, object_of, d, gripper);
       if (d.action.kind != ActionKind::None) {
         // The motion on the perceived occupancy, then swept against the true shapes.

@@ -1,5 +1,7 @@
 #include "pilepick/pipeline/perceive_job.h"
 
+#include "mask_matching.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -268,6 +270,14 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     throw InputError(job.masks.empty() ? p.source : job.masks, "", e.what());
   }
   p.bounds = p.bin ? binBounds(*p.bin) : recordedBounds(p);
+}
+
+std::vector<int> frameObjectsOf(const Perception& p) {
+  if (!p.frame_object.empty()) return p.frame_object;
+  if (!p.frame) return {};
+  std::vector<const Mask*> truth;
+  for (const auto& o : p.frame->objects) truth.push_back(&o.full);
+  return matchByIou(p.instances, truth);
 }
 
 OccupancyMap occupancyOf(const Perception& p, double resolution) {

@@ -4,9 +4,12 @@
 /// to settle, and the two ways the robot changes a pile (a pick and a sweep).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pilepick/core/gripper.h"
+#include "pilepick/core/path.h"
 #include "pilepick/scene/scene.h"
 
 namespace pilepick {
@@ -33,6 +36,14 @@ struct SettleReport {
   bool at_rest = false;
   double simulated_time = 0;
   int steps = 0;
+};
+
+/// \brief What carrying out a path did.
+struct ExecutionReport {
+  bool attached = false;                ///< the grasped body moved with the gripper
+  std::optional<SceneObject> removed;   ///< the body taken out at the path's end, as it was there
+  double simulated_time = 0;            ///< of the motion, the settling after it not included
+  SettleReport settle;                  ///< the settling after the motion
 };
 
 /// \brief A pile drop's outcome.
@@ -68,6 +79,16 @@ public:
   /// then removes it and settles. A sweep of the pile.
   SettleReport sweep(const Eigen::Vector3d& start, const Eigen::Vector3d& end, const Eigen::Vector3d& size,
                      double speed = 0.15);
+
+  /// \brief Carries out a planned path: the palm and the two fingers of `gripper`, kinematic
+  /// boxes, follow the waypoints at their times (poses interpolated, the opening changing
+  /// over each motion), pushing whatever they meet. At the first waypoint that is `holding`,
+  /// body `grasped` is attached to the tool and moves with it, so what rests on it slides or
+  /// falls as physics says; at the path's end (the drop-off, outside the bin) it is taken out
+  /// of the world. `grasped` = -1 (a sweep, or a grasp that would not hold on the true shape)
+  /// lifts nothing. Then settles. Throws std::invalid_argument on a path of fewer than two
+  /// waypoints or times that go back, std::out_of_range on a body that does not exist.
+  ExecutionReport execute(const Path& path, const GripperModel& gripper, int grasped);
 
   /// \brief The bodies as scene objects with their current poses.
   std::vector<SceneObject> objects() const;

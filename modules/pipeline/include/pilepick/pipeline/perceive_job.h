@@ -72,6 +72,11 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
 /// thresholds.
 std::unique_ptr<NetSegmenter> perceptionNet(const PerceiveJob& job);
 
+/// \brief For each segment of a perceived scene, the frame object it shows: the oracle
+/// knows; for other segmenters the full masks are matched (IoU >= 0.5, one to one, best
+/// score first); -1 for none. Empty for a view without a frame (a recorded cloud).
+std::vector<int> frameObjectsOf(const Perception& perception);
+
 /// \brief The occupancy of a perceived view over its bounds, its voxels labelled by the
 /// segments' visible masks.
 OccupancyMap occupancyOf(const Perception& perception, double resolution);

@@ -1,0 +1,378 @@
+#include "pilepick/loop/episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+
+#include "pilepick/config/gripper_config.h"
+#include "pilepick/config/planner_config.h"
+#include "pilepick/core/error.h"
+#include "pilepick/core/random.h"
+#include "pilepick/decision/decision_maker.h"
+#include "pilepick/decision/grasp_estimator.h"
+#include "pilepick/evaluate/true_shapes.h"
+#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/pipeline/blocking_model_file.h"
+#include "pilepick/pipeline/decide_job.h"
+#include "pilepick/pipeline/perceive_job.h"
+#include "pilepick/pipeline/perception_defaults.h"
+#include "pilepick/pipeline/plan_job.h"
+#include "pilepick/planning/motion_planner.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/segment/net_segmenter.h"
+#include "pilepick/sensor/depth_camera.h"
+
+namespace pilepick {
+namespace {
+
+using nlohmann::ordered_json;
+
+enum class Policy { Pilepick, Thresholds, Random, Largest, Highest };
+
+Policy policyOf(const std::string& name) {
+  const std::vector<std::string>& names = policyNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    std::string all;
+    for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+    throw InputError("--policy", "", "\"" + name + "\" is not a policy (" + all + ")");
+  }
+  return static_cast<Policy>(it - names.begin());
+}
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// An object counts as out of the bin when its centre is: outside the inner walls, or below
+// the floor (on the table beside the bin).
+bool outOfBin(const SceneObject& o, const Bin& bin) {
+  const Eigen::Vector3d local = bin.pose.inverse() * o.pose.translation();
+  return std::abs(local.x()) > 0.5 * bin.inner_size.x() || std::abs(local.y()) > 0.5 * bin.inner_size.y() ||
+         local.z() < -0.005;
+}
+
+// The grasp a path carries out, as the true-shape check wants it: the pose the approach ends
+// at and the opening the jaws come down with.
+GraspCandidate executedGrasp(const Path& path) {
+  GraspCandidate g;
+  g.segment = path.segment;
+  for (const Waypoint& w : path.waypoints)
+    if (w.kind == WaypointKind::Approach) {
+      g.pose = w.pose;
+      g.opening = w.opening;
+    }
+  return g;
+}
+
+// The baselines: the target when a segment of its class is seen, else visible segments in
+// the policy's order; the first with a feasible grasp is taken.
+Action baselineAction(Policy policy, const Segments& segments, const std::string& target,
+                      const GraspEstimator& grasps, const OccupancyMap& occupancy, Rng& rng) {
+  std::vector<int> order;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (!segments[s].hidden()) order.push_back(static_cast<int>(s));
+  if (policy == Policy::Random) {
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  } else {
+    const auto key = [&](int s) {
+      return policy == Policy::Largest ? static_cast<double>(segments[s].points.size()) : segments[s].top.z();
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
+  }
+  std::stable_partition(order.begin(), order.end(), [&](int s) { return segments[s].class_name == target; });
+  Action a;
+  a.reason = "no visible object has a feasible grasp";
+  for (const int s : order) {
+    std::vector<GraspCandidate> candidates = grasps.estimate(segments[s], s, &occupancy);
+    const GraspCandidate* best = bestGrasp(candidates);
+    if (!best || !best->feasible) continue;
+    a.kind = ActionKind::Grasp;
+    a.grasp.segment = s;
+    a.grasp.pose = best->pose;
+    a.grasp.opening = best->opening;
+    a.grasp.candidates = std::move(candidates);
+    a.reason = segments[s].class_name == target ? "the target is seen" : "the policy's next visible object";
+    break;
+  }
+  return a;
+}
+
+}  // namespace
+
+const std::vector<std::string>& policyNames() {
+  static const std::vector<std::string> names{"pilepick", "thresholds", "random", "largest-first", "highest-first"};
+  return names;
+}
+
+struct EpisodeRunner::Impl {
+  EpisodeSettings settings;
+  Policy policy;
+  Catalog catalog;
+  GripperModel gripper;
+  PlannerSettings planner;
+  PerceiveJob job;
+  std::unique_ptr<NetSegmenter> net;
+  std::optional<BlockingModel> judge;
+  ShapeFitter fitter;
+
+  explicit Impl(const EpisodeSettings& s)
+      : settings(s),
+        policy(policyOf(s.policy)),
+        catalog(Catalog::load(s.catalog)),
+        gripper(loadGripperConfig(s.gripper)),
+        planner(loadPlannerConfig(s.planner, plannerNames())),
+        fitter(shapeFitterOf(catalog)) {
+    if (s.segmenter != "oracle" && s.segmenter != "net")
+      throw InputError("--segmenter", "", "\"" + s.segmenter + "\" is not a segmenter of episodes (oracle, net)");
+    if (s.step_limit < 1 || s.step_limit > 1000) throw InputError("--steps", "", "must be 1..1000");
+    job.resolution = s.resolution;
+    if (s.segmenter == "net") {
+      job.model = s.model;
+      net = perceptionNet(job);
+    }
+    const auto file = s.blocking_models.find(s.segmenter);
+    if (policy == Policy::Pilepick && file != s.blocking_models.end()) judge = loadBlockingModel(file->second);
+  }
+
+  Decision decide(const DecidedView& v, const TargetSpec& target, const std::string& target_class, ShapeFits& fits,
+                  Rng& rng) const {
+    const BinGeometry bin = binGeometry(*v.bin);
+    if (policy == Policy::Pilepick || policy == Policy::Thresholds) {
+      DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
+      if (judge) params.blocking.shape_fits = &fits;
+      return DecisionMaker(gripper, bin, params).decide(target, v.segments, v.graph, &*v.occupancy);
+    }
+    Decision d;
+    d.target_class_id = target.class_id;
+    d.target_class_name = target_class;
+    const GraspEstimator grasps(gripper, bin, decisionParams(catalog, nullptr).grasp);
+    d.action = baselineAction(policy, v.segments, target_class, grasps, *v.occupancy, rng);
+    if (d.action.kind == ActionKind::Grasp) d.next_object = d.action.grasp.segment;
+    d.evidence.push_back(d.action.reason);
+    return d;
+  }
+};
+
+EpisodeRunner::EpisodeRunner(const EpisodeSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
+EpisodeRunner::~EpisodeRunner() = default;
+const EpisodeSettings& EpisodeRunner::settings() const { return impl_->settings; }
+
+EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_class, std::uint64_t seed,
+                                 const std::function<void(const EpisodeStep&, const StepPictures&)>& each_step) const {
+  const Impl& m = *impl_;
+  const TargetSpec target = targetOf(m.catalog, target_class);
+  EpisodeRecord record;
+  record.target = target_class;
+  record.policy = m.settings.policy;
+  record.segmenter = m.settings.segmenter;
+
+  PileSimulator sim(start.bin, m.catalog);
+  for (const SceneObject& o : start.objects) sim.add(o);
+  sim.settle();  // bodies added at rest go to sleep, as a settled pile's are
+  Scene scene = start;
+  Rng rng(seedFor(seed, 0x9011c7));
+  int idle = 0;  // steps in a row that moved nothing
+  for (int step = 0; step < m.settings.step_limit; ++step) {
+    EpisodeStep s;
+    s.index = step;
+    scene.objects = sim.objects();
+    s.objects = static_cast<int>(scene.objects.size());
+    scene.camera.noise.seed = static_cast<unsigned>(seedFor(seed, static_cast<std::uint64_t>(step)));
+
+    auto t = std::chrono::steady_clock::now();
+    const Frame frame = renderScene(scene, m.catalog);
+    s.times.render = seconds(t);
+
+    t = std::chrono::steady_clock::now();
+    Perception p;
+    p.source = "episode";
+    p.segmenter = m.settings.segmenter;
+    p.frame = frame;
+    p.camera = frame.camera;
+    p.cloud = frame.cloud;
+    p.rgb = frame.rgb;
+    p.bin = scene.bin;
+    PerceiveJob looking = m.job;
+    looking.wanted_class = target.class_id;
+    segmentAndFuse(p, looking, m.catalog, m.net.get());
+    s.times.segment = seconds(t);
+
+    t = std::chrono::steady_clock::now();
+    DecidedView v;
+    v.segmenter = m.settings.segmenter;
+    v.camera = p.camera;
+    v.bin = p.bin;
+    v.segments = p.fusion.segments;
+    v.graph = p.fusion.graph;
+    v.rgb = p.rgb;
+    v.depth = p.fusion.depth;
+    v.second_look = p.second_look;
+    v.occupancy = occupancyOf(p, m.settings.resolution);
+    v.gripper = m.gripper;
+    const BinGeometry bin = binGeometry(scene.bin);
+    v.fits = m.fitter.fitAll(v.segments, {&v.camera, &v.depth}, &bin);
+    s.times.perceive = seconds(t);
+    s.segments = static_cast<int>(v.segments.size());
+    for (const Segment& seg : v.segments) {
+      s.seen.push_back(seg.class_name);
+      s.target_seen = s.target_seen || (seg.class_name == target_class && !seg.hidden());
+    }
+
+    t = std::chrono::steady_clock::now();
+    v.decision = m.decide(v, target, target_class, v.fits, rng);
+    s.times.decide = seconds(t);
+    const Action& action = v.decision.action;
+    s.action = toString(action.kind);
+    s.decision = headline(v.decision, v.segments);
+
+    Path path;
+    if (action.kind != ActionKind::None) {
+      t = std::chrono::steady_clock::now();
+      const PlanningSetup setup = planningSetup(v.bin, &*v.occupancy, v.segments, v.fits, m.planner);
+      path = planAction(action, m.gripper, setup);
+      s.times.plan = seconds(t);
+      s.planned = path.found;
+      s.plan_reason = path.reason;
+      s.waypoints = static_cast<int>(path.waypoints.size());
+      if (!path.found) ++record.planning_failures;
+    }
+    if (action.kind == ActionKind::Grasp) {
+      s.segment = action.grasp.segment;
+      s.segment_class = v.segments[static_cast<std::size_t>(s.segment)].class_name;
+    }
+    if (each_step) each_step(s, StepPictures{v, path, m.planner});
+
+    if (!path.found) {
+      record.steps.push_back(s);
+      if (++idle == 2) {
+        record.end = action.kind == ActionKind::None ? "nothing to do twice" : "no plan twice";
+        break;
+      }
+      continue;
+    }
+    idle = 0;
+
+    // The grasp on the true shapes: the object the segment shows, and whether the jaws,
+    // where the path puts them, would close on it and hit nothing.
+    std::vector<TriangleMesh> meshes;
+    for (const SceneObject& o : scene.objects) meshes.push_back(objectMesh(o, m.catalog));
+    int grasped = -1;
+    if (action.kind == ActionKind::Grasp) {
+      const std::vector<int> object_of = frameObjectsOf(p);
+      s.grasped_object = s.segment < static_cast<int>(object_of.size()) ? object_of[static_cast<std::size_t>(s.segment)] : -1;
+      if (s.grasped_object >= 0) {
+        const GraspCheck check =
+            checkGrasp(executedGrasp(path), m.gripper, s.grasped_object, meshes, {binMesh(scene.bin)});
+        s.holds_on_true_shape = check.valid();
+      }
+      if (s.holds_on_true_shape) grasped = s.grasped_object;
+      else ++record.grasps_failed_on_true_shape;
+    } else {
+      ++record.sweeps;
+    }
+
+    t = std::chrono::steady_clock::now();
+    const std::vector<SceneObject> before = sim.objects();
+    const ExecutionReport done = sim.execute(path, m.gripper, grasped);
+    const std::vector<SceneObject> after = sim.objects();
+    s.times.execute = seconds(t);
+    s.simulated_seconds = done.simulated_time;
+    ++record.actions;
+
+    // After a pick, bodies after the taken one moved down an index.
+    for (std::size_t i = 0, j = 0; i < before.size(); ++i) {
+      if (done.removed && static_cast<int>(i) == grasped) continue;
+      const SceneObject& a = before[i];
+      const SceneObject& b = after[j++];
+      const double moved = (b.pose.translation() - a.pose.translation()).norm();
+      if (moved > 0.01) s.disturbed.push_back({static_cast<int>(i), a.class_name, moved});
+      if (!outOfBin(a, scene.bin) && outOfBin(b, scene.bin)) s.fell_out.push_back({static_cast<int>(i), a.class_name, moved});
+    }
+    record.disturbed += static_cast<int>(s.disturbed.size());
+    record.fell_out += static_cast<int>(s.fell_out.size());
+    if (done.removed) {
+      s.removed = done.removed->class_name;
+      // Right to take: of the target's class, or among what must go before one of it.
+      const std::vector<std::vector<int>> direct = directBlockers(meshes);
+      bool needed = s.removed == target_class;
+      for (std::size_t i = 0; i < scene.objects.size() && !needed; ++i)
+        if (scene.objects[i].class_name == target_class) {
+          const std::vector<int> all = allBlockers(direct, static_cast<int>(i));
+          needed = std::find(all.begin(), all.end(), grasped) != all.end();
+        }
+      s.wrong_pick = !needed;
+      record.wrong_picks += s.wrong_pick;
+    }
+    record.steps.push_back(s);
+    if (s.removed == target_class) {
+      record.success = true;
+      record.end = "target out";
+      break;
+    }
+  }
+  if (record.end.empty()) record.end = "step limit";
+  return record;
+}
+
+namespace {
+
+ordered_json motions(const std::vector<ObjectMotion>& list) {
+  ordered_json out = ordered_json::array();
+  for (const ObjectMotion& o : list)
+    out.push_back({{"object", o.object}, {"class", o.class_name}, {"moved", std::round(o.moved * 1e6) / 1e6}});
+  return out;
+}
+
+}  // namespace
+
+std::string encodeEpisodeJson(const EpisodeRecord& r) {
+  ordered_json j;
+  j["target"] = r.target;
+  j["policy"] = r.policy;
+  j["segmenter"] = r.segmenter;
+  j["success"] = r.success;
+  j["end"] = r.end;
+  j["actions"] = r.actions;
+  j["sweeps"] = r.sweeps;
+  j["wrong_picks"] = r.wrong_picks;
+  j["disturbed"] = r.disturbed;
+  j["fell_out"] = r.fell_out;
+  j["planning_failures"] = r.planning_failures;
+  j["grasps_failed_on_true_shape"] = r.grasps_failed_on_true_shape;
+  ordered_json steps = ordered_json::array();
+  for (const EpisodeStep& s : r.steps) {
+    steps.push_back({{"step", s.index},
+                     {"seen", {{"objects", s.objects}, {"segments", s.segments}, {"classes", s.seen}, {"target_seen", s.target_seen}}},
+                     {"decided", {{"action", s.action}, {"segment", s.segment}, {"class", s.segment_class}, {"headline", s.decision}}},
+                     {"planned", {{"found", s.planned}, {"reason", s.plan_reason}, {"waypoints", s.waypoints}}},
+                     {"executed",
+                      {{"grasped_object", s.grasped_object},
+                       {"holds_on_true_shape", s.holds_on_true_shape},
+                       {"removed", s.removed},
+                       {"wrong_pick", s.wrong_pick},
+                       {"disturbed", motions(s.disturbed)},
+                       {"fell_out", motions(s.fell_out)},
+                       {"simulated_seconds", std::round(s.simulated_seconds * 1e6) / 1e6}}}});
+  }
+  j["steps"] = steps;
+  return j.dump(2) + "\n";
+}
+
+std::string encodeEpisodeTimes(const EpisodeRecord& r) {
+  ordered_json steps = ordered_json::array();
+  for (const EpisodeStep& s : r.steps)
+    steps.push_back({{"step", s.index},
+                     {"render", s.times.render},
+                     {"segment", s.times.segment},
+                     {"perceive", s.times.perceive},
+                     {"decide", s.times.decide},
+                     {"plan", s.times.plan},
+                     {"execute", s.times.execute}});
+  return ordered_json{{"seconds", steps}}.dump(2) + "\n";
+}
+
+}  // namespace pilepick

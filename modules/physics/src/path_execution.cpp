@@ -1,0 +1,113 @@
+// The gripper moving through the pile: kinematic palm and fingers along a planned path, the
+// grasped object attached to the tool, released at the drop-off.
+#include <algorithm>
+#include <array>
+
+#include "pile_world.h"
+
+namespace pilepick {
+namespace {
+
+// The tool at fraction `s` of the motion from `a` to `b`: position lerped, rotation slerped.
+Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  pose.translation() = (1 - s) * a.translation() + s * b.translation();
+  return pose;
+}
+
+Eigen::Isometry3d poseOf(const OrientedBox& box) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = box.rotation.normalized().toRotationMatrix();
+  pose.translation() = box.center;
+  return pose;
+}
+
+// One kinematic box of the gripper. Its size is the palm's or a finger's, which do not change.
+struct KinematicBox {
+  btBoxShape shape;
+  btDefaultMotionState motion;
+  btRigidBody body;
+
+  KinematicBox(const OrientedBox& box, double friction)
+      : shape(btVector3(box.size.x() / 2, box.size.y() / 2, box.size.z() / 2)),
+        motion(bt(poseOf(box))),
+        body(btRigidBody::btRigidBodyConstructionInfo(0, &motion, &shape)) {
+    shape.setMargin(kMargin);
+    body.setFriction(friction);
+    body.setCollisionFlags(body.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+  void moveTo(const OrientedBox& box) { motion.setWorldTransform(bt(poseOf(box))); }
+};
+
+std::array<OrientedBox, 3> gripperBoxes(const GripperModel& g, const Eigen::Isometry3d& tcp, double opening) {
+  return {g.palmBox(tcp), g.fingerBox(tcp, opening, +1), g.fingerBox(tcp, opening, -1)};
+}
+
+}  // namespace
+
+ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gripper, int grasped) {
+  const std::vector<Waypoint>& w = path.waypoints;
+  if (w.size() < 2) throw std::invalid_argument("execute: a path needs two waypoints");
+  for (std::size_t k = 1; k < w.size(); ++k)
+    if (!(w[k].time >= w[k - 1].time)) throw std::invalid_argument("execute: waypoint times must not go back");
+  if (grasped >= static_cast<int>(impl_->bodies.size())) throw std::out_of_range("execute: no such body");
+  Impl& m = *impl_;
+  const double dt = m.config.time_step;
+
+  std::vector<std::unique_ptr<KinematicBox>> parts;
+  // Nothing is woken: a settled pile sleeps, and Bullet wakes what the gripper (always
+  // active) touches; waking everything would let a pile's slow creep count as disturbance.
+  for (const OrientedBox& box : gripperBoxes(gripper, w.front().pose, w.front().opening)) {
+    parts.push_back(std::make_unique<KinematicBox>(box, m.config.friction));
+    m.world->addRigidBody(&parts.back()->body);
+  }
+
+  ExecutionReport report;
+  btRigidBody* held = nullptr;
+  Eigen::Isometry3d tool_T_held = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    const Waypoint &a = w[k - 1], &b = w[k];
+    if (b.holding && !held && grasped >= 0) {
+      // The jaws close on it: from now on it moves as the tool does, and nothing it touches
+      // moves it (a kinematic body), while what rests on it is carried or slides off.
+      held = m.bodies[static_cast<std::size_t>(grasped)]->body.get();
+      tool_T_held = a.pose.inverse() * eig(held->getWorldTransform());
+      m.world->removeRigidBody(held);
+      held->setMassProps(0, btVector3(0, 0, 0));
+      held->setCollisionFlags(held->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+      held->setActivationState(DISABLE_DEACTIVATION);
+      held->setLinearVelocity(btVector3(0, 0, 0));
+      held->setAngularVelocity(btVector3(0, 0, 0));
+      m.world->addRigidBody(held);
+      report.attached = true;
+    }
+    const int steps = std::max(1, static_cast<int>(std::ceil((b.time - a.time) / dt)));
+    for (int i = 1; i <= steps; ++i) {
+      const double s = static_cast<double>(i) / steps;
+      const Eigen::Isometry3d tcp = between(a.pose, b.pose, s);
+      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, (1 - s) * a.opening + s * b.opening);
+      for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
+      if (held) held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
+      m.stepOnce();
+      report.simulated_time += dt;
+    }
+  }
+  for (auto& part : parts) m.world->removeRigidBody(&part->body);
+  if (held) {
+    // Released over the drop-off: out of the bin, out of the world.
+    const std::size_t index = static_cast<std::size_t>(grasped);
+    SceneObject taken = m.bodies[index]->object;
+    btTransform t;
+    m.bodies[index]->motion->getWorldTransform(t);
+    taken.pose = eig(t);
+    report.removed = taken;
+    m.world->removeRigidBody(held);
+    m.bodies.erase(m.bodies.begin() + static_cast<long>(index));
+  }
+  report.settle = settle();
+  return report;
+}
+
+}  // namespace pilepick
