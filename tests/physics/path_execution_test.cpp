@@ -1,0 +1,125 @@
+// The gripper moving through a simulated pile: what it grasps goes with it and out, what
+// it does not touch stays, what rests on a lifted object comes down again.
+#include <gtest/gtest.h>
+
+#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/scene/catalog.h"
+#include "temp_dir.h"
+
+using namespace pilepick;
+
+namespace {
+
+const Catalog& catalog() {
+  static const Catalog c = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
+  return c;
+}
+
+SceneObject at(const std::string& name, const Eigen::Vector3d& p,
+               const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
+  SceneObject o;
+  o.class_name = name;
+  o.class_id = catalog().find(name)->id;
+  o.pose = Eigen::Translation3d(p) * q;
+  return o;
+}
+
+// Pointing down (tool z = world -z), jaws closing along world x.
+Eigen::Isometry3d down(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  t.translation() = p;
+  return t;
+}
+
+Waypoint wp(WaypointKind kind, double time, const Eigen::Vector3d& p, double opening, bool holding) {
+  Waypoint w;
+  w.kind = kind;
+  w.time = time;
+  w.pose = down(p);
+  w.opening = opening;
+  w.holding = holding;
+  return w;
+}
+
+// A top-down grasp of what stands at (x, y) with its top at `top`: down to 3 cm below the
+// top, close, lift 25 cm, carry 40 cm along +x (over the wall, outside the bin).
+Path grasp(double x, double y, double top, double open, double closed) {
+  Path p;
+  p.found = true;
+  p.action = ActionKind::Grasp;
+  p.waypoints = {wp(WaypointKind::Start, 0, {x, y, top + 0.15}, open, false),
+                 wp(WaypointKind::Approach, 2.4, {x, y, top - 0.03}, open, false),
+                 wp(WaypointKind::Lift, 7.4, {x, y, top + 0.22}, closed, true),
+                 wp(WaypointKind::Transfer, 9.4, {x + 0.40, y, top + 0.22}, closed, true)};
+  return p;
+}
+
+TEST(PathExecution, TheGraspedObjectGoesWithTheGripperAndOutOfThePile) {
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("chips_can", {-0.08, 0.0, 0.115}));  // standing: 7.5 cm across, 23 cm high
+  sim.add(at("tuna_can", {0.10, 0.05, 0.0175}));
+  sim.settle();
+  const std::vector<SceneObject> before = sim.objects();
+  const ExecutionReport r = sim.execute(grasp(-0.08, 0.0, 0.23, 0.078, 0.070), GripperModel{}, 0);
+  EXPECT_TRUE(r.attached);
+  ASSERT_TRUE(r.removed.has_value());
+  EXPECT_EQ(r.removed->class_name, "chips_can");
+  // Released where the path ends: 40 cm along x, lifted.
+  EXPECT_NEAR(r.removed->pose.translation().x(), 0.32, 0.01);
+  EXPECT_GT(r.removed->pose.translation().z(), 0.3);
+  ASSERT_EQ(sim.size(), 1u);
+  // The tuna can, far from the gripper's way, has not moved (a few mm of settling aside).
+  EXPECT_LT((sim.objects()[0].pose.translation() - before[1].pose.translation()).norm(), 0.003);
+  EXPECT_GT(r.simulated_time, 9.0);
+}
+
+TEST(PathExecution, AGraspThatDoesNotHoldLiftsNothing) {
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("tuna_can", {0.0, 0.0, 0.0175}));
+  sim.settle();
+  const ExecutionReport r = sim.execute(grasp(0.0, 0.0, 0.035, 0.095, 0.095), GripperModel{}, -1);
+  EXPECT_FALSE(r.attached);
+  EXPECT_FALSE(r.removed.has_value());
+  ASSERT_EQ(sim.size(), 1u);
+  EXPECT_LT(sim.objects()[0].pose.translation().z(), 0.03);  // still on the floor
+}
+
+TEST(PathExecution, WhatRestsOnTheLiftedObjectFallsBackIntoTheBin) {
+  PileSimulator sim(Bin{}, catalog());
+  // Two cereal boxes lying flat side by side (18 cm along x, 5 cm high), a mint box lying
+  // across the gap between them. The left box is taken from above, away from the mint box,
+  // and lifted: the mint box, half on it, tips and slides off into the bin instead of riding
+  // out with it.
+  const Eigen::Quaterniond flat(0.5, 0.5, 0.5, 0.5);
+  sim.add(at("cereal_box", {-0.095, 0.0, 0.025}, flat));
+  sim.add(at("cereal_box", {0.095, 0.0, 0.025}, flat));
+  sim.add(at("mint_box", {0.0, 0.0, 0.0615}));
+  sim.settle();
+  const std::vector<SceneObject> before = sim.objects();
+  ASSERT_GT(before[2].pose.translation().z(), 0.055);  // it rests on the boxes
+  Path lift = grasp(-0.15, 0.0, 0.05, 0.06, 0.06);
+  lift.waypoints[1].pose.translation().z() = 0.052;  // fingertips just above the box: no squeeze
+  const ExecutionReport r = sim.execute(lift, GripperModel{}, 0);
+  ASSERT_TRUE(r.removed.has_value());
+  ASSERT_EQ(sim.size(), 2u);
+  const Eigen::Vector3d mint = sim.objects()[1].pose.translation();
+  EXPECT_LT(std::abs(mint.x()), 0.5 * Bin{}.inner_size.x());
+  EXPECT_LT(std::abs(mint.y()), 0.5 * Bin{}.inner_size.y());
+  EXPECT_GT(mint.z(), -0.005);
+  EXPECT_LT(mint.z(), 0.1);  // back down, not carried
+}
+
+TEST(PathExecution, BadPathsAreRefused) {
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("tuna_can", {0.0, 0.0, 0.0175}));
+  Path one;
+  one.waypoints = {wp(WaypointKind::Start, 0, {0, 0, 0.3}, 0.05, false)};
+  EXPECT_THROW(sim.execute(one, GripperModel{}, -1), std::invalid_argument);
+  Path back = grasp(0, 0, 0.035, 0.05, 0.04);
+  back.waypoints[2].time = 1.0;
+  EXPECT_THROW(sim.execute(back, GripperModel{}, -1), std::invalid_argument);
+  EXPECT_THROW(sim.execute(grasp(0, 0, 0.035, 0.05, 0.04), GripperModel{}, 3), std::out_of_range);
+}
+
+}  // namespace
