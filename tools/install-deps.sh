@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package pilepick needs; with --tests also what only the tests
-# use (a headless browser that opens the 3D page `pilepick view` writes). Non-interactive
+# use (a headless browser that opens the 3D page `pilepick view` writes, Open MPI's
+# launcher that shards a bench). Non-interactive
 # and idempotent: packages already present are skipped, so a second run costs a few
 # dpkg queries.
 set -euo pipefail
@@ -13,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(chromium)
+  packages+=(chromium openmpi-bin)
 fi
 
 missing=()

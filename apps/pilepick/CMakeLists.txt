@@ -17,5 +17,6 @@ add_executable(pilepick
   train_command.cpp
   view_command.cpp
   episode_command.cpp
+  bench_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline pilepick::loop CLI11::CLI11)

@@ -31,5 +31,6 @@ void addEvalDecisions(CLI::App& app);
 void addPlan(CLI::App& app);
 void addView(CLI::App& app);
 void addEpisode(CLI::App& app);
+void addBench(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addPlan(app);
   pilepick::cli::addView(app);
   pilepick::cli::addEpisode(app);
+  pilepick::cli::addBench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

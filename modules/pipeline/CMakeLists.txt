@@ -17,6 +17,7 @@ pilepick_module(pipeline
   src/segment_job.cpp
   src/train_job.cpp
   src/truth_ablation.cpp
+  src/generated_pile.cpp
   src/plan_file.cpp
   src/view_job.cpp
 )

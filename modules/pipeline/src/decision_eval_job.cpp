@@ -26,6 +26,7 @@
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/data_folder.h"
 #include "pilepick/pipeline/decide_job.h"
+#include "pilepick/pipeline/generated_pile.h"
 #include "pilepick/pipeline/perception_defaults.h"
 #include "pilepick/pipeline/perceive_job.h"
 #include "pilepick/pipeline/plan_job.h"
@@ -88,20 +89,15 @@ std::pair<std::string, Scene> savedPile(const DecisionEvalConfig& cfg, const Cat
 
 // Pile `index` is dropped, or read from `piles_dir` where an earlier run saved it. Either
 // way it is what its scene file says, to the last digit, so a replay sees the same pile.
+PileRecipe recipeOf(const DecisionEvalConfig& cfg) {
+  return {cfg.seed, cfg.classes, cfg.objects, cfg.camera_max_tilt_deg, cfg.hidden_target_share};
+}
+
 Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, const std::string& piles_dir) {
   Pile pile;
   const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
   if (piles_dir.empty()) {
-    Scene dropped;
-    dropped.objects = dropPile(dropped.bin, catalog, drawClasses(cfg.classes, cfg.objects, seed), seed).objects;
-    dropped.seed = static_cast<unsigned>(seed);
-    dropped.camera = defaultCamera(dropped.bin);
-    if (cfg.camera_max_tilt_deg > 0) {
-      Rng rng(seedFor(seed, 0xca3e));
-      const double distance = (dropped.bin.pose.inverse() * dropped.camera.pose.translation()).norm();
-      dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, randomTilt(cfg.camera_max_tilt_deg, rng));
-    }
-    pile.scene_text = encodeScene(dropped);
+    pile.scene_text = encodeScene(droppedPile(recipeOf(cfg), catalog, index));
     pile.scene = parseScene(pile.scene_text, "pile " + std::to_string(index), catalog);
   } else {
     std::tie(pile.scene_text, pile.scene) = savedPile(cfg, catalog, index, seed, piles_dir);
@@ -116,16 +112,7 @@ Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, 
     const std::size_t full = countPixels(pile.frame.objects[i].full);
     pile.visible_fraction.push_back(full ? static_cast<double>(countPixels(pile.frame.visibleMask(i))) / full : 0.0);
   }
-  // The target: a random object's class, or for a share of piles a class nobody can see.
-  Rng rng(seedFor(seed, 0x7a26));
-  std::set<std::string> seen, hidden;
-  for (std::size_t i = 0; i < pile.scene.objects.size(); ++i)
-    (pile.visible_fraction[i] > 0 ? seen : hidden).insert(pile.scene.objects[i].class_name);
-  std::vector<std::string> unseen;
-  for (const auto& c : hidden)
-    if (!seen.count(c)) unseen.push_back(c);
-  if (!unseen.empty() && rng.uniform() < cfg.hidden_target_share) pile.target = unseen[rng.below(unseen.size())];
-  else pile.target = pile.scene.objects[rng.below(pile.scene.objects.size())].class_name;
+  pile.target = pileTarget(pile.scene, pile.frame, recipeOf(cfg), index);
   return pile;
 }
 

@@ -1,0 +1,38 @@
+#include "pilepick/pipeline/generated_pile.h"
+
+#include <set>
+
+#include "pilepick/core/random.h"
+#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/scene/catalog.h"
+
+namespace pilepick {
+
+Scene droppedPile(const PileRecipe& r, const Catalog& catalog, int index) {
+  const std::uint64_t seed = seedFor(r.seed, static_cast<std::uint64_t>(index));
+  Scene dropped;
+  dropped.objects = dropPile(dropped.bin, catalog, drawClasses(r.classes, r.objects, seed), seed).objects;
+  dropped.seed = static_cast<unsigned>(seed);
+  dropped.camera = defaultCamera(dropped.bin);
+  if (r.camera_max_tilt_deg > 0) {
+    Rng rng(seedFor(seed, 0xca3e));
+    const double distance = (dropped.bin.pose.inverse() * dropped.camera.pose.translation()).norm();
+    dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, randomTilt(r.camera_max_tilt_deg, rng));
+  }
+  return dropped;
+}
+
+std::string pileTarget(const Scene& scene, const Frame& frame, const PileRecipe& r, int index) {
+  const std::uint64_t seed = seedFor(r.seed, static_cast<std::uint64_t>(index));
+  Rng rng(seedFor(seed, 0x7a26));
+  std::set<std::string> seen, hidden;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    (countPixels(frame.visibleMask(i)) > 0 ? seen : hidden).insert(scene.objects[i].class_name);
+  std::vector<std::string> unseen;
+  for (const auto& c : hidden)
+    if (!seen.count(c)) unseen.push_back(c);
+  if (!unseen.empty() && rng.uniform() < r.hidden_target_share) return unseen[rng.below(unseen.size())];
+  return scene.objects[rng.below(scene.objects.size())].class_name;
+}
+
+}  // namespace pilepick
