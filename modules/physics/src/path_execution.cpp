@@ -8,6 +8,8 @@
 namespace pilepick {
 namespace {
 
+constexpr int kExecutionIterations = 60;
+
 // The tool at fraction `s` of the motion from `a` to `b`: position lerped, rotation slerped.
 Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -57,6 +59,12 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   const double dt = m.config.time_step;
 
   std::vector<std::unique_ptr<KinematicBox>> parts;
+  // More solver iterations while the gripper moves: a woken stack otherwise creeps by
+  // centimetres over a path's seconds, which would count as pushing it. Piles are dropped
+  // with the default, so they stay what they were.
+  btContactSolverInfo& solver = m.world->getSolverInfo();
+  const int iterations = solver.m_numIterations;
+  solver.m_numIterations = kExecutionIterations;
   // Nothing is woken: a settled pile sleeps, and Bullet wakes what the gripper (always
   // active) touches; waking everything would let a pile's slow creep count as disturbance.
   for (const OrientedBox& box : gripperBoxes(gripper, w.front().pose, w.front().opening)) {
@@ -65,6 +73,10 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   }
 
   ExecutionReport report;
+  // A grasp that will not hold closes on nothing: the jaws stay as open as they came down,
+  // instead of squeezing what lies between them with a kinematic body's unbounded force.
+  double widest = 0;
+  const bool closes = grasped >= 0 || path.action != ActionKind::Grasp;
   btRigidBody* held = nullptr;
   Eigen::Isometry3d tool_T_held = Eigen::Isometry3d::Identity();
   for (std::size_t k = 1; k < w.size(); ++k) {
@@ -87,7 +99,10 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     for (int i = 1; i <= steps; ++i) {
       const double s = static_cast<double>(i) / steps;
       const Eigen::Isometry3d tcp = between(a.pose, b.pose, s);
-      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, (1 - s) * a.opening + s * b.opening);
+      double opening = (1 - s) * a.opening + s * b.opening;
+      widest = std::max(widest, opening);
+      if (!closes) opening = widest;
+      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, opening);
       for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
       if (held) held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
       m.stepOnce();
@@ -107,6 +122,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     m.bodies.erase(m.bodies.begin() + static_cast<long>(index));
   }
   report.settle = settle();
+  solver.m_numIterations = iterations;
   return report;
 }
 

@@ -86,7 +86,7 @@ public:
   /// body `grasped` is attached to the tool and moves with it, so what rests on it slides or
   /// falls as physics says; at the path's end (the drop-off, outside the bin) it is taken out
   /// of the world. `grasped` = -1 (a sweep, or a grasp that would not hold on the true shape)
-  /// lifts nothing. Then settles. Throws std::invalid_argument on a path of fewer than two
+  /// lifts nothing; on a grasp the jaws then stay as open as they came down. Then settles. Throws std::invalid_argument on a path of fewer than two
   /// waypoints or times that go back, std::out_of_range on a body that does not exist.
   ExecutionReport execute(const Path& path, const GripperModel& gripper, int grasped);
 
