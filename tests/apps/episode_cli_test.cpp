@@ -45,32 +45,47 @@ TEST(EpisodeCli, ATargetOnTopIsOutAfterOneStep) {
   EXPECT_EQ(readAll(out / "episode.json"), readAll(again / "episode.json"));
 }
 
+// A scene file of the default scene's bin and camera holding `objects` (YAML list items).
+fs::path sceneWith(const std::string& objects, const std::string& name, const TempDir& dir) {
+  std::string scene = readAll(sourcePath("datasets/scenes/demo.yaml"));
+  scene.erase(scene.find("objects:"));
+  const fs::path file = dir.path() / name;
+  std::ofstream(file) << scene << "objects:\n" << objects;
+  return file;
+}
+
 TEST(EpisodeCli, ATargetUnderTwoObjectsIsOutAfterThreePicksInTheRightOrder) {
   const TempDir dir;
-  const json e = episode("--seed 4 --objects 6 --target mint_box", dir.path() / "episode", dir);
+  // A mint box on the floor, a toothpaste box lying across it, a second one across that.
+  const fs::path file = sceneWith(
+      "  - class: mint_box\n    pose: {position: [0.05, 0.0, 0.0105], quaternion: [1, 0, 0, 0]}\n"
+      "  - class: toothpaste_box\n    pose: {position: [0.05, 0.0, 0.0405], quaternion: [0.7071068, 0.7071068, 0, 0]}\n"
+      "  - class: toothpaste_box\n    pose: {position: [0.05, 0.03, 0.0825], quaternion: [0.7071068, 0, 0.7071068, 0]}\n",
+      "stack.yaml", dir);
+  const json e = episode(file.string() + " --target mint_box", dir.path() / "episode", dir);
   EXPECT_TRUE(e["success"]);
   EXPECT_EQ(e["actions"], 3);
   EXPECT_EQ(e["wrong_picks"], 0);
   ASSERT_EQ(e["steps"].size(), 3u);
+  // The top box first (object 2 of the pile), then the one under it (object 1 then), then the target.
+  EXPECT_EQ(e["steps"][0]["executed"]["grasped_object"], 2);
+  EXPECT_EQ(e["steps"][1]["executed"]["grasped_object"], 1);
   for (int k = 0; k < 2; ++k) {
-    EXPECT_NE(e["steps"][k]["executed"]["removed"], "mint_box") << k;
-    EXPECT_NE(e["steps"][k]["executed"]["removed"], "") << k;
-    EXPECT_FALSE(e["steps"][k]["executed"]["wrong_pick"]) << k;  // each blocked the target
+    EXPECT_EQ(e["steps"][k]["executed"]["removed"], "toothpaste_box") << k;
+    EXPECT_FALSE(e["steps"][k]["executed"]["wrong_pick"]) << k;
   }
   EXPECT_EQ(e["steps"][2]["executed"]["removed"], "mint_box");
+  EXPECT_EQ(e["fell_out"], 0);
 }
 
 TEST(EpisodeCli, AFullyHiddenTargetIsFoundAfterASweep) {
   const TempDir dir;
-  // The default scene's bin and camera; a mint box entirely under a cereal box lying flat.
-  std::string scene = readAll(sourcePath("datasets/scenes/demo.yaml"));
-  scene.erase(scene.find("objects:"));
-  scene += "objects:\n"
-           "  - class: mint_box\n    pose: {position: [0.05, 0.0, 0.0105], quaternion: [1, 0, 0, 0]}\n"
-           "  - class: cereal_box\n    pose: {position: [0.05, 0.0, 0.047], quaternion: [0.5, 0.5, 0.5, 0.5]}\n"
-           "  - class: mug\n    pose: {position: [-0.12, 0.06, 0.05], quaternion: [1, 0, 0, 0]}\n";
-  const fs::path file = dir.path() / "hidden.yaml";
-  std::ofstream(file) << scene;
+  // A mint box entirely under a cereal box lying flat, and a mug beside them.
+  const fs::path file = sceneWith(
+      "  - class: mint_box\n    pose: {position: [0.05, 0.0, 0.0105], quaternion: [1, 0, 0, 0]}\n"
+      "  - class: cereal_box\n    pose: {position: [0.05, 0.0, 0.047], quaternion: [0.5, 0.5, 0.5, 0.5]}\n"
+      "  - class: mug\n    pose: {position: [-0.12, 0.06, 0.05], quaternion: [1, 0, 0, 0]}\n",
+      "hidden.yaml", dir);
   const json e = episode(file.string() + " --target mint_box --steps 2", dir.path() / "episode", dir);
   ASSERT_GE(e["steps"].size(), 2u);
   EXPECT_FALSE(e["steps"][0]["seen"]["target_seen"]);
