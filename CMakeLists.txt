@@ -23,6 +23,28 @@ function(pilepick_module name)
   target_include_directories(pilepick_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endfunction()
 
+# pilepick_embed_text(OUTPUT_CPP NAME=FILE...): a generated source defining one
+# std::string_view per file (namespace pilepick::embedded), rebuilt when a file changes.
+function(pilepick_embed_text output)
+  set(inputs "")
+  set(files "")
+  foreach(pair ${ARGN})
+    string(REPLACE "=" ";" parts "${pair}")
+    list(GET parts 1 file)
+    list(APPEND files ${file})
+    if(inputs)
+      string(APPEND inputs "|")
+    endif()
+    string(APPEND inputs "${pair}")
+  endforeach()
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${output} "-DINPUTS=${inputs}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding ${ARGN}"
+    VERBATIM)
+endfunction()
+
 # Modules in floor order: each depends only on floors below it.
 foreach(module core config scene viz dataset segment evaluate fusion occupancy decision sensor physics planning pipeline loop)
   add_subdirectory(modules/${module})

@@ -6,19 +6,14 @@
 #include "commands.h"
 #include "pilepick/core/error.h"
 #include "pilepick/loop/bench_job.h"
-#include "pilepick/pipeline/data_folder.h"
 
 namespace pilepick::cli {
 
 void addBench(CLI::App& app) {
   auto job = std::make_shared<BenchJob>();
   auto shard = std::make_shared<std::string>();
+  job->settings = defaultEpisodeSettings();
   EpisodeSettings& s = job->settings;
-  s.catalog = defaultCatalog();
-  s.model = defaultModel();
-  s.gripper = dataFile("configs/gripper.yaml");
-  s.planner = dataFile("configs/planner.yaml");
-  for (const char* name : {"oracle", "net"}) s.blocking_models[name] = defaultBlockingModel(name);
   CLI::App* cmd = app.add_subcommand(
       "bench", "Closed-loop episodes on generated piles, every policy of the config on the same piles: report.json/.md/.html");
   cmd->add_option("--config", job->config, "Bench config (configs/bench/NAME.yaml)");

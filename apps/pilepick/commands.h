@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "pilepick/loop/episode.h"
+
 namespace pilepick::cli {
 
 /// The built-in catalog, configs/catalog.yaml of the data folder (dataFolder).
@@ -15,6 +17,10 @@ std::string defaultModel();
 
 /// The learned blocking judge of a segmenter, datasets/models/blocking-SEGMENTER.json.
 std::string defaultBlockingModel(const std::string& segmenter);
+
+/// Episodes' files as the program ships them: the catalog, the model, the gripper, the
+/// planner and the blocking judges of the data folder.
+EpisodeSettings defaultEpisodeSettings();
 
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);

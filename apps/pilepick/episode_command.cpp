@@ -4,19 +4,14 @@
 
 #include "commands.h"
 #include "pilepick/loop/episode_job.h"
-#include "pilepick/pipeline/data_folder.h"
 
 namespace pilepick::cli {
 
 void addEpisode(CLI::App& app) {
   auto job = std::make_shared<EpisodeJob>();
   auto seed = std::make_shared<long>(-1);
+  job->settings = defaultEpisodeSettings();
   EpisodeSettings& s = job->settings;
-  s.catalog = defaultCatalog();
-  s.model = defaultModel();
-  s.gripper = dataFile("configs/gripper.yaml");
-  s.planner = dataFile("configs/planner.yaml");
-  for (const char* name : {"oracle", "net"}) s.blocking_models[name] = defaultBlockingModel(name);
   CLI::App* cmd = app.add_subcommand(
       "episode", "Closed loop in simulation: look, decide, plan, move the gripper in Bullet, look again, until the target is out");
   cmd->add_option("scene", job->scene, "Scene YAML (its objects settle first)");

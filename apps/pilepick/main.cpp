@@ -16,6 +16,16 @@ std::string defaultBlockingModel(const std::string& segmenter) {
   return dataFile("datasets/models/blocking-" + segmenter + ".json");
 }
 
+EpisodeSettings defaultEpisodeSettings() {
+  EpisodeSettings s;
+  s.catalog = defaultCatalog();
+  s.model = defaultModel();
+  s.gripper = dataFile("configs/gripper.yaml");
+  s.planner = dataFile("configs/planner.yaml");
+  for (const char* name : {"oracle", "net"}) s.blocking_models[name] = defaultBlockingModel(name);
+  return s;
+}
+
 }  // namespace pilepick::cli
 
 int main(int argc, char** argv) {

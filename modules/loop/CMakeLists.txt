@@ -2,14 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The bench report page's template and the vendored Chart.js, compiled into the library.
 set(report_assets ${CMAKE_CURRENT_BINARY_DIR}/bench_report_assets.cpp)
-set(report_inputs "kBenchReportTemplate=${CMAKE_CURRENT_SOURCE_DIR}/src/bench_report.html|kChartJs=${PROJECT_SOURCE_DIR}/third_party/chartjs/chart.umd.min.js")
-add_custom_command(
-  OUTPUT ${report_assets}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${report_assets} "-DINPUTS=${report_inputs}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bench_report.html ${PROJECT_SOURCE_DIR}/third_party/chartjs/chart.umd.min.js
-          ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  COMMENT "Embedding the bench report's template and Chart.js"
-  VERBATIM)
+pilepick_embed_text(${report_assets} "kBenchReportTemplate=${CMAKE_CURRENT_SOURCE_DIR}/src/bench_report.html" "kChartJs=${PROJECT_SOURCE_DIR}/third_party/chartjs/chart.umd.min.js")
 
 pilepick_module(loop
   src/bench_job.cpp

@@ -3,14 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The 3D page's template and the vendored three.js, compiled into the library.
 set(page_assets ${CMAKE_CURRENT_BINARY_DIR}/view_page_assets.cpp)
-set(page_inputs "kViewPageTemplate=${CMAKE_CURRENT_SOURCE_DIR}/src/view_page.html|kThreeJs=${PROJECT_SOURCE_DIR}/third_party/three/three.min.js")
-add_custom_command(
-  OUTPUT ${page_assets}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${page_assets} "-DINPUTS=${page_inputs}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/view_page.html ${PROJECT_SOURCE_DIR}/third_party/three/three.min.js
-          ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  COMMENT "Embedding the 3D page's template and three.js"
-  VERBATIM)
+pilepick_embed_text(${page_assets} "kViewPageTemplate=${CMAKE_CURRENT_SOURCE_DIR}/src/view_page.html" "kThreeJs=${PROJECT_SOURCE_DIR}/third_party/three/three.min.js")
 
 pilepick_module(viz
   src/decision_overlay.cpp

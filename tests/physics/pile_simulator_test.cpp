@@ -2,16 +2,13 @@
 
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/scene/catalog.h"
-#include "temp_dir.h"
+#include "catalog_objects.h"
 
 using namespace pilepick;
 
 namespace {
 
-const Catalog& catalog() {
-  static const Catalog c = Catalog::load(pilepick::testing::sourcePath("configs/catalog.yaml"));
-  return c;
-}
+const Catalog& catalog() { return pilepick::testing::projectCatalog(); }
 
 std::vector<std::string> allClasses() {
   std::vector<std::string> names;
@@ -21,11 +18,7 @@ std::vector<std::string> allClasses() {
 
 SceneObject at(const std::string& name, const Eigen::Vector3d& p,
                const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
-  SceneObject o;
-  o.class_name = name;
-  o.class_id = catalog().find(name)->id;
-  o.pose = Eigen::Translation3d(p) * q;
-  return o;
+  return pilepick::testing::objectAt(name, p, q);
 }
 
 }  // namespace
