@@ -1,2 +1,2 @@
-pilepick_test(pipeline_test truth_ablation_test.cpp)
+pilepick_test(pipeline_test truth_ablation_test.cpp occlusion_dot_test.cpp)
 target_link_libraries(pipeline_test PRIVATE pilepick::pipeline)

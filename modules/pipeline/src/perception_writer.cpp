@@ -117,11 +117,30 @@ std::string encodeOcclusionJson(const Perception& p) {
   return json({{"nodes", nodes}, {"edges", edges}, {"uncovered", uncovered}}).dump(1) + "\n";
 }
 
+namespace {
+
+// A DOT string's contents: a quote or a backslash in a class name would end it or escape
+// what follows.
+std::string dotQuoted(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string encodeOcclusionDot(const Perception& p) {
   std::ostringstream s;
   s << "digraph occlusion {\n  // A -> B: A covers part of B\n  node [shape=box];\n";
   for (std::size_t i = 0; i < p.fusion.segments.size(); ++i)
-    s << "  n" << i << " [label=\"" << label(p.fusion.segments[i], i) << "\"];\n";
+    s << "  n" << i << " [label=\"" << dotQuoted(label(p.fusion.segments[i], i)) << "\"];\n";
   for (const OcclusionEdge& e : p.fusion.graph.edges) {
     s << "  n" << e.occluder << " -> n" << e.occludee << " [label=\"" << e.occluder_front_px << " px";
     if (std::isfinite(e.depth_gap)) s << ", " << std::lround(e.depth_gap * 1000) << " mm";
