@@ -79,8 +79,10 @@ EpisodeRecord runEpisodeJob(const EpisodeJob& job) {
   const EpisodeRecord record = runner.run(start, job.target, start.seed, [&](const EpisodeStep& s, const StepPictures& pictures) {
     const fs::path dir = out / "steps" / stepFolder(s.index);
     fs::create_directories(dir);
-    writeDecision(pictures.view, dir.string());
-    thumbs.push_back(resizeRgb(readPng((dir / "decision.png").string()), kThumbWidth, kThumbHeight));
+    const Image<std::uint8_t> picture = decisionPicture(pictures.view);
+    writeFileAtomically(dir / "decision.png", encodePng(picture));
+    writeFileAtomically(dir / "decision.json", encodeDecisionJson(pictures.view.decision, pictures.view.segments));
+    thumbs.push_back(resizeRgb(picture, kThumbWidth, kThumbHeight));
     pictures.view.occupancy->writeOt(dir / "occupancy.ot");
     std::vector<std::string> inputs{(dir / "occupancy.ot").string()};
     if (pictures.path.action != ActionKind::None) {

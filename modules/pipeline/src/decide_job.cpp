@@ -208,15 +208,17 @@ DecidedView decideView(const DecideJob& job) {
   return v;
 }
 
-void writeDecision(const DecidedView& v, const std::string& out_dir) {
-  const fs::path out = out_dir;
+Image<std::uint8_t> decisionPicture(const DecidedView& v) {
   std::vector<OverlayInstance> overlay;
   for (std::size_t i = 0; i < v.segments.size(); ++i)
     overlay.push_back({v.segments[i].full, v.segments[i].visible, std::to_string(i) + " " + v.segments[i].class_name});
-  const Decision& d = v.decision;
-  writeFileAtomically(out / "decision.png",
-                      encodePng(drawDecision(v.rgb, overlay, v.camera, v.gripper, d, headline(d, v.segments))));
-  writeFileAtomically(out / "decision.json", encodeDecisionJson(d, v.segments));
+  return drawDecision(v.rgb, overlay, v.camera, v.gripper, v.decision, headline(v.decision, v.segments));
+}
+
+void writeDecision(const DecidedView& v, const std::string& out_dir) {
+  const fs::path out = out_dir;
+  writeFileAtomically(out / "decision.png", encodePng(decisionPicture(v)));
+  writeFileAtomically(out / "decision.json", encodeDecisionJson(v.decision, v.segments));
 }
 
 Decision runDecideJob(const DecideJob& job) {

@@ -81,6 +81,10 @@ DecidedView decideView(const DecideJob& job);
 /// \brief Writes decision.json and decision.png of `view` into `out`.
 void writeDecision(const DecidedView& view, const std::string& out);
 
+/// \brief decision.png's picture: the segments over the camera image, the decided action
+/// drawn and its headline.
+Image<std::uint8_t> decisionPicture(const DecidedView& view);
+
 /// \brief decideView + writeDecision into `job.out`.
 Decision runDecideJob(const DecideJob& job);
 
