@@ -11,3 +11,4 @@ palm:
   depth: 0.030              # along the jaws
   height: 0.030             # along the approach
 approach_clearance: 0.050   # free space needed behind the palm for the straight approach
+max_push_force: 60.0        # N: a sweep stops where the pile pushes back harder (a guarded move)

@@ -86,13 +86,16 @@ TEST(EpisodeCli, AFullyHiddenTargetIsFoundAfterASweep) {
       "  - class: cereal_box\n    pose: {position: [0.05, 0.0, 0.047], quaternion: [0.5, 0.5, 0.5, 0.5]}\n"
       "  - class: mug\n    pose: {position: [-0.12, 0.06, 0.05], quaternion: [1, 0, 0, 0]}\n",
       "hidden.yaml", dir);
-  const json e = episode(file.string() + " --target mint_box --steps 2", dir.path() / "episode", dir);
+  const json e = episode(file.string() + " --target mint_box --steps 3", dir.path() / "episode", dir);
   ASSERT_GE(e["steps"].size(), 2u);
   EXPECT_FALSE(e["steps"][0]["seen"]["target_seen"]);
   EXPECT_EQ(e["steps"][0]["decided"]["action"], "sweep");
   EXPECT_TRUE(e["steps"][0]["planned"]["found"]);
-  EXPECT_EQ(e["sweeps"], 1);
-  EXPECT_TRUE(e["steps"][1]["seen"]["target_seen"]);
+  // The sweeps are guarded moves: one may stop where the boxes jam, and the next goes on.
+  bool seen = false;
+  for (const json& s : e["steps"]) seen = seen || s["seen"]["target_seen"].get<bool>();
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(e["fell_out"], 0);
 }
 
 void expectRefused(const std::string& args, const std::string& words) {

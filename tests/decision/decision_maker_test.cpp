@@ -196,7 +196,9 @@ TEST(DecisionMaker, TargetAbsentAndNothingCanHideItIsNone) {
 TEST(DecisionMaker, TargetTooWideIsNoGraspWithTheReason) {
   Segments segs{boxSegment(kCereal, "cereal_box", {0.0, 0.0}, 0.13, 0.10, 0, 0.05)};
   const TargetSpec cereal{kCereal, "cereal_box", Eigen::Vector3d(0.13, 0.05, 0.18)};
-  const Decision d = DecisionMaker().decide(cereal, segs, OcclusionGraph{1, {}}, nullptr);
+  DecisionParams params;
+  params.push_when_stuck = false;
+  const Decision d = DecisionMaker({}, {}, params).decide(cereal, segs, OcclusionGraph{1, {}}, nullptr);
   EXPECT_EQ(d.target, 0);
   EXPECT_EQ(d.action.kind, ActionKind::None);
   EXPECT_TRUE(has(d.action.reason, "no grasp")) << d.action.reason;
@@ -204,6 +206,50 @@ TEST(DecisionMaker, TargetTooWideIsNoGraspWithTheReason) {
   EXPECT_EQ(d.order, std::vector<int>{0});
   // The rules still name what to take next; only the gripper cannot hold it.
   EXPECT_EQ(d.next_object, 0);
+}
+
+TEST(DecisionMaker, StuckTargetIsPushedThroughItsMiddle) {
+  Segments segs{boxSegment(kCereal, "cereal_box", {0.05, 0.03}, 0.13, 0.10, 0, 0.05)};
+  const TargetSpec cereal{kCereal, "cereal_box", Eigen::Vector3d(0.13, 0.05, 0.18)};
+  const Decision d = DecisionMaker().decide(cereal, segs, OcclusionGraph{1, {}}, nullptr);
+  ASSERT_EQ(d.action.kind, ActionKind::Sweep) << d.action.reason;
+  EXPECT_TRUE(has(d.action.reason, "too wide for the gripper")) << d.action.reason;
+  EXPECT_TRUE(has(d.action.reason, "push segment 0")) << d.action.reason;
+  const SweepAction& push = d.action.sweep;
+  EXPECT_NEAR(push.height, 0.025, 1e-9);  // half the box's height
+  // The line crosses the box's centre and heads back toward the bin's middle.
+  const Eigen::Vector3d centre(0.05, 0.03, push.height);
+  const Eigen::Vector3d along = push.end - push.start;
+  const double t = (centre - push.start).dot(along) / along.squaredNorm();
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 1.0);
+  EXPECT_NEAR((push.start + t * along - centre).norm(), 0.0, 1e-9);
+  EXPECT_LT(push.direction.head<2>().dot(Eigen::Vector2d(0.05, 0.03).normalized()), -0.5);
+}
+
+TEST(DecisionMaker, UnplannableSegmentsAreLeftForTheNext) {
+  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
+                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
+                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
+  hideUnder(segs[0], segs[1]);
+  hideUnder(segs[0], segs[2]);
+  OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  DecisionParams params;
+  const Decision first = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  ASSERT_EQ(first.action.kind, ActionKind::Grasp) << first.action.reason;
+  const int preferred = first.action.grasp.segment;
+  params.unplannable = {preferred};
+  const Decision second = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  ASSERT_EQ(second.action.kind, ActionKind::Grasp) << second.action.reason;
+  EXPECT_EQ(second.action.grasp.segment, 3 - preferred);
+  EXPECT_TRUE(has(joined(second.evidence), "no path")) << joined(second.evidence);
+  params.unplannable = {1, 2};
+  params.push_when_stuck = false;
+  const Decision none = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  EXPECT_EQ(none.action.kind, ActionKind::None);
+  EXPECT_TRUE(has(none.action.reason, "no path")) << none.action.reason;
 }
 
 TEST(DecisionMaker, ClassMatchesByNameWhenIdIsZero) {

@@ -48,6 +48,55 @@ Path grasp(double x, double y, double top, double open, double closed) {
   return p;
 }
 
+// A sweep with closed jaws along +x at tool height z, from x0 to x1, then straight up.
+Path sweep(double x0, double x1, double z) {
+  Path p;
+  p.found = true;
+  p.action = ActionKind::Sweep;
+  p.waypoints = {wp(WaypointKind::Start, 0, {x0, 0.0, 0.25}, 0.0, false),
+                 wp(WaypointKind::Approach, 2.0, {x0, 0.0, z}, 0.0, false),
+                 wp(WaypointKind::Sweep, 2.0 + (x1 - x0) / 0.05, {x1, 0.0, z}, 0.0, false),
+                 wp(WaypointKind::Lift, 6.0 + (x1 - x0) / 0.05, {x1, 0.0, 0.25}, 0.0, false)};
+  return p;
+}
+
+TEST(PathExecution, ASweepPushesWhatItMeets) {
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("tuna_can", {-0.02, 0.0, 0.0175}));
+  sim.settle();
+  const ExecutionReport r = sim.execute(sweep(-0.12, 0.06, 0.01), GripperModel{}, -1);
+  EXPECT_FALSE(r.push_stopped) << r.peak_push_force << " N";
+  EXPECT_GT(r.peak_push_force, 0.0);
+  ASSERT_EQ(sim.size(), 1u);
+  EXPECT_GT(sim.objects()[0].pose.translation().x(), 0.02);
+  EXPECT_LT(sim.objects()[0].pose.translation().z(), 0.03);
+}
+
+TEST(PathExecution, ASweepStopsWhereThePilePushesBackTooHard) {
+  // The line runs into the wall with the can caught in front of the tool.
+  const auto run = [](double limit, ExecutionReport& r) {
+    PileSimulator sim(Bin{}, catalog());
+    sim.add(at("tuna_can", {0.10, 0.0, 0.0175}));
+    sim.settle();
+    GripperModel gripper;
+    gripper.max_push_force = limit;
+    r = sim.execute(sweep(0.0, 0.19, 0.01), gripper, -1);
+    return sim.objects()[0].pose.translation();
+  };
+  ExecutionReport free, guarded;
+  const Eigen::Vector3d pushed = run(1e9, free);
+  EXPECT_FALSE(free.push_stopped);
+  const double limit = 0.5 * free.peak_push_force;  // the wall pushes back this hard at some point
+  const Eigen::Vector3d stopped = run(limit, guarded);
+  EXPECT_TRUE(guarded.push_stopped);
+  EXPECT_LE(guarded.peak_push_force, free.peak_push_force);
+  EXPECT_GT(guarded.peak_push_force, limit);
+  // Stopped short, the tool moved the can less far, and lifted away without carrying it.
+  EXPECT_LT((stopped - Eigen::Vector3d(0.10, 0.0, 0.0175)).norm(), (pushed - Eigen::Vector3d(0.10, 0.0, 0.0175)).norm());
+  EXPECT_LT(stopped.z(), 0.03);
+  EXPECT_LT(stopped.x(), 0.2);
+}
+
 TEST(PathExecution, TheGraspedObjectGoesWithTheGripperAndOutOfThePile) {
   PileSimulator sim(Bin{}, catalog());
   sim.add(at("chips_can", {-0.08, 0.0, 0.115}));  // standing: 7.5 cm across, 23 cm high

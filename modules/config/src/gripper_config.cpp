@@ -19,7 +19,7 @@ double length(const yaml::Field& f, const std::string& key, double fallback, boo
 
 GripperModel loadGripperConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance"});
+  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force"});
   GripperModel g;
   g.max_opening = length(root, "max_opening", g.max_opening);
   if (root.has("finger")) {
@@ -37,6 +37,9 @@ GripperModel loadGripperConfig(const std::string& path) {
     g.palm_height = length(p, "height", g.palm_height);
   }
   g.approach_clearance = length(root, "approach_clearance", g.approach_clearance, true);
+  g.max_push_force = root.getDouble("max_push_force", g.max_push_force);
+  if (!(g.max_push_force > 0) || g.max_push_force > 1000)
+    root["max_push_force"].fail("must be > 0 and <= 1000 (newtons), got " + root["max_push_force"].node().Scalar());
   return g;
 }
 

@@ -30,6 +30,36 @@ DecisionMaker::DecisionMaker(const GripperModel& gripper, const BinGeometry& bin
 
 Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
                                const OccupancyQuery* occupancy) const {
+  Decision d = decideGrasp(target, segments, graph, occupancy);
+  if (d.action.kind != ActionKind::None || !params_.push_when_stuck || d.instances.empty()) return d;
+  const int stuck = d.next_object >= 0 ? d.next_object : d.target;
+  if (stuck < 0) return d;
+  const SweepEstimate push = sweeps_.push(stuck, segments, occupancy);
+  d.evidence.insert(d.evidence.end(), push.evidence.begin(), push.evidence.end());
+  if (!push.found) return d;
+  d.action.kind = ActionKind::Sweep;
+  d.action.sweep = push.sweep;
+  d.action.reason = "stuck (" + d.action.reason + "): push " + text::segment(segments, stuck) + " to change the pile";
+  return d;
+}
+
+std::vector<GraspCandidate> DecisionMaker::candidatesOf(const Segments& segments, int segment,
+                                                        const OccupancyQuery* occupancy, const GraspWays* ways) const {
+  std::vector<GraspCandidate> candidates =
+      ways ? ways->candidates[static_cast<std::size_t>(segment)] : grasps_.estimate(segments[static_cast<std::size_t>(segment)], segment, occupancy);
+  const auto& no_path = params_.unplannable;
+  if (std::find(no_path.begin(), no_path.end(), segment) != no_path.end())
+    for (GraspCandidate& c : candidates)
+      if (c.feasible) {
+        c.feasible = false;
+        c.score = 0;
+        c.rejection = "no path: the planner found none to it in this frame";
+      }
+  return candidates;
+}
+
+Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
+                                    const OccupancyQuery* occupancy) const {
   const int n = static_cast<int>(segments.size());
   for (const auto& e : graph.edges)
     if (e.occluder < 0 || e.occluder >= n || e.occludee < 0 || e.occludee >= n)
@@ -111,7 +141,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
 
   if (d.blockers.empty()) {
     d.next_object = d.target;
-    auto candidates = grasps_.estimate(segments[d.target], d.target, occupancy);
+    auto candidates = candidatesOf(segments, d.target, occupancy, nullptr);
     if (const GraspCandidate* best = bestGrasp(candidates)) {
       d.action.kind = ActionKind::Grasp;
       d.action.grasp = {d.target, best->pose, best->opening, {}};
@@ -134,7 +164,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   std::string failures;
   for (std::size_t k = 0; k < ranked.size(); ++k) {
     const int b = ranked[k];
-    auto candidates = grasps_.estimate(segments[b], b, occupancy);
+    auto candidates = candidatesOf(segments, b, occupancy, nullptr);
     const GraspCandidate* best = bestGrasp(candidates);
     if (!best) {
       const std::string line = text::segment(segments, b) + " has no grasp: " + rejectionSummary(candidates);
@@ -195,12 +225,12 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       continue;
     }
     // The grasp ways already hold every segment's candidates.
-    auto candidates = blocking.grasp_ways ? blocking.grasp_ways->candidates[c.segment]
-                                          : grasps_.estimate(segments[c.segment], c.segment, occupancy);
+    auto candidates = candidatesOf(segments, c.segment, occupancy, blocking.grasp_ways);
     if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
     bool on_shape = false;
-    if (!best && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
+    const bool no_path = std::find(params_.unplannable.begin(), params_.unplannable.end(), c.segment) != params_.unplannable.end();
+    if (!best && !no_path && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
                                                                params_.fitted_grasp_max_residual, occupancy);
       if (bestGrasp(shaped)) {

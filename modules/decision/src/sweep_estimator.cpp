@@ -74,6 +74,98 @@ std::vector<Place> findPlaces(const Eigen::Vector3d& dims, const Segments& segme
   return places;
 }
 
+// The line through the first place, of the four along the bin's axes: for a push it goes
+// push_length past the place's centre and prefers heading away from the walls.
+void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double height, bool push,
+                const OccupancyQuery* occupancy, const GripperModel& gripper_, const BinGeometry& bin_,
+                const SweepParams& params_) {
+  const Eigen::Vector2d half(0.5 * bin_.inner_size.x() - est.margin, 0.5 * bin_.inner_size.y() - est.margin);
+  if (half.minCoeff() < 0) {
+    est.evidence.push_back("the bin is too small to sweep " + text::num("%.3f", est.margin) + " m from its walls");
+    return;
+  }
+  // Aim at the most probable place, kept inside the safe rectangle.
+  const Place& aim = places.front();
+  const Eigen::Vector3d aim_bin = bin_.toBin(aim.place.center);
+  const Eigen::Vector2d focus = aim_bin.head<2>().cwiseMax(-half).cwiseMin(half);
+  est.focus = bin_.toWorld(Eigen::Vector3d(focus.x(), focus.y(), height));
+
+  // Footprints in the bin frame, for the line's start and the crossed probability.
+  std::vector<footprint::Polygon> areas;
+  for (const auto& p : places) {
+    footprint::Polygon local;
+    for (const auto& v : p.area) local.push_back(bin_.toBin(Eigen::Vector3d(v.x(), v.y(), aim.place.center.z())).head<2>());
+    areas.push_back(local);
+  }
+
+  struct Line {
+    Eigen::Vector2d start, end, dir;
+    double length = 0, crossed = 0;
+    double inward = 0;        // a push's heading toward the bin's centre, -1..1
+    bool start_free = true;   // no occupied or unknown space where the tool comes down
+    bool start_beside = true; // the start keeps the approach gap before the covering segment
+  };
+  std::vector<Line> lines;
+  const char* names[] = {"+x", "-x", "+y", "-y"};
+  const Eigen::Vector2d dirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (int k = 0; k < 4; ++k) {
+    Line l;
+    l.dir = dirs[k];
+    // Start just before the covering segment so the tool comes down beside it, not on it.
+    const Eigen::Vector2d back = footprint::extent(areas.front(), focus, l.dir);
+    l.start = (focus + l.dir * (std::min(back.x(), 0.0) - params_.approach_gap)).cwiseMax(-half).cwiseMin(half);
+    const double far = half.dot(l.dir.cwiseAbs());  // the safe boundary ahead, along the direction
+    // Far enough to move the cover off the place (or a pushed object by push_length), no
+    // farther: a longer line crowds the pile against the far wall.
+    const double reach = push ? params_.push_length : back.y() + params_.sweep_past;
+    l.end = focus + l.dir * std::min(far - focus.dot(l.dir), std::max(reach, 0.0));
+    if (push && focus.norm() > 1e-6) l.inward = -l.dir.dot(focus.normalized());
+    l.length = (l.end - l.start).dot(l.dir);
+    if (l.length <= 1e-6) continue;
+    // Near a wall the start is pulled in, possibly onto the covering segment.
+    l.start_beside = footprint::extent(areas.front(), l.start, l.dir).x() >= params_.approach_gap - 1e-6;
+    for (std::size_t p = 0; p < places.size(); ++p) {
+      bool hit = false;
+      for (double t = 0; t <= l.length && !hit; t += 0.005) hit = footprint::contains(areas[p], l.start + l.dir * t);
+      if (hit) l.crossed += places[p].place.probability;
+    }
+    if (occupancy) {
+      // The closed gripper, broad side first, lowered to the sweep height at the start.
+      OrientedBox tool;
+      const double tall = gripper_.finger_length + gripper_.palm_height;
+      tool.center = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height + 0.5 * tall));
+      tool.size = Eigen::Vector3d(gripper_.palm_depth, gripper_.palm_width, tall);
+      tool.rotation = Eigen::Quaterniond(bin_.pose.linear()) *
+                      Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(l.dir.y(), l.dir.x()), Eigen::Vector3d::UnitZ()));
+      l.start_free = !occupancy->blocked(tool, -1);
+    }
+    est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
+                           text::num("%.2f", l.crossed) + (l.start_beside ? "" : ", starts on the covering segment") +
+                           (l.start_free ? "" : ", start occupied"));
+    lines.push_back(l);
+  }
+  if (lines.empty()) {
+    est.evidence.push_back("no room for a sweep line inside the wall margin");
+    return;
+  }
+  const auto best = std::max_element(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
+    auto key = [&](const Line& l) {
+      return std::make_tuple(l.start_free, l.start_beside, l.length >= params_.min_length, l.inward > 0.5, l.crossed,
+                             l.length);
+    };
+    return key(a) < key(b);  // ties keep the first direction: +x, -x, +y, -y
+  });
+  est.found = true;
+  est.sweep.height = height;
+  est.sweep.start = bin_.toWorld(Eigen::Vector3d(best->start.x(), best->start.y(), height));
+  est.sweep.end = bin_.toWorld(Eigen::Vector3d(best->end.x(), best->end.y(), height));
+  est.sweep.direction = (est.sweep.end - est.sweep.start).normalized();
+  est.evidence.push_back("sweep from " + xy(est.sweep.start) + " to " + xy(est.sweep.end) + " at " + text::num("%.3f", height) +
+                         " m through segment " + std::to_string(aim.place.segment) + ", " + text::num("%.3f", est.margin) +
+                         " m from the walls" + (best->start_free ? "" : " (its start may be occupied)"));
+}
+
+
 }  // namespace
 
 std::vector<RestingPose> restingPoses(const Eigen::Vector3d& dimensions) {
@@ -111,88 +203,33 @@ SweepEstimate SweepEstimator::estimate(const Eigen::Vector3d& target_dimensions,
     est.evidence.push_back("nothing in the bin is high enough to hide the target: no sweep");
     return est;
   }
-  const Eigen::Vector2d half(0.5 * bin_.inner_size.x() - est.margin, 0.5 * bin_.inner_size.y() - est.margin);
-  if (half.minCoeff() < 0) {
-    est.evidence.push_back("the bin is too small to sweep " + text::num("%.3f", est.margin) + " m from its walls");
-    return est;
-  }
-
-  // Aim at the most probable place, kept inside the safe rectangle.
   const Place& aim = places.front();
-  const Eigen::Vector3d aim_bin = bin_.toBin(aim.place.center);
-  const Eigen::Vector2d focus = aim_bin.head<2>().cwiseMax(-half).cwiseMin(half);
   const double height = std::clamp(aim.target_height + params_.height_above_target, params_.min_height,
                                    bin_.wall_height);
-  est.focus = bin_.toWorld(Eigen::Vector3d(focus.x(), focus.y(), height));
-
-  // Footprints in the bin frame, for the line's start and the crossed probability.
-  std::vector<footprint::Polygon> areas;
-  for (const auto& p : places) {
-    footprint::Polygon local;
-    for (const auto& v : p.area) local.push_back(bin_.toBin(Eigen::Vector3d(v.x(), v.y(), aim.place.center.z())).head<2>());
-    areas.push_back(local);
-  }
-
-  struct Line {
-    Eigen::Vector2d start, end, dir;
-    double length = 0, crossed = 0;
-    bool start_free = true;   // no occupied or unknown space where the tool comes down
-    bool start_beside = true; // the start keeps the approach gap before the covering segment
-  };
-  std::vector<Line> lines;
-  const char* names[] = {"+x", "-x", "+y", "-y"};
-  const Eigen::Vector2d dirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  for (int k = 0; k < 4; ++k) {
-    Line l;
-    l.dir = dirs[k];
-    // Start just before the covering segment so the tool comes down beside it, not on it.
-    const Eigen::Vector2d back = footprint::extent(areas.front(), focus, l.dir);
-    l.start = (focus + l.dir * (std::min(back.x(), 0.0) - params_.approach_gap)).cwiseMax(-half).cwiseMin(half);
-    const double far = half.dot(l.dir.cwiseAbs());  // the safe boundary ahead, along the direction
-    l.end = focus + l.dir * (far - focus.dot(l.dir));
-    l.length = (l.end - l.start).dot(l.dir);
-    if (l.length <= 1e-6) continue;
-    // Near a wall the start is pulled in, possibly onto the covering segment.
-    l.start_beside = footprint::extent(areas.front(), l.start, l.dir).x() >= params_.approach_gap - 1e-6;
-    for (std::size_t p = 0; p < places.size(); ++p) {
-      bool hit = false;
-      for (double t = 0; t <= l.length && !hit; t += 0.005) hit = footprint::contains(areas[p], l.start + l.dir * t);
-      if (hit) l.crossed += places[p].place.probability;
-    }
-    if (occupancy) {
-      // The closed gripper, broad side first, lowered to the sweep height at the start.
-      OrientedBox tool;
-      const double tall = gripper_.finger_length + gripper_.palm_height;
-      tool.center = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height + 0.5 * tall));
-      tool.size = Eigen::Vector3d(gripper_.palm_depth, gripper_.palm_width, tall);
-      tool.rotation = Eigen::Quaterniond(bin_.pose.linear()) *
-                      Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(l.dir.y(), l.dir.x()), Eigen::Vector3d::UnitZ()));
-      l.start_free = !occupancy->blocked(tool, -1);
-    }
-    est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
-                           text::num("%.2f", l.crossed) + (l.start_beside ? "" : ", starts on the covering segment") +
-                           (l.start_free ? "" : ", start occupied"));
-    lines.push_back(l);
-  }
-  if (lines.empty()) {
-    est.evidence.push_back("no room for a sweep line inside the wall margin");
-    return est;
-  }
-  const auto best = std::max_element(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
-    auto key = [&](const Line& l) {
-      return std::make_tuple(l.start_free, l.start_beside, l.length >= params_.min_length, l.crossed, l.length);
-    };
-    return key(a) < key(b);  // ties keep the first direction: +x, -x, +y, -y
-  });
-  est.found = true;
-  est.sweep.height = height;
-  est.sweep.start = bin_.toWorld(Eigen::Vector3d(best->start.x(), best->start.y(), height));
-  est.sweep.end = bin_.toWorld(Eigen::Vector3d(best->end.x(), best->end.y(), height));
-  est.sweep.direction = (est.sweep.end - est.sweep.start).normalized();
-  est.evidence.push_back("sweep from " + xy(est.sweep.start) + " to " + xy(est.sweep.end) + " at " + text::num("%.3f", height) +
-                         " m through segment " + std::to_string(aim.place.segment) + ", " + text::num("%.3f", est.margin) +
-                         " m from the walls" + (best->start_free ? "" : " (its start may be occupied)"));
+  chooseLine(est, places, height, false, occupancy, gripper_, bin_, params_);
   return est;
 }
+
+SweepEstimate SweepEstimator::push(int segment, const Segments& segments, const OccupancyQuery* occupancy) const {
+  if (segment < 0 || segment >= static_cast<int>(segments.size()))
+    throw std::invalid_argument("push: segment " + std::to_string(segment) + " of " + std::to_string(segments.size()));
+  SweepEstimate est;
+  est.margin = wallMargin();
+  const Segment& s = segments[static_cast<std::size_t>(segment)];
+  const OrientedBox& box = footprint::valid(s.full_box) ? s.full_box : s.box;
+  Place p;
+  p.area = footprint::ofBox(box);
+  p.place.segment = segment;
+  p.place.probability = 1;
+  p.place.center = box.center;
+  p.place.evidence = text::segment(segments, segment) + ": pushed";
+  // The fingertips at half its height: low enough to move it, not to ride over it.
+  const double top = bin_.toBin(Eigen::Vector3d(box.center.x(), box.center.y(), topHeight(s))).z();
+  const double height = std::clamp(0.5 * top, params_.min_height, std::max(params_.min_height, bin_.wall_height));
+  chooseLine(est, {p}, height, true, occupancy, gripper_, bin_, params_);
+  if (est.found) est.evidence.push_back("push " + text::segment(segments, segment) + " at " + text::num("%.3f", height) + " m");
+  return est;
+}
+
 
 }  // namespace pilepick

@@ -115,6 +115,21 @@ BenchShard shardFromEnvironment() {
   return s;
 }
 
+BenchPile benchPile(const BenchConfig& cfg, const Catalog& catalog, int index) {
+  if (index < 0 || index >= cfg.piles)
+    throw InputError("--pile", "", std::to_string(index) + " is not a pile of " + cfg.name + " (0.." + std::to_string(cfg.piles - 1) + ")");
+  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, cfg.hidden_target_share};
+  BenchPile pile;
+  pile.scene = droppedPile(recipe, catalog, index);
+  const Frame first = renderScene(pile.scene, catalog);
+  pile.target = pileTarget(pile.scene, first, recipe, index);
+  pile.hidden_at_start = true;
+  for (std::size_t o = 0; o < pile.scene.objects.size(); ++o)
+    if (pile.scene.objects[o].class_name == pile.target && countPixels(first.visibleMask(o)) > 0) pile.hidden_at_start = false;
+  pile.seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
+  return pile;
+}
+
 int runBenchJob(const BenchJob& job) {
   if (job.shard.count < 1 || job.shard.index < 0 || job.shard.index >= job.shard.count)
     throw InputError("--shard", "", std::to_string(job.shard.index) + "/" + std::to_string(job.shard.count) +
@@ -161,29 +176,22 @@ int runBenchJob(const BenchJob& job) {
     if (!all) piles.push_back(i);
   }
   LineWriter episodes(episodes_file), times(times_file);
-  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, cfg.hidden_target_share};
   Progress progress("piles", piles.size(), piles.size() < 3);
   std::mutex count_mutex;
   int ran = 0;
   forEachIndex(piles.size(), job.threads, [&](std::size_t k) {
     const int i = piles[k];
-    const Scene pile = droppedPile(recipe, catalog, i);
-    const Frame first = renderScene(pile, catalog);
-    const std::string target = pileTarget(pile, first, recipe, i);
-    bool hidden = true;
-    for (std::size_t o = 0; o < pile.objects.size(); ++o)
-      if (pile.objects[o].class_name == target && countPixels(first.visibleMask(o)) > 0) hidden = false;
-    const std::uint64_t seed = seedFor(cfg.seed, static_cast<std::uint64_t>(i));
+    const BenchPile pile = benchPile(cfg, catalog, i);
     for (const std::string& segmenter : cfg.segmenters)
       for (const std::string& policy : cfg.policies) {
         if (done.count({i, segmenter, policy})) continue;
-        const EpisodeRecord r = runners.at({segmenter, policy})->run(pile, target, seed);
+        const EpisodeRecord r = runners.at({segmenter, policy})->run(pile.scene, pile.target, pile.seed);
         EpisodeLine e;
         e.pile = i;
         e.segmenter = segmenter;
         e.policy = policy;
-        e.target = target;
-        e.hidden_at_start = hidden;
+        e.target = pile.target;
+        e.hidden_at_start = pile.hidden_at_start;
         e.success = r.success;
         e.end = r.end;
         e.actions = r.actions;
@@ -194,6 +202,7 @@ int runBenchJob(const BenchJob& job) {
         e.planning_failures = r.planning_failures;
         e.grasps_failed = r.grasps_failed_on_true_shape;
         e.steps = static_cast<int>(r.steps.size());
+        if (!r.steps.empty()) e.last_step = stepSummary(r.steps.back());
         TimesLine t{i, segmenter, policy, {}};
         for (const EpisodeStep& s : r.steps) {
           t.stages["render"].push_back(s.times.render);

@@ -86,7 +86,8 @@ ordered_json encode(const EpisodeLine& e) {
           {"success", e.success},   {"end", e.end},             {"actions", e.actions},
           {"sweeps", e.sweeps},     {"wrong_picks", e.wrong_picks}, {"disturbed", e.disturbed},
           {"fell_out", e.fell_out}, {"planning_failures", e.planning_failures},
-          {"grasps_failed_on_true_shape", e.grasps_failed}, {"steps", e.steps}};
+          {"grasps_failed_on_true_shape", e.grasps_failed}, {"steps", e.steps},
+          {"last_step", e.last_step}};
 }
 
 EpisodeLine decodeEpisode(const json& j) {
@@ -106,6 +107,7 @@ EpisodeLine decodeEpisode(const json& j) {
   e.planning_failures = j.at("planning_failures").get<int>();
   e.grasps_failed = j.at("grasps_failed_on_true_shape").get<int>();
   e.steps = j.at("steps").get<int>();
+  e.last_step = j.value("last_step", "");
   return e;
 }
 

@@ -16,6 +16,7 @@ struct EpisodeLine {
   bool hidden_at_start = false;
   bool success = false;
   std::string end;
+  std::string last_step;  // what the last step decided and, when it moved nothing, why
   int actions = 0, sweeps = 0, wrong_picks = 0, disturbed = 0, fell_out = 0, planning_failures = 0,
       grasps_failed = 0, steps = 0;
 };

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -71,7 +72,8 @@ GraspCandidate executedGrasp(const Path& path) {
 // The baselines: the target when a segment of its class is seen, else visible segments in
 // the policy's order; the first with a feasible grasp is taken.
 Action baselineAction(Policy policy, const Segments& segments, const std::string& target,
-                      const GraspEstimator& grasps, const OccupancyMap& occupancy, Rng& rng) {
+                      const GraspEstimator& grasps, const OccupancyMap& occupancy, const std::vector<int>& unplannable,
+                      Rng& rng) {
   std::vector<int> order;
   for (std::size_t s = 0; s < segments.size(); ++s)
     if (!segments[s].hidden()) order.push_back(static_cast<int>(s));
@@ -87,6 +89,7 @@ Action baselineAction(Policy policy, const Segments& segments, const std::string
   Action a;
   a.reason = "no visible object has a feasible grasp";
   for (const int s : order) {
+    if (std::find(unplannable.begin(), unplannable.end(), s) != unplannable.end()) continue;
     std::vector<GraspCandidate> candidates = grasps.estimate(segments[s], s, &occupancy);
     const GraspCandidate* best = bestGrasp(candidates);
     if (!best || !best->feasible) continue;
@@ -129,6 +132,7 @@ struct EpisodeRunner::Impl {
     if (s.segmenter != "oracle" && s.segmenter != "net")
       throw InputError("--segmenter", "", "\"" + s.segmenter + "\" is not a segmenter of episodes (oracle, net)");
     if (s.step_limit < 1 || s.step_limit > 1000) throw InputError("--steps", "", "must be 1..1000");
+    if (s.replans < 0 || s.replans > 20) throw InputError("--replans", "", "must be 0..20");
     job.resolution = s.resolution;
     if (s.segmenter == "net") {
       job.model = s.model;
@@ -139,10 +143,11 @@ struct EpisodeRunner::Impl {
   }
 
   Decision decide(const DecidedView& v, const TargetSpec& target, const std::string& target_class, ShapeFits& fits,
-                  Rng& rng) const {
+                  const std::vector<int>& unplannable, Rng& rng) const {
     const BinGeometry bin = binGeometry(*v.bin);
     if (policy == Policy::Pilepick || policy == Policy::Thresholds) {
       DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
+      params.unplannable = unplannable;
       if (judge) params.blocking.shape_fits = &fits;
       return DecisionMaker(gripper, bin, params).decide(target, v.segments, v.graph, &*v.occupancy);
     }
@@ -150,7 +155,7 @@ struct EpisodeRunner::Impl {
     d.target_class_id = target.class_id;
     d.target_class_name = target_class;
     const GraspEstimator grasps(gripper, bin, decisionParams(catalog, nullptr).grasp);
-    d.action = baselineAction(policy, v.segments, target_class, grasps, *v.occupancy, rng);
+    d.action = baselineAction(policy, v.segments, target_class, grasps, *v.occupancy, unplannable, rng);
     if (d.action.kind == ActionKind::Grasp) d.next_object = d.action.grasp.segment;
     d.evidence.push_back(d.action.reason);
     return d;
@@ -222,28 +227,34 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       s.target_seen = s.target_seen || (seg.class_name == target_class && !seg.hidden());
     }
 
-    t = std::chrono::steady_clock::now();
-    v.decision = m.decide(v, target, target_class, v.fits, rng);
-    s.times.decide = seconds(t);
-    const Action& action = v.decision.action;
-    s.action = toString(action.kind);
-    s.decision = headline(v.decision, v.segments);
-
+    // Decide, plan; when a grasp has no path, decide again without that segment.
     Path path;
-    if (action.kind != ActionKind::None) {
+    std::vector<int> unplannable;
+    std::optional<PlanningSetup> setup;
+    for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
-      const PlanningSetup setup = planningSetup(v.bin, &*v.occupancy, v.segments, v.fits, m.planner);
-      path = planAction(action, m.gripper, setup);
-      s.times.plan = seconds(t);
+      v.decision = m.decide(v, target, target_class, v.fits, unplannable, rng);
+      s.times.decide += seconds(t);
+      const Action& action = v.decision.action;
+      s.action = toString(action.kind);
+      s.decision = headline(v.decision, v.segments);
+      s.segment = action.kind == ActionKind::Grasp ? action.grasp.segment : -1;
+      s.segment_class = s.segment >= 0 ? v.segments[static_cast<std::size_t>(s.segment)].class_name : "";
+      if (action.kind == ActionKind::None) break;
+      t = std::chrono::steady_clock::now();
+      if (!setup) setup = planningSetup(v.bin, &*v.occupancy, v.segments, v.fits, m.planner);
+      path = planAction(action, m.gripper, *setup);
+      s.times.plan += seconds(t);
       s.planned = path.found;
       s.plan_reason = path.reason;
       s.waypoints = static_cast<int>(path.waypoints.size());
-      if (!path.found) ++record.planning_failures;
+      if (path.found) break;
+      ++record.planning_failures;
+      if (action.kind != ActionKind::Grasp || attempt == m.settings.replans) break;
+      s.unplanned.push_back(stepSummary(s));
+      unplannable.push_back(s.segment);
     }
-    if (action.kind == ActionKind::Grasp) {
-      s.segment = action.grasp.segment;
-      s.segment_class = v.segments[static_cast<std::size_t>(s.segment)].class_name;
-    }
+    const Action& action = v.decision.action;
     if (each_step) each_step(s, StepPictures{v, path, m.planner});
 
     if (!path.found) {
@@ -281,6 +292,8 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
     const std::vector<SceneObject> after = sim.objects();
     s.times.execute = seconds(t);
     s.simulated_seconds = done.simulated_time;
+    s.push_stopped = done.push_stopped;
+    s.peak_push_force = done.peak_push_force;
     ++record.actions;
 
     // After a pick, bodies after the taken one moved down an index.
@@ -318,6 +331,15 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
   return record;
 }
 
+std::string stepSummary(const EpisodeStep& s) {
+  std::string line = s.action + (s.segment_class.empty() ? "" : " " + s.segment_class) + ": ";
+  if (s.action == "none") return line + s.decision;
+  if (!s.planned) return line + "no plan: " + s.plan_reason;
+  if (!s.removed.empty()) return line + "took " + s.removed;
+  if (s.action == "grasp") return line + (s.holds_on_true_shape ? "lifted nothing" : "slipped on the true shape");
+  return line + "swept";
+}
+
 namespace {
 
 ordered_json motions(const std::vector<ObjectMotion>& list) {
@@ -348,7 +370,8 @@ std::string encodeEpisodeJson(const EpisodeRecord& r) {
     steps.push_back({{"step", s.index},
                      {"seen", {{"objects", s.objects}, {"segments", s.segments}, {"classes", s.seen}, {"target_seen", s.target_seen}}},
                      {"decided", {{"action", s.action}, {"segment", s.segment}, {"class", s.segment_class}, {"headline", s.decision}}},
-                     {"planned", {{"found", s.planned}, {"reason", s.plan_reason}, {"waypoints", s.waypoints}}},
+                     {"planned",
+                      {{"found", s.planned}, {"reason", s.plan_reason}, {"waypoints", s.waypoints}, {"unplanned_first", s.unplanned}}},
                      {"executed",
                       {{"grasped_object", s.grasped_object},
                        {"holds_on_true_shape", s.holds_on_true_shape},
@@ -356,6 +379,8 @@ std::string encodeEpisodeJson(const EpisodeRecord& r) {
                        {"wrong_pick", s.wrong_pick},
                        {"disturbed", motions(s.disturbed)},
                        {"fell_out", motions(s.fell_out)},
+                       {"push_stopped", s.push_stopped},
+                       {"peak_push_force", std::round(s.peak_push_force * 1e3) / 1e3},
                        {"simulated_seconds", std::round(s.simulated_seconds * 1e6) / 1e6}}}});
   }
   j["steps"] = steps;

@@ -7,6 +7,7 @@
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/resize.h"
+#include "pilepick/loop/bench_job.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/plan_job.h"
@@ -59,24 +60,43 @@ std::string stepLine(const EpisodeStep& s) {
 
 }  // namespace
 
-EpisodeRecord runEpisodeJob(const EpisodeJob& job) {
+EpisodeRecord runEpisodeJob(const EpisodeJob& given) {
+  EpisodeJob job = given;
   if (job.out.empty()) throw InputError("episode", "--out", "missing");
-  if (job.scene.empty() && !job.seed) throw InputError("episode", "scene", "give a scene file or --seed");
+  const int sources = !job.scene.empty() + job.seed.has_value() + !job.bench.empty();
+  if (sources != 1) throw InputError("episode", "scene", "give one of a scene file, --seed or --bench with --pile");
+  if (!job.bench.empty() && job.pile < 0) throw InputError("episode", "--pile", "--bench needs the index of one of its piles");
   if (job.objects < 1 || job.objects > 40) throw InputError("episode", "--objects", "must be 1..40");
   const Catalog catalog = Catalog::load(job.settings.catalog);
+  Scene start;
+  std::uint64_t seed = 0;
+  std::string source;
+  if (!job.bench.empty()) {
+    // A bench's pile replayed as the bench ran it: its target, seed and step limit.
+    const BenchConfig cfg = loadBenchConfig(job.bench, catalog.classNames(), policyNames(), {"oracle", "net"});
+    BenchPile pile = benchPile(cfg, catalog, job.pile);
+    if (job.target.empty()) job.target = pile.target;
+    job.settings.step_limit = cfg.step_limit;
+    start = std::move(pile.scene);
+    seed = pile.seed;
+    source = job.bench + " pile " + std::to_string(job.pile);
+  }
+  if (job.target.empty()) throw InputError("episode", "--target", "missing");
   targetOf(catalog, job.target);  // an unknown class is refused before anything runs
   const EpisodeRunner runner(job.settings);
-  const Scene start = startingPile(job, catalog);
+  if (job.bench.empty()) {
+    start = startingPile(job, catalog);
+    seed = start.seed;
+    source = job.scene.empty() ? "--seed " + std::to_string(*job.seed) : job.scene;
+  }
   const bool present = std::any_of(start.objects.begin(), start.objects.end(),
                                    [&](const SceneObject& o) { return o.class_name == job.target; });
-  if (!present)
-    throw InputError(job.scene.empty() ? "--seed " + std::to_string(*job.seed) : job.scene, "objects",
-                     "no " + job.target + " in the pile: nothing to fetch");
+  if (!present) throw InputError(source, "objects", "no " + job.target + " in the pile: nothing to fetch");
 
   const fs::path out = job.out;
   fs::create_directories(out / "steps");
   std::vector<Image<std::uint8_t>> thumbs;
-  const EpisodeRecord record = runner.run(start, job.target, start.seed, [&](const EpisodeStep& s, const StepPictures& pictures) {
+  const EpisodeRecord record = runner.run(start, job.target, seed, [&](const EpisodeStep& s, const StepPictures& pictures) {
     const fs::path dir = out / "steps" / stepFolder(s.index);
     fs::create_directories(dir);
     const Image<std::uint8_t> picture = decisionPicture(pictures.view);

@@ -2,6 +2,9 @@
 // grasped object attached to the tool, released at the drop-off.
 #include <algorithm>
 #include <array>
+#include <deque>
+#include <memory>
+#include <vector>
 
 #include "pile_world.h"
 
@@ -9,6 +12,9 @@ namespace pilepick {
 namespace {
 
 constexpr int kExecutionIterations = 60;
+// The push force is averaged over this long (s): a contact's first impulse spikes, a
+// squeeze against the wall lasts.
+constexpr double kForceWindow = 0.1;
 
 // The tool at fraction `s` of the motion from `a` to `b`: position lerped, rotation slerped.
 Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
@@ -47,6 +53,23 @@ std::array<OrientedBox, 3> gripperBoxes(const GripperModel& g, const Eigen::Isom
   return {g.palmBox(tcp), g.fingerBox(tcp, opening, +1), g.fingerBox(tcp, opening, -1)};
 }
 
+// The force (N) the pile's movable bodies press on the gripper's parts with, over the last step.
+double pushForce(btDiscreteDynamicsWorld& world, const std::vector<std::unique_ptr<KinematicBox>>& parts, double dt) {
+  double impulse = 0;
+  btDispatcher& dispatcher = *world.getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold& contact = *dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject *a = contact.getBody0(), *b = contact.getBody1();
+    const auto isPart = [&](const btCollisionObject* o) {
+      return std::any_of(parts.begin(), parts.end(), [&](const auto& p) { return &p->body == o; });
+    };
+    const btCollisionObject* other = isPart(a) ? b : isPart(b) ? a : nullptr;
+    if (!other || other->isStaticOrKinematicObject()) continue;
+    for (int k = 0; k < contact.getNumContacts(); ++k) impulse += contact.getContactPoint(k).getAppliedImpulse();
+  }
+  return impulse / dt;
+}
+
 }  // namespace
 
 ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gripper, int grasped) {
@@ -79,13 +102,50 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   const bool closes = grasped >= 0 || path.action != ActionKind::Grasp;
   btRigidBody* held = nullptr;
   Eigen::Isometry3d tool_T_held = Eigen::Isometry3d::Identity();
+  // Where the tool is; a guarded sweep that stops leaves it short of its waypoint.
+  Eigen::Isometry3d at = w.front().pose;
+  double at_opening = w.front().opening;
+  const std::size_t window = static_cast<std::size_t>(std::max(1.0, std::ceil(kForceWindow / dt)));
+  std::deque<double> forces;
+  double force_sum = 0;
+  const auto moveTo = [&](const Eigen::Isometry3d& to, double to_opening, double seconds, bool guarded) {
+    const Eigen::Isometry3d from = at;
+    const double from_opening = at_opening;
+    const int steps = std::max(1, static_cast<int>(std::ceil(seconds / dt)));
+    for (int i = 1; i <= steps; ++i) {
+      const double s = static_cast<double>(i) / steps;
+      const Eigen::Isometry3d tcp = between(from, to, s);
+      double opening = (1 - s) * from_opening + s * to_opening;
+      widest = std::max(widest, opening);
+      if (!closes) opening = widest;
+      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, opening);
+      for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
+      if (held) held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
+      m.stepOnce();
+      report.simulated_time += dt;
+      at = tcp;
+      at_opening = opening;
+      if (guarded) {
+        forces.push_back(pushForce(*m.world, parts, dt));
+        force_sum += forces.back();
+        if (forces.size() > window) {
+          force_sum -= forces.front();
+          forces.pop_front();
+        }
+        const double force = force_sum / static_cast<double>(window);
+        report.peak_push_force = std::max(report.peak_push_force, force);
+        if (force > gripper.max_push_force) return false;
+      }
+    }
+    return true;
+  };
   for (std::size_t k = 1; k < w.size(); ++k) {
     const Waypoint &a = w[k - 1], &b = w[k];
     if (b.holding && !held && grasped >= 0) {
       // The jaws close on it: from now on it moves as the tool does, and nothing it touches
       // moves it (a kinematic body), while what rests on it is carried or slides off.
       held = m.bodies[static_cast<std::size_t>(grasped)]->body.get();
-      tool_T_held = a.pose.inverse() * eig(held->getWorldTransform());
+      tool_T_held = at.inverse() * eig(held->getWorldTransform());
       m.world->removeRigidBody(held);
       held->setMassProps(0, btVector3(0, 0, 0));
       held->setCollisionFlags(held->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
@@ -95,19 +155,17 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       m.world->addRigidBody(held);
       report.attached = true;
     }
-    const int steps = std::max(1, static_cast<int>(std::ceil((b.time - a.time) / dt)));
-    for (int i = 1; i <= steps; ++i) {
-      const double s = static_cast<double>(i) / steps;
-      const Eigen::Isometry3d tcp = between(a.pose, b.pose, s);
-      double opening = (1 - s) * a.opening + s * b.opening;
-      widest = std::max(widest, opening);
-      if (!closes) opening = widest;
-      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, opening);
-      for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
-      if (held) held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
-      m.stepOnce();
-      report.simulated_time += dt;
-    }
+    const bool guarded = b.kind == WaypointKind::Sweep;
+    if (moveTo(b.pose, b.opening, b.time - a.time, guarded) || !guarded) continue;
+    // The pile pushed back too hard: the rest of the sweep is left out, and the tool goes
+    // straight up to the height of the waypoint after it before going on.
+    report.push_stopped = true;
+    while (k + 1 < w.size() && w[k + 1].kind == WaypointKind::Sweep) ++k;
+    if (k + 1 >= w.size()) break;
+    Eigen::Isometry3d up = at;
+    up.translation().z() = std::max(at.translation().z(), w[k + 1].pose.translation().z());
+    const double rise = up.translation().z() - at.translation().z();
+    moveTo(up, at_opening, rise / 0.05 + dt, false);
   }
   for (auto& part : parts) m.world->removeRigidBody(&part->body);
   if (held) {

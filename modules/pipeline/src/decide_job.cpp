@@ -85,6 +85,10 @@ std::string headline(const Decision& d, const Segments& segments) {
     if (s != d.target) line += " (it blocks the " + d.target_class_name + ")";
     return line;
   }
+  if (a.kind == ActionKind::Sweep && !d.instances.empty()) {
+    const int pushed = d.next_object >= 0 ? d.next_object : d.target;
+    return "next: push " + name(segments, pushed) + " (no grasp where it lies)";
+  }
   if (a.kind == ActionKind::Sweep) return "next: sweep (no " + d.target_class_name + " in sight)";
   if (d.next_object >= 0) return "take " + name(segments, d.next_object) + " next, but no grasp: " + a.reason;
   return "no action: " + a.reason;

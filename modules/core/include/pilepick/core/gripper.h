@@ -25,6 +25,9 @@ struct GripperModel {
   double palm_depth = 0.030;         ///< palm size along the jaws (TCP y)
   double palm_height = 0.030;        ///< palm size along the approach (TCP z)
   double approach_clearance = 0.050; ///< free space needed behind the palm for the straight approach
+  /// \brief A sweep is a guarded move: it stops where the pile pushes back harder than this
+  /// (N), as a force-limited arm does, instead of crushing objects into the wall.
+  double max_push_force = 60.0;
 
   /// \brief The finger on the +x side (`side` > 0) or the -x side of the closing axis, with
   /// the pads `opening` apart.

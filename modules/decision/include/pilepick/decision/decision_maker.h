@@ -4,6 +4,7 @@
 /// (short-term: grasp the target, grasp what blocks it, or sweep) and the whole picking order
 /// (long-term). After the rule-based decision-maker of the thesis this project starts from.
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -43,6 +44,13 @@ struct DecisionParams {
   /// \brief With fitted shapes: a pick whose seen points allow no grasp is planned again on
   /// its fitted shape when the fit's residual is at most this (m); 0 never.
   double fitted_grasp_max_residual = 0.004;
+  /// \brief Segments the motion planner found no path to in this frame: their grasps are
+  /// not tried again, and the decision goes on down its ranking.
+  std::vector<int> unplannable;
+  /// \brief When the target is seen but neither it nor what blocks it can be grasped, push
+  /// the object the decision wanted to take (SweepEstimator::push), so the next look finds
+  /// the pile changed instead of the same dead end.
+  bool push_when_stuck = true;
   BlockingParams blocking;
   GraspParams grasp;
   SweepParams sweep;
@@ -76,6 +84,12 @@ public:
   const DecisionParams& params() const { return params_; }
 
 private:
+  // The decision without the push fallback.
+  Decision decideGrasp(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
+                       const OccupancyQuery* occupancy) const;
+  // The segment's grasp candidates, none feasible when the planner found no path to it.
+  std::vector<GraspCandidate> candidatesOf(const Segments& segments, int segment, const OccupancyQuery* occupancy,
+                                           const GraspWays* ways) const;
   // With a learned judge: the next object by likelyPicks, the first of them with a grasp,
   // and the target it leads to.
   void takeMostLikely(Decision& d, const Segments& segments, const OcclusionGraph& graph, const BlockingParams& blocking,

@@ -38,6 +38,8 @@ struct SweepParams {
   double min_height = 0.01;          ///< lowest fingertip height above the floor
   double approach_gap = 0.02;        ///< start this far before the covering segment's footprint
   double min_length = 0.05;          ///< shorter lines are a last resort
+  double sweep_past = 0.06;          ///< a sweep ends this far past the covering segment's far side
+  double push_length = 0.08;         ///< a push ends this far past the pushed segment's centre
 };
 
 /// \brief The result: hiding places, the sweep line, and why.
@@ -58,7 +60,7 @@ struct SweepEstimate {
 /// volume it hides, footprint area x (top - min_thickness): big, high segments hide most.
 /// When no segment can hide the target alone, every segment with room under it is a place
 /// (the target may lie under several), weighed the same way. The line runs along a bin axis through the most probable place, from approach_gap
-/// before it to the wall margin on the far side, the fingertips just above the hidden target's
+/// before it to sweep_past beyond it (at most to the wall margin), the fingertips just above the hidden target's
 /// top. The tool is the closed gripper pushing broad side first. Of the four axis directions
 /// it prefers, in this order: a start that is not occupied, a start that is not on the
 /// covering segment (the wall margin can pull it there), a length of at least min_length, the
@@ -76,6 +78,11 @@ public:
   SweepEstimate estimate(const Eigen::Vector3d& target_dimensions, const Segments& segments,
                          const OccupancyQuery* occupancy) const;
 
+  /// \brief A push of one seen object that cannot be grasped where it lies: the closed gripper
+  /// comes down beside it, fingertips at half its top's height, and moves through its centre
+  /// push_length past it, preferring a free start and a heading away from the walls. Throws
+  /// std::invalid_argument when `segment` is not one of `segments`.
+  SweepEstimate push(int segment, const Segments& segments, const OccupancyQuery* occupancy) const;
   /// \brief Distance the line keeps from the inner walls: wall_margin + half the tool's footprint.
   double wallMargin() const;
 

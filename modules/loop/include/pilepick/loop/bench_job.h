@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/config/bench_config.h"
 #include "pilepick/loop/episode.h"
+#include "pilepick/scene/catalog.h"
+#include "pilepick/scene/scene.h"
 
 namespace pilepick {
 
@@ -30,6 +33,18 @@ struct BenchJob {
   bool resume = false;          ///< go on with the episodes a killed run left in `out`
   EpisodeSettings settings;     ///< the files episodes use; policy, segmenter and step limit come from the config
 };
+
+/// \brief One pile of a bench as its episodes start from it: the dropped pile, its target,
+/// whether no pixel of the target is seen at the start, and the episodes' seed.
+struct BenchPile {
+  Scene scene;
+  std::string target;
+  bool hidden_at_start = false;
+  std::uint64_t seed = 0;
+};
+
+/// \brief Pile `index` of the bench `cfg` (as loadBenchConfig read it).
+BenchPile benchPile(const BenchConfig& cfg, const Catalog& catalog, int index);
 
 /// \brief Runs this shard's episodes, appending one JSON line per episode to
 /// episodes.jsonl (episodes-K-of-N.jsonl for a shard; stage times apart in times*.jsonl),

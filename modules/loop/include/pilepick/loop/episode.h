@@ -37,6 +37,9 @@ struct EpisodeSettings {
   std::string planner;              ///< planner YAML
   std::map<std::string, std::string> blocking_models;  ///< judge file per segmenter (pilepick policy)
   double resolution = 0.005;        ///< occupancy voxel edge (m)
+  /// \brief Decisions taken again in one step when the planner finds no path for a grasp:
+  /// the segment it failed on is left out and the decision goes down its ranking.
+  int replans = 3;
 };
 
 /// \brief Seconds each stage of one step took (not part of an episode's bytes).
@@ -64,6 +67,7 @@ struct EpisodeStep {
   std::string decision;              ///< the decision's headline
   bool planned = false;              ///< a path was found
   std::string plan_reason;           ///< why not, when not
+  std::vector<std::string> unplanned;  ///< actions decided first in this step that had no path (stepSummary)
   int waypoints = 0;
   int grasped_object = -1;           ///< the true object the grasped segment shows, or -1
   bool holds_on_true_shape = false;  ///< the grasp holds on the true meshes (grasps only)
@@ -71,9 +75,15 @@ struct EpisodeStep {
   bool wrong_pick = false;           ///< taken out, neither the target nor blocking it
   std::vector<ObjectMotion> disturbed;  ///< moved > 1 cm without being taken
   std::vector<ObjectMotion> fell_out;   ///< left the bin without being taken
+  bool push_stopped = false;         ///< a sweep stopped where the pile pushed back too hard
+  double peak_push_force = 0;        ///< the most the pile pushed back on a sweep (N)
   double simulated_seconds = 0;      ///< of the motion
   StageTimes times;
 };
+
+/// \brief One line on a step: the action decided and what became of it ("no plan: why",
+/// "slipped on the true shape", "took CLASS", "moved nothing").
+std::string stepSummary(const EpisodeStep& step);
 
 /// \brief A whole episode.
 struct EpisodeRecord {

@@ -15,7 +15,9 @@ struct EpisodeJob {
   std::string scene;                  ///< a scene YAML (its objects settle first), or empty:
   std::optional<std::uint64_t> seed;  ///< a pile of `objects` random classes dropped with this seed
   int objects = 12;
-  std::string target;                 ///< the class to fetch
+  std::string bench;                  ///< or a bench config and
+  int pile = -1;                      ///< the index of one of its piles (its target, seed and step limit)
+  std::string target;                 ///< the class to fetch (a bench pile's when empty)
   EpisodeSettings settings;
   std::string out;
 };

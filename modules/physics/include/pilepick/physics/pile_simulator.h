@@ -43,6 +43,8 @@ struct ExecutionReport {
   bool attached = false;                ///< the grasped body moved with the gripper
   std::optional<SceneObject> removed;   ///< the body taken out at the path's end, as it was there
   double simulated_time = 0;            ///< of the motion, the settling after it not included
+  bool push_stopped = false;            ///< a sweep stopped short: the pile pushed back harder than the gripper's limit
+  double peak_push_force = 0;           ///< the most the pile pushed back on a sweep, over 0.1 s (N)
   SettleReport settle;                  ///< the settling after the motion
 };
 
