@@ -17,6 +17,7 @@
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
 #include "pilepick/core/random.h"
+#include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/generated_pile.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/sensor/depth_camera.h"
@@ -115,18 +116,64 @@ BenchShard shardFromEnvironment() {
   return s;
 }
 
+namespace {
+
+// The classes of `scene` of which `frame` shows no pixel.
+std::vector<std::string> unseenClasses(const Scene& scene, const Frame& frame) {
+  std::set<std::string> seen, unseen;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    (countPixels(frame.visibleMask(o)) > 0 ? seen : unseen).insert(scene.objects[o].class_name);
+  std::vector<std::string> out;
+  for (const std::string& c : unseen)
+    if (!seen.count(c)) out.push_back(c);
+  return out;
+}
+
+double volume(const Catalog& catalog, const std::string& name) {
+  const ObjectClass* c = catalog.find(name);
+  const auto sizes = catalog.sizes();
+  const auto it = c ? sizes.find(c->id) : sizes.end();
+  return it == sizes.end() ? 0.0 : it->second.prod();
+}
+
+}  // namespace
+
 BenchPile benchPile(const BenchConfig& cfg, const Catalog& catalog, int index) {
   if (index < 0 || index >= cfg.piles)
     throw InputError("--pile", "", std::to_string(index) + " is not a pile of " + cfg.name + " (0.." + std::to_string(cfg.piles - 1) + ")");
-  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, cfg.hidden_target_share};
+  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, 0.0};
   BenchPile pile;
-  pile.scene = droppedPile(recipe, catalog, index);
-  const Frame first = renderScene(pile.scene, catalog);
-  pile.target = pileTarget(pile.scene, first, recipe, index);
-  pile.hidden_at_start = true;
-  for (std::size_t o = 0; o < pile.scene.objects.size(); ++o)
-    if (pile.scene.objects[o].class_name == pile.target && countPixels(first.visibleMask(o)) > 0) pile.hidden_at_start = false;
   pile.seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
+  pile.scene = droppedPile(recipe, catalog, index);
+  Frame first = renderScene(pile.scene, catalog);
+  Rng rng(seedFor(pile.seed, 0x41dd));
+  if (rng.uniform() < cfg.hidden_target_share) {
+    // A pile that starts with its target out of sight: this one when a class of it is
+    // unseen; else dropped again, the smallest class first so that the rest falls on it,
+    // until no pixel of that class is seen.
+    std::vector<std::string> unseen = unseenClasses(pile.scene, first);
+    std::vector<std::string> classes = drawClasses(cfg.classes, cfg.objects, pile.seed);
+    std::stable_sort(classes.begin(), classes.end(),
+                     [&](const std::string& a, const std::string& b) { return volume(catalog, a) < volume(catalog, b); });
+    for (int attempt = 1; unseen.empty() && attempt <= 8; ++attempt) {
+      Scene again = pile.scene;
+      again.objects = dropPile(again.bin, catalog, classes, seedFor(pile.seed, 0x41dd + static_cast<std::uint64_t>(attempt))).objects;
+      const Frame look = renderScene(again, catalog);
+      const std::vector<std::string> hidden = unseenClasses(again, look);
+      if (std::find(hidden.begin(), hidden.end(), classes.front()) == hidden.end()) continue;
+      pile.scene = std::move(again);
+      first = look;
+      unseen = {classes.front()};
+    }
+    if (!unseen.empty()) {
+      pile.target = unseen[rng.below(unseen.size())];
+      pile.hidden_at_start = true;
+      return pile;
+    }
+  }
+  pile.target = pileTarget(pile.scene, first, recipe, index);
+  pile.hidden_at_start = false;
+  for (const std::string& c : unseenClasses(pile.scene, first)) pile.hidden_at_start = pile.hidden_at_start || c == pile.target;
   return pile;
 }
 

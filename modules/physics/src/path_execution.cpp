@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <LinearMath/btAabbUtil2.h>
+
 #include "pile_world.h"
 
 namespace pilepick {
@@ -47,11 +49,28 @@ struct KinematicBox {
     body.setActivationState(DISABLE_DEACTIVATION);
   }
   void moveTo(const OrientedBox& box) { motion.setWorldTransform(bt(poseOf(box))); }
+  // Put there with no step to follow: Bullet must not see the jump as a velocity later.
+  void place(const OrientedBox& box) {
+    moveTo(box);
+    body.setWorldTransform(bt(poseOf(box)));
+    body.setInterpolationWorldTransform(body.getWorldTransform());
+  }
 };
+
+// The world-axis box around an oriented box, grown by `margin`.
+void aabbOf(const OrientedBox& box, double margin, btVector3& lo, btVector3& hi) {
+  const Eigen::Vector3d half = box.rotation.normalized().toRotationMatrix().cwiseAbs() * (0.5 * box.size) +
+                               Eigen::Vector3d::Constant(margin);
+  lo = bt(Eigen::Vector3d(box.center - half));
+  hi = bt(Eigen::Vector3d(box.center + half));
+}
 
 std::array<OrientedBox, 3> gripperBoxes(const GripperModel& g, const Eigen::Isometry3d& tcp, double opening) {
   return {g.palmBox(tcp), g.fingerBox(tcp, opening, +1), g.fingerBox(tcp, opening, -1)};
 }
+
+// Within this of any movable body (m), the gripper's motion is simulated step by step.
+constexpr double kNearBody = 0.02;
 
 // The force (N) the pile's movable bodies press on the gripper's parts with, over the last step.
 double pushForce(btDiscreteDynamicsWorld& world, const std::vector<std::unique_ptr<KinematicBox>>& parts, double dt) {
@@ -105,6 +124,30 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   // Where the tool is; a guarded sweep that stops leaves it short of its waypoint.
   Eigen::Isometry3d at = w.front().pose;
   double at_opening = w.front().opening;
+  // No movable body awake, and none within kNearBody of the gripper or what it holds.
+  const auto quiet = [&](const std::array<OrientedBox, 3>& boxes, const btRigidBody* holding, const Eigen::Isometry3d& held_pose) {
+    std::vector<std::pair<btVector3, btVector3>> tool;
+    for (const OrientedBox& box : boxes) {
+      btVector3 lo, hi;
+      aabbOf(box, kNearBody, lo, hi);
+      tool.emplace_back(lo, hi);
+    }
+    if (holding) {
+      btVector3 lo, hi;
+      holding->getCollisionShape()->getAabb(bt(held_pose), lo, hi);
+      tool.emplace_back(lo - btVector3(kNearBody, kNearBody, kNearBody), hi + btVector3(kNearBody, kNearBody, kNearBody));
+    }
+    for (const auto& b : m.bodies) {
+      const btRigidBody* body = b->body.get();
+      if (body == holding) continue;
+      if (body->isActive()) return false;
+      btVector3 lo, hi;
+      body->getAabb(lo, hi);
+      for (const auto& [tlo, thi] : tool)
+        if (TestAabbAgainstAabb2(lo, hi, tlo, thi)) return false;
+    }
+    return true;
+  };
   const std::size_t window = static_cast<std::size_t>(std::max(1.0, std::ceil(kForceWindow / dt)));
   std::deque<double> forces;
   double force_sum = 0;
@@ -119,6 +162,20 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       widest = std::max(widest, opening);
       if (!closes) opening = widest;
       const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, opening);
+      // A gripper far from a pile at rest moves nothing: it is put where it goes without a
+      // step, which is most of a path's time and changes no body.
+      if (!guarded && quiet(boxes, held, held ? tcp * tool_T_held : Eigen::Isometry3d::Identity())) {
+        for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->place(boxes[p]);
+        if (held) {
+          held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
+          held->setWorldTransform(bt(tcp * tool_T_held));
+          held->setInterpolationWorldTransform(held->getWorldTransform());
+        }
+        report.simulated_time += dt;
+        at = tcp;
+        at_opening = opening;
+        continue;
+      }
       for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
       if (held) held->getMotionState()->setWorldTransform(bt(tcp * tool_T_held));
       m.stepOnce();
