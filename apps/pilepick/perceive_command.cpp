@@ -1,4 +1,5 @@
-// pilepick perceive SCENE.yaml | --cloud X.pcd [--camera cam.yaml] [--masks M] --segmenter S --out DIR
+// pilepick perceive SCENE.yaml | --cloud X.pcd | --depth D.png [--rgb C.png] | --bop DIR --scene N --image M
+//                  [--camera cam.yaml|scene_camera.json] [--masks M] --segmenter S --out DIR
 #include <iostream>
 #include <memory>
 
@@ -13,8 +14,16 @@ void addPerceive(CLI::App& app) {
   job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("perceive", "3D segments, occlusion graph and occupancy of a scene or a recorded cloud");
   cmd->add_option("scene", job->scene, "Scene YAML (rendered by the synthetic camera)");
-  cmd->add_option("--cloud", job->cloud, "Recorded organized cloud (PCD)");
-  cmd->add_option("--camera", job->camera, "Camera YAML of the cloud (default: intrinsics fitted from its points)");
+  cmd->add_option("--cloud", job->cloud, "Recorded cloud (PCD); an unorganized one needs --camera to be projected");
+  cmd->add_option("--cloud-frame", job->cloud_frame, "Frame of an unorganized cloud's points: camera | world")->capture_default_str();
+  cmd->add_option("--depth", job->depth, "Recorded 16-bit depth image (PNG, millimetres unless --depth-scale)");
+  cmd->add_option("--rgb", job->rgb, "Colour image of the depth camera (same size)");
+  cmd->add_option("--depth-scale", job->depth_scale, "Millimetres per depth unit (default: the camera file's, else 1)");
+  cmd->add_option("--bop", job->bop, "BOP split folder (scene folders 000000, ...): perceive one of its images");
+  cmd->add_option("--scene", job->bop_scene, "With --bop: scene id");
+  cmd->add_option("--image", job->bop_image, "With --bop: image id; with a scene_camera.json: its entry");
+  cmd->add_option("--camera", job->camera,
+                  "Camera YAML or BOP scene_camera.json (default for clouds: intrinsics fitted from the points)");
   cmd->add_option("--masks", job->masks, "COCO results JSON or a folder of mask PNGs (NAME_CLASS.png)");
   cmd->add_option("--segmenter", job->segmenter,
                   "oracle | net | file | cluster (default: oracle for scenes, file with --masks, else cluster)")

@@ -9,8 +9,10 @@ pilepick_module(fusion
   src/occlusion_builder.cpp
   src/pcd_reader.cpp
   src/principal_box.cpp
+  src/recorded_cloud.cpp
   src/segment_builder.cpp
   src/sized_parts.cpp
+  src/support_plane.cpp
   src/surface_ownership.cpp
 )
 find_package(Threads REQUIRED)

@@ -12,6 +12,7 @@ pilepick_module(pipeline
   src/perceive_job.cpp
   src/perception_reader.cpp
   src/perception_writer.cpp
+  src/recorded_frame.cpp
   src/plan_job.cpp
   src/render_job.cpp
   src/segment_job.cpp

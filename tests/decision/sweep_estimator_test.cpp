@@ -80,3 +80,23 @@ TEST(SweepEstimator, OccupiedStartTurnsTheLine) {
   EXPECT_GT((turned.sweep.start - open.sweep.start).norm(), 0.05);
   EXPECT_LT(turned.sweep.direction.dot(open.sweep.direction), 0.5);
 }
+
+TEST(SweepEstimator, ALineThatMovedNothingIsNotRepeated) {
+  Segments segs{boxSegment(1, "cover", {0.02, 0.01}, 0.13, 0.10, 0.05, 0.10)};
+  const SweepEstimator sweeps;
+  const SweepEstimate first = sweeps.estimate(kSoda, segs, nullptr);
+  ASSERT_TRUE(first.found);
+  const SweepEstimate second = sweeps.estimate(kSoda, segs, nullptr, {first.sweep});
+  ASSERT_TRUE(second.found);
+  EXPECT_LT(second.sweep.direction.dot(first.sweep.direction), 0.9);
+  // A push too: each failed one turns the next.
+  std::vector<SweepAction> futile;
+  for (int k = 0; k < 4; ++k) {
+    const SweepEstimate push = sweeps.push(0, segs, nullptr, futile);
+    ASSERT_TRUE(push.found) << k;
+    for (const SweepAction& f : futile) EXPECT_LT(push.sweep.direction.dot(f.direction), 0.9) << k;
+    futile.push_back(push.sweep);
+  }
+  // When every line has failed, one is repeated rather than none made.
+  EXPECT_TRUE(sweeps.push(0, segs, nullptr, futile).found);
+}

@@ -34,7 +34,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   if (d.action.kind != ActionKind::None || !params_.push_when_stuck || d.instances.empty()) return d;
   const int stuck = d.next_object >= 0 ? d.next_object : d.target;
   if (stuck < 0) return d;
-  const SweepEstimate push = sweeps_.push(stuck, segments, occupancy);
+  const SweepEstimate push = sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
   d.evidence.insert(d.evidence.end(), push.evidence.begin(), push.evidence.end());
   if (!push.found) return d;
   d.action.kind = ActionKind::Sweep;
@@ -83,7 +83,7 @@ Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& se
   if (d.instances.empty()) {
     d.evidence.push_back("no segment of " + wanted + " among " + std::to_string(n) +
                          " segments: look where it may hide");
-    const SweepEstimate sweep = sweeps_.estimate(target.dimensions, segments, occupancy);
+    const SweepEstimate sweep = sweeps_.estimate(target.dimensions, segments, occupancy, params_.futile_sweeps);
     d.hiding_places = sweep.places;
     d.evidence.insert(d.evidence.end(), sweep.evidence.begin(), sweep.evidence.end());
     if (sweep.found) {

@@ -77,8 +77,8 @@ std::vector<Place> findPlaces(const Eigen::Vector3d& dims, const Segments& segme
 // The line through the first place, of the four along the bin's axes: for a push it goes
 // push_length past the place's centre and prefers heading away from the walls.
 void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double height, bool push,
-                const OccupancyQuery* occupancy, const GripperModel& gripper_, const BinGeometry& bin_,
-                const SweepParams& params_) {
+                const OccupancyQuery* occupancy, const std::vector<SweepAction>& futile, const GripperModel& gripper_,
+                const BinGeometry& bin_, const SweepParams& params_) {
   const Eigen::Vector2d half(0.5 * bin_.inner_size.x() - est.margin, 0.5 * bin_.inner_size.y() - est.margin);
   if (half.minCoeff() < 0) {
     est.evidence.push_back("the bin is too small to sweep " + text::num("%.3f", est.margin) + " m from its walls");
@@ -102,6 +102,7 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
     Eigen::Vector2d start, end, dir;
     double length = 0, crossed = 0;
     double inward = 0;        // a push's heading toward the bin's centre, -1..1
+    bool fresh = true;        // not a repeat of a sweep that moved nothing
     bool start_free = true;   // no occupied or unknown space where the tool comes down
     bool start_beside = true; // the start keeps the approach gap before the covering segment
   };
@@ -139,9 +140,13 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
                       Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(l.dir.y(), l.dir.x()), Eigen::Vector3d::UnitZ()));
       l.start_free = !occupancy->blocked(tool, -1);
     }
+    const Eigen::Vector3d start_world = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height));
+    const Eigen::Vector3d dir_world = bin_.pose.linear() * Eigen::Vector3d(l.dir.x(), l.dir.y(), 0);
+    for (const SweepAction& f : futile)
+      if ((f.start - start_world).head<2>().norm() < 0.02 && f.direction.dot(dir_world) > 0.9) l.fresh = false;
     est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
                            text::num("%.2f", l.crossed) + (l.start_beside ? "" : ", starts on the covering segment") +
-                           (l.start_free ? "" : ", start occupied"));
+                           (l.start_free ? "" : ", start occupied") + (l.fresh ? "" : ", moved nothing before"));
     lines.push_back(l);
   }
   if (lines.empty()) {
@@ -150,8 +155,8 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
   }
   const auto best = std::max_element(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
     auto key = [&](const Line& l) {
-      return std::make_tuple(l.start_free, l.start_beside, l.length >= params_.min_length, l.inward > 0.5, l.crossed,
-                             l.length);
+      return std::make_tuple(l.fresh, l.start_free, l.start_beside, l.length >= params_.min_length, l.inward > 0.5,
+                             l.crossed, l.length);
     };
     return key(a) < key(b);  // ties keep the first direction: +x, -x, +y, -y
   });
@@ -191,7 +196,7 @@ std::vector<HidingPlace> SweepEstimator::hidingPlaces(const Eigen::Vector3d& tar
 }
 
 SweepEstimate SweepEstimator::estimate(const Eigen::Vector3d& target_dimensions, const Segments& segments,
-                                       const OccupancyQuery* occupancy) const {
+                                       const OccupancyQuery* occupancy, const std::vector<SweepAction>& futile) const {
   SweepEstimate est;
   est.margin = wallMargin();
   const std::vector<Place> places = findPlaces(target_dimensions, segments, bin_, params_);
@@ -206,11 +211,12 @@ SweepEstimate SweepEstimator::estimate(const Eigen::Vector3d& target_dimensions,
   const Place& aim = places.front();
   const double height = std::clamp(aim.target_height + params_.height_above_target, params_.min_height,
                                    bin_.wall_height);
-  chooseLine(est, places, height, false, occupancy, gripper_, bin_, params_);
+  chooseLine(est, places, height, false, occupancy, futile, gripper_, bin_, params_);
   return est;
 }
 
-SweepEstimate SweepEstimator::push(int segment, const Segments& segments, const OccupancyQuery* occupancy) const {
+SweepEstimate SweepEstimator::push(int segment, const Segments& segments, const OccupancyQuery* occupancy,
+                                   const std::vector<SweepAction>& futile) const {
   if (segment < 0 || segment >= static_cast<int>(segments.size()))
     throw std::invalid_argument("push: segment " + std::to_string(segment) + " of " + std::to_string(segments.size()));
   SweepEstimate est;
@@ -226,7 +232,7 @@ SweepEstimate SweepEstimator::push(int segment, const Segments& segments, const 
   // The fingertips at half its height: low enough to move it, not to ride over it.
   const double top = bin_.toBin(Eigen::Vector3d(box.center.x(), box.center.y(), topHeight(s))).z();
   const double height = std::clamp(0.5 * top, params_.min_height, std::max(params_.min_height, bin_.wall_height));
-  chooseLine(est, {p}, height, true, occupancy, gripper_, bin_, params_);
+  chooseLine(est, {p}, height, true, occupancy, futile, gripper_, bin_, params_);
   if (est.found) est.evidence.push_back("push " + text::segment(segments, segment) + " at " + text::num("%.3f", height) + " m");
   return est;
 }

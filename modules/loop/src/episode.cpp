@@ -143,11 +143,12 @@ struct EpisodeRunner::Impl {
   }
 
   Decision decide(const DecidedView& v, const TargetSpec& target, const std::string& target_class, ShapeFits& fits,
-                  const std::vector<int>& unplannable, Rng& rng) const {
+                  const std::vector<int>& unplannable, const std::vector<SweepAction>& futile, Rng& rng) const {
     const BinGeometry bin = binGeometry(*v.bin);
     if (policy == Policy::Pilepick || policy == Policy::Thresholds) {
       DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
       params.unplannable = unplannable;
+      params.futile_sweeps = futile;
       if (judge) params.blocking.shape_fits = &fits;
       return DecisionMaker(gripper, bin, params).decide(target, v.segments, v.graph, &*v.occupancy);
     }
@@ -181,6 +182,8 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
   Scene scene = start;
   Rng rng(seedFor(seed, 0x9011c7));
   int idle = 0;  // steps in a row that moved nothing
+  std::vector<SweepAction> futile;      // sweeps that moved nothing: not repeated while others are left
+  std::vector<Eigen::Vector3d> slipped; // where grasps lifted nothing
   for (int step = 0; step < m.settings.step_limit; ++step) {
     EpisodeStep s;
     s.index = step;
@@ -229,11 +232,19 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
 
     // Decide, plan; when a grasp has no path, decide again without that segment.
     Path path;
+    // Where a grasp slipped before, the same grasp would slip again: those segments are
+    // passed over like ones without a path.
     std::vector<int> unplannable;
+    for (std::size_t k = 0; k < v.segments.size(); ++k)
+      for (const Eigen::Vector3d& at : slipped)
+        if (!v.segments[k].hidden() && (v.segments[k].centroid - at).head<2>().norm() < 0.03) {
+          unplannable.push_back(static_cast<int>(k));
+          break;
+        }
     std::optional<PlanningSetup> setup;
     for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
-      v.decision = m.decide(v, target, target_class, v.fits, unplannable, rng);
+      v.decision = m.decide(v, target, target_class, v.fits, unplannable, futile, rng);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
       s.action = toString(action.kind);
@@ -306,6 +317,9 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       if (!outOfBin(a, scene.bin) && outOfBin(b, scene.bin)) s.fell_out.push_back({static_cast<int>(i), a.class_name, moved});
     }
     record.disturbed += static_cast<int>(s.disturbed.size());
+    if (action.kind == ActionKind::Sweep && s.disturbed.empty()) futile.push_back(action.sweep);
+    if (action.kind == ActionKind::Grasp && !done.removed)
+      slipped.push_back(v.segments[static_cast<std::size_t>(s.segment)].centroid);
     record.fell_out += static_cast<int>(s.fell_out.size());
     if (done.removed) {
       s.removed = done.removed->class_name;

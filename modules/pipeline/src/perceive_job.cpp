@@ -17,6 +17,7 @@
 #include "pilepick/fusion/pcd_reader.h"
 #include "pilepick/pipeline/truth_ablation.h"
 #include "pilepick/segment/net_segmenter.h"
+#include "pilepick/pipeline/recorded_frame.h"
 #include "pilepick/sensor/depth_camera.h"
 #include "pilepick/viz/png.h"
 
@@ -147,7 +148,9 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (" + names + ")");
   }
   p.segmenter = segmenter;
-  if (job.scene.empty() == job.cloud.empty()) throw InputError("perceive", "", "give a scene or --cloud, not both or neither");
+  const bool recorded = !job.cloud.empty() || !job.depth.empty() || !job.bop.empty();
+  if (job.scene.empty() == !recorded)
+    throw InputError("perceive", "", "give a scene, or one of --cloud, --depth and --bop: not both, not neither");
 
   if (!job.scene.empty()) {
     p.source = job.scene;
@@ -158,27 +161,23 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     p.rgb = p.frame->rgb;
     p.bin = scene.bin;
   } else {
-    p.source = job.cloud;
-    RecordedCloud rec = readPcd(job.cloud);
-    if (rec.cloud.height < 2)
-      throw InputError(job.cloud, "HEIGHT", "the cloud is unorganized (height 1): masks need one point per pixel");
-    if (rec.finite_points == 0) throw InputError(job.cloud, "DATA", "the cloud has no finite point");
-    if (!job.camera.empty()) {
-      p.camera = loadCamera(job.camera);
-      if (p.camera.width != rec.cloud.width || p.camera.height != rec.cloud.height)
-        throw InputError(job.camera, "width/height",
-                         "camera is " + std::to_string(p.camera.width) + "x" + std::to_string(p.camera.height) +
-                             ", the cloud " + std::to_string(rec.cloud.width) + "x" + std::to_string(rec.cloud.height));
-    } else {
-      try {
-        p.camera = fitIntrinsics(rec.cloud);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(job.cloud, "DATA", e.what());
-      }
-      p.camera.pose = defaultCamera(Bin{}).pose;  // no pose known: looking straight down
-    }
-    p.cloud = std::move(rec.cloud);
-    p.rgb = std::move(rec.rgb);
+    RecordedInput in;
+    in.cloud = job.cloud;
+    in.cloud_frame = job.cloud_frame;
+    in.depth = job.depth;
+    in.rgb = job.rgb;
+    in.camera = job.camera;
+    in.depth_scale = job.depth_scale;
+    in.bop = job.bop;
+    in.scene = job.bop_scene;
+    in.image = job.bop_image;
+    RecordedFrame f = readRecordedFrame(in);
+    p.source = f.source;
+    p.camera = f.camera;
+    p.cloud = std::move(f.cloud);
+    p.rgb = std::move(f.rgb);
+    p.support = f.support;
+    p.input_note = f.note;
   }
 
   segmentAndFuse(p, job, catalog);
@@ -225,6 +224,8 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     SegmentInput in;
     in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
     in.depth = &depth;
+    if (!in.rgb && net.shape().input != NetInput::Depth)
+      throw InputError("--rgb", "", "the net's model reads colour and " + p.source + " has none: give the colour image");
     const std::shared_ptr<const NetForward> seen = net.forward(in);
     p.instances = net.decode(*seen, 0);
     const auto wanted = [&](const Instance& i) { return i.class_id == job.wanted_class; };

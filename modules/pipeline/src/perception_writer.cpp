@@ -97,6 +97,16 @@ std::string encodeSegmentsJson(const Perception& p) {
               {"bounds", {{"min", vec(p.bounds.min)}, {"max", vec(p.bounds.max)}}},
               {"bin", p.bin ? binJson(*p.bin) : json(nullptr)},
               {"segments", segs}};
+  if (!p.input_note.empty()) out["input"] = p.input_note;
+  if (p.support) {
+    const SupportPlane& s = *p.support;
+    out["camera_pose_estimate"] = {{"from", "support plane"},
+                                   {"normal_in_camera", vec(s.normal)},
+                                   {"offset", number(s.offset)},
+                                   {"inliers", s.inliers},
+                                   {"scored_points", s.scored},
+                                   {"residual", number(s.residual)}};
+  }
   return out.dump(1) + "\n";
 }
 

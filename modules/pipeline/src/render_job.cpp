@@ -61,6 +61,8 @@ void writeFrame(const Frame& frame, const std::filesystem::path& out, const std:
     if (std::isfinite(z)) depth_mm.data[i] = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000.0), 0L, 65535L));
   }
   writeFileAtomically(out / "depth.png", encodePng16(depth_mm));
+  // So that depth.png and rgb.png read back as a recorded frame: perceive --depth --rgb --camera.
+  writeFileAtomically(out / "camera.yaml", encodeCamera(frame.camera));
   writeFileAtomically(out / "visible.png", encodePng16(frame.visible));
   if (what.pcd) writeFileAtomically(out / "cloud.pcd", encodePcd(frame.cloud, &frame.rgb));
   std::vector<OverlayInstance> overlay;

@@ -51,6 +51,9 @@ struct DecisionParams {
   /// the object the decision wanted to take (SweepEstimator::push), so the next look finds
   /// the pile changed instead of the same dead end.
   bool push_when_stuck = true;
+  /// \brief Sweeps and pushes carried out before on this pile that moved nothing: a line
+  /// that would repeat one is taken only when no other is left.
+  std::vector<SweepAction> futile_sweeps;
   BlockingParams blocking;
   GraspParams grasp;
   SweepParams sweep;

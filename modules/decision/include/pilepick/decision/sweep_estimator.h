@@ -64,7 +64,8 @@ struct SweepEstimate {
 /// top. The tool is the closed gripper pushing broad side first. Of the four axis directions
 /// it prefers, in this order: a start that is not occupied, a start that is not on the
 /// covering segment (the wall margin can pull it there), a length of at least min_length, the
-/// most probability crossed, the longest line.
+/// most probability crossed, the longest line. Lines that repeat one of `futile` (sweeps
+/// that moved nothing: a start within 2 cm, the same heading) come after all others.
 class SweepEstimator {
 public:
   /// \brief `gripper` sizes the sweeping tool (the closed gripper), `bin` bounds the line.
@@ -76,13 +77,14 @@ public:
   /// \brief Places and a sweep line. `occupancy` (may be null) rejects start points inside
   /// occupied or unknown space.
   SweepEstimate estimate(const Eigen::Vector3d& target_dimensions, const Segments& segments,
-                         const OccupancyQuery* occupancy) const;
+                         const OccupancyQuery* occupancy, const std::vector<SweepAction>& futile = {}) const;
 
   /// \brief A push of one seen object that cannot be grasped where it lies: the closed gripper
   /// comes down beside it, fingertips at half its top's height, and moves through its centre
   /// push_length past it, preferring a free start and a heading away from the walls. Throws
   /// std::invalid_argument when `segment` is not one of `segments`.
-  SweepEstimate push(int segment, const Segments& segments, const OccupancyQuery* occupancy) const;
+  SweepEstimate push(int segment, const Segments& segments, const OccupancyQuery* occupancy,
+                     const std::vector<SweepAction>& futile = {}) const;
   /// \brief Distance the line keeps from the inner walls: wall_margin + half the tool's footprint.
   double wallMargin() const;
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "pilepick/fusion/support_plane.h"
 #include "pilepick/core/frame.h"
 #include "pilepick/fusion/fusion.h"
 #include "pilepick/occupancy/occupancy_map.h"
@@ -20,8 +21,14 @@ namespace pilepick {
 /// unless the segmenter is `cluster`).
 struct PerceiveJob {
   std::string scene;      ///< scene YAML: rendered by the synthetic camera
-  std::string cloud;      ///< recorded organized PCD
-  std::string camera;     ///< camera YAML for the cloud; without it intrinsics are fitted from the points
+  std::string cloud;      ///< recorded PCD, organized or not (RecordedInput has the rules of all recorded inputs)
+  std::string camera;     ///< camera YAML or BOP scene_camera.json; without it a cloud's intrinsics are fitted from its points
+  std::string cloud_frame = "camera";  ///< an unorganized cloud's frame: camera | world
+  std::string depth;      ///< 16-bit depth PNG
+  std::string rgb;        ///< its colour image
+  double depth_scale = 0; ///< millimetres per depth unit; 0: the camera file's, else 1
+  std::string bop;        ///< a BOP split folder; with bop_scene and bop_image
+  int bop_scene = -1, bop_image = -1;
   std::string masks;      ///< COCO results JSON or a folder of mask PNGs (one instance each)
   std::string segmenter;  ///< oracle | net | file | cluster; empty: oracle for scenes, file with masks, else cluster
   std::string model;      ///< net backend's model file
@@ -57,6 +64,8 @@ struct Perception {
   Instances instances;
   std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
   std::string second_look;        ///< what looking again for the wanted class found; empty when it did not look
+  std::optional<SupportPlane> support;  ///< recorded frames without a pose: the plane "up" was estimated from
+  std::string input_note;         ///< recorded frames: how the organized frame was made
   Fusion fusion;
   Bounds3 bounds;          ///< the occupancy's region
 };
