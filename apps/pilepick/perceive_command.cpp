@@ -14,15 +14,15 @@ void addPerceive(CLI::App& app) {
   job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("perceive", "3D segments, occlusion graph and occupancy of a scene or a recorded cloud");
   cmd->add_option("scene", job->scene, "Scene YAML (rendered by the synthetic camera)");
-  cmd->add_option("--cloud", job->cloud, "Recorded cloud (PCD); an unorganized one needs --camera to be projected");
-  cmd->add_option("--cloud-frame", job->cloud_frame, "Frame of an unorganized cloud's points: camera | world")->capture_default_str();
-  cmd->add_option("--depth", job->depth, "Recorded 16-bit depth image (PNG, millimetres unless --depth-scale)");
-  cmd->add_option("--rgb", job->rgb, "Colour image of the depth camera (same size)");
-  cmd->add_option("--depth-scale", job->depth_scale, "Millimetres per depth unit (default: the camera file's, else 1)");
-  cmd->add_option("--bop", job->bop, "BOP split folder (scene folders 000000, ...): perceive one of its images");
-  cmd->add_option("--scene", job->bop_scene, "With --bop: scene id");
-  cmd->add_option("--image", job->bop_image, "With --bop: image id; with a scene_camera.json: its entry");
-  cmd->add_option("--camera", job->camera,
+  cmd->add_option("--cloud", job->recorded.cloud, "Recorded cloud (PCD); an unorganized one needs --camera to be projected");
+  cmd->add_option("--cloud-frame", job->recorded.cloud_frame, "Frame of an unorganized cloud's points: camera | world")->capture_default_str();
+  cmd->add_option("--depth", job->recorded.depth, "Recorded 16-bit depth image (PNG, millimetres unless --depth-scale)");
+  cmd->add_option("--rgb", job->recorded.rgb, "Colour image of the depth camera (same size)");
+  cmd->add_option("--depth-scale", job->recorded.depth_scale, "Millimetres per depth unit (default: the camera file's, else 1)");
+  cmd->add_option("--bop", job->recorded.bop, "BOP split folder (scene folders 000000, ...): perceive one of its images");
+  cmd->add_option("--scene", job->recorded.scene, "With --bop: scene id");
+  cmd->add_option("--image", job->recorded.image, "With --bop: image id; with a scene_camera.json: its entry");
+  cmd->add_option("--camera", job->recorded.camera,
                   "Camera YAML or BOP scene_camera.json (default for clouds: intrinsics fitted from the points)");
   cmd->add_option("--masks", job->masks, "COCO results JSON or a folder of mask PNGs (NAME_CLASS.png)");
   cmd->add_option("--segmenter", job->segmenter,

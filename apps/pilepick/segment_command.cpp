@@ -1,4 +1,4 @@
-// pilepick segment --model M INPUT --out DIR | pilepick eval --pred P.json --gt COCO.json
+// pilepick segment --model M INPUT --out DIR | pilepick eval --pred P.json --gt COCO.json|DIR
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,7 +16,7 @@ void addSegment(CLI::App& app) {
   job->catalog = defaultCatalog();
   job->model = defaultModel();
   CLI::App* cmd = app.add_subcommand("segment", "Predict full (amodal) masks with the learned segmenter");
-  cmd->add_option("input", job->input, "RGB PNG, scene YAML, COCO-amodal JSON or dataset folder")->required();
+  cmd->add_option("input", job->input, "RGB PNG, scene YAML, COCO-amodal JSON, dataset folder or BOP split folder")->required();
   cmd->add_option("--model", job->model, "Model file (FILE,FILE...: an ensemble)")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder: predictions.json (COCO results) and overlays/")->required();
   cmd->add_option("--score", job->score_threshold, "Lowest score kept")->capture_default_str();
@@ -34,9 +34,9 @@ void addEval(CLI::App& app) {
     double score = SegmentJob{}.score_threshold;  // what `segment` keeps by default
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("eval", "Score predictions (COCO results) against a COCO-amodal file");
+  CLI::App* cmd = app.add_subcommand("eval", "Score predictions (COCO results) against a COCO-amodal file or a BOP split folder");
   cmd->add_option("--pred", args->pred, "Predictions (COCO results JSON)")->required();
-  cmd->add_option("--gt", args->gt, "Ground truth (COCO-amodal JSON)")->required();
+  cmd->add_option("--gt", args->gt, "Ground truth: COCO-amodal JSON, a dataset folder holding one, or a BOP split folder (scene_gt.json and masks)")->required();
   cmd->add_option("--annotation", args->annotation, "Compare with full or visible masks")
       ->capture_default_str()->check(CLI::IsMember({"full", "visible"}));
   cmd->add_option("--score", args->score, "Lowest score of a detected object")->capture_default_str();

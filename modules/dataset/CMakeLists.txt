@@ -2,6 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 pilepick_module(dataset
   src/annotation.cpp
+  src/bop_reader.cpp
   src/bop_writer.cpp
   src/coco_amodal_reader.cpp
   src/coco_results.cpp

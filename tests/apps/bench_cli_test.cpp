@@ -3,7 +3,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -59,6 +62,38 @@ TEST(BenchCli, TheSmokeBenchReportsEveryPolicyOnTheSamePiles) {
   EXPECT_EQ(page.find("<script src"), std::string::npos);
   EXPECT_NE(page.find("largest-first, oracle masks"), std::string::npos);
   EXPECT_TRUE(fs::exists(ref.out / "times.json"));
+}
+
+TEST(BenchCli, AnEpisodeReplaysABenchPileAsTheBenchRanIt) {
+  const Reference& ref = reference();
+  std::istringstream in(readAll(ref.out / "episodes.jsonl"));
+  std::string line;
+  int replayed = 0;
+  while (std::getline(in, line)) {
+    const json e = json::parse(line);
+    if (e["pile"] != 2 || e["policy"] != "pilepick") continue;
+    const fs::path out = ref.dir.path() / "replay";
+    const CliResult r = runPilepick("episode --bench " + kSmoke + " --pile 2 --policy pilepick --segmenter oracle --out " + out.string(),
+                                    ref.dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json ep = load(out / "episode.json");
+    EXPECT_EQ(ep["target"], e["target"]);
+    EXPECT_EQ(ep["success"], e["success"]);
+    EXPECT_EQ(ep["end"], e["end"]);
+    EXPECT_EQ(ep["actions"], e["actions"]);
+    EXPECT_EQ(ep["disturbed"], e["disturbed"]);
+    EXPECT_EQ(ep["steps"].size(), e["steps"].get<std::size_t>());
+    ++replayed;
+  }
+  EXPECT_EQ(replayed, 1);
+  const TempDir dir;
+  for (const auto& [args, words] : std::vector<std::pair<std::string, std::string>>{
+           {"--bench " + kSmoke, "--pile"}, {"--bench " + kSmoke + " --pile 3", "not a pile"}}) {
+    const CliResult r = runPilepick("episode " + args + " --out " + (dir.path() / "x").string(), dir);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir.path() / "x"));
+  }
 }
 
 TEST(BenchCli, AKilledBenchResumedGivesTheReportOfAnUninterruptedOne) {

@@ -77,9 +77,10 @@ TEST(PerceiveCli, BadRecordedInputIsRejectedWithOneLine) {
   expectRejected(dir, recordedArgs(dir.write("nan.pcd", encodePcd(nan_cloud, nullptr)), masks_file),
                  dir.path().string() + "/nan.pcd", "no finite point");
 
+  // Unorganized, so projected into the camera's image: where none of its points falls.
   Image<float> row(160 * 120, 1, 3, 0.5f);
   expectRejected(dir, recordedArgs(dir.write("row.pcd", encodePcd(row, nullptr)), masks_file),
-                 dir.path().string() + "/row.pcd", "unorganized");
+                 dir.path().string() + "/row.pcd", "no point falls into the camera's image");
 
   std::ifstream in(cloud, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

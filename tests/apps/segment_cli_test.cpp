@@ -93,6 +93,32 @@ TEST(EvalCli, MismatchedOrTruncatedPredictionsAreBadInput) {
   EXPECT_FALSE(fs::exists(dir.path() / "eval.json"));
 }
 
+TEST(EvalCli, ABopFolderWithoutACocoFileIsSegmentedAndScoredAsItsCocoFile) {
+  TempDir dir;
+  // The smoke dataset as a real BOP dataset comes: scene folders, no coco_*.json.
+  const fs::path bop = dir.path() / "bop";
+  fs::create_directories(bop);
+  fs::copy(smoke() / "train", bop / "train", fs::copy_options::recursive);
+  fs::copy_file(smoke() / "dataset_info.json", bop / "dataset_info.json");
+  const auto score = [&](const std::string& input, const std::string& gt, const std::string& name) {
+    const fs::path out = dir.path() / name;
+    const CliResult s = runPilepick("segment " + input + " --out " + out.string(), dir);
+    EXPECT_EQ(s.exit_code, 0) << s.err;
+    const CliResult e = runPilepick("eval --pred " + (out / "predictions.json").string() + " --gt " + gt, dir);
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+    std::ifstream in(out / "eval.json");
+    return json::parse(in);
+  };
+  const json coco = score(smoke().string(), (smoke() / "coco_train.json").string(), "coco");
+  const json from_bop = score((bop / "train").string(), (bop / "train").string(), "from_bop");
+  for (const char* key : {"segmentation_accuracy", "classification_accuracy", "recall", "mask_ap", "ground_truth_objects", "detected_objects", "images"})
+    EXPECT_EQ(from_bop[key], coco[key]) << key;
+  // Neither a COCO file nor scene folders: one line.
+  const CliResult r = runPilepick("eval --pred " + (dir.path() / "coco" / "predictions.json").string() + " --gt " + dir.path().string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no BOP scene folders"), std::string::npos) << r.err;
+}
+
 TEST(SegmentCli, WrongModelFileIsBadInput) {
   TempDir dir;
   const CliResult r = runPilepick("segment " + sourcePath("datasets/scenes/demo.yaml") + " --model " +

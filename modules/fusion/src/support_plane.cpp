@@ -5,7 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "pilepick/core/random.h"
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
 
 namespace pilepick {
 namespace {
@@ -40,34 +42,34 @@ SupportPlane estimateSupportPlane(const Image<float>& cloud, const SupportPlaneP
   for (std::size_t i = 0; i < all.size(); i += step) pts.push_back(all[i]);
   out.scored = pts.size();
 
-  Rng rng(0x5dbb1e);
-  std::size_t best_count = 0;
-  Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
-  double best_d = 0;
-  for (int it = 0; it < params.iterations; ++it) {
-    const Eigen::Vector3d &a = pts[rng.below(pts.size())], &b = pts[rng.below(pts.size())], &c = pts[rng.below(pts.size())];
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    if (n.norm() < 1e-9) continue;
-    const Eigen::Vector3d unit = n.normalized();
-    const double d = -unit.dot(a);
-    std::size_t count = 0;
-    for (const auto& p : pts) count += std::abs(unit.dot(p) + d) < params.inlier_distance;
-    if (count > best_count) {
-      best_count = count;
-      best_n = unit;
-      best_d = d;
-    }
-  }
-  if (best_count < params.min_inlier_share * static_cast<double>(pts.size())) return out;
+  // PCL's RANSAC, as the cluster segmenter finds its support plane.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr sampled(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : pts) sampled->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  pcl::ModelCoefficients plane;
+  pcl::PointIndices found;
+  pcl::SACSegmentation<pcl::PointXYZ> sac;
+  sac.setOptimizeCoefficients(false);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setMaxIterations(params.iterations);
+  sac.setDistanceThreshold(params.inlier_distance);
+  sac.setInputCloud(sampled);
+  sac.segment(found, plane);
+  if (plane.values.size() != 4 || found.indices.size() < params.min_inlier_share * static_cast<double>(pts.size())) return out;
+  const Eigen::Vector3d raw(plane.values[0], plane.values[1], plane.values[2]);
+  if (!(raw.norm() > 0)) return out;
+  const Eigen::Vector3d best_n = raw.normalized();
+  const double best_d = plane.values[3] / raw.norm();
 
-  // Refit on the inliers, twice: the second pass drops what the first plane's tilt let in.
+  // Refit on the inliers, then on those within half the distance: the second pass drops
+  // the feet of objects standing on the plane.
   Eigen::Vector3d normal = best_n, centroid;
   double offset = best_d;
   std::vector<Eigen::Vector3d> inliers;
-  for (int pass = 0; pass < 2; ++pass) {
+  for (const double distance : {params.inlier_distance, 0.5 * params.inlier_distance}) {
     inliers.clear();
     for (const auto& p : pts)
-      if (std::abs(normal.dot(p) + offset) < params.inlier_distance) inliers.push_back(p);
+      if (std::abs(normal.dot(p) + offset) < distance) inliers.push_back(p);
     if (!fitPlane(inliers, normal, centroid)) return out;
     offset = -normal.dot(centroid);
   }

@@ -173,7 +173,7 @@ DecidedView perceiveView(const DecideJob& job, const Catalog& catalog) {
     v.rgb = std::move(p.rgb);
     v.depth = std::move(p.fusion.depth);
   }
-  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
+  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.recorded.cloud : job.perception;
   if (v.segments.empty()) throw InputError(source, "segments", "empty: nothing was perceived to decide on");
   // The judge weighs the fitted shapes; planning carries a grasped object as its fitted shape.
   const BinGeometry bin_geometry = v.bin ? binGeometry(*v.bin) : BinGeometry{};
@@ -196,7 +196,7 @@ void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) {
   DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
   if (judge) params.blocking.shape_fits = &v.fits;
   const DecisionMaker maker(v.gripper, bin_geometry, params);
-  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.cloud : job.perception;
+  const std::string source = job.perception.empty() ? job.perceive.scene + job.perceive.recorded.cloud : job.perception;
   try {
     v.decision = maker.decide(target, v.segments, v.graph, v.occupancy ? &*v.occupancy : nullptr);
   } catch (const std::invalid_argument& e) {

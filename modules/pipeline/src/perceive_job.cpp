@@ -148,7 +148,8 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     throw InputError("--segmenter", "", "unknown segmenter '" + segmenter + "' (" + names + ")");
   }
   p.segmenter = segmenter;
-  const bool recorded = !job.cloud.empty() || !job.depth.empty() || !job.bop.empty();
+  const RecordedInput& r = job.recorded;
+  const bool recorded = !r.cloud.empty() || !r.depth.empty() || !r.bop.empty();
   if (job.scene.empty() == !recorded)
     throw InputError("perceive", "", "give a scene, or one of --cloud, --depth and --bop: not both, not neither");
 
@@ -161,17 +162,7 @@ Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
     p.rgb = p.frame->rgb;
     p.bin = scene.bin;
   } else {
-    RecordedInput in;
-    in.cloud = job.cloud;
-    in.cloud_frame = job.cloud_frame;
-    in.depth = job.depth;
-    in.rgb = job.rgb;
-    in.camera = job.camera;
-    in.depth_scale = job.depth_scale;
-    in.bop = job.bop;
-    in.scene = job.bop_scene;
-    in.image = job.bop_image;
-    RecordedFrame f = readRecordedFrame(in);
+    RecordedFrame f = readRecordedFrame(r);
     p.source = f.source;
     p.camera = f.camera;
     p.cloud = std::move(f.cloud);

@@ -7,6 +7,7 @@
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/progress.h"
+#include "pilepick/dataset/bop_reader.h"
 #include "pilepick/dataset/coco_amodal_reader.h"
 #include "pilepick/dataset/coco_results.h"
 #include "pilepick/scene/catalog.h"
@@ -27,17 +28,34 @@ struct InputImage {
   Image<float> depth;
 };
 
-// The COCO-amodal file of a dataset folder: its one coco_*.json.
+// The COCO-amodal file of a dataset folder: its one coco_*.json; empty when it has none.
 std::string cocoFileIn(const fs::path& dir) {
   std::vector<fs::path> found;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (name.rfind("coco_", 0) == 0 && e.path().extension() == ".json") found.push_back(e.path());
   }
-  if (found.size() != 1)
-    throw InputError(dir.string(), "", found.empty() ? "no COCO-amodal file (coco_*.json) in the folder"
-                                                     : "more than one coco_*.json: name the one to use");
-  return found[0].string();
+  if (found.size() > 1) throw InputError(dir.string(), "", "more than one coco_*.json: name the one to use");
+  return found.empty() ? std::string() : found[0].string();
+}
+
+// A dataset's ground truth and the folder its file names are relative to: a COCO-amodal
+// file, a folder holding one, or a BOP split folder without one (a real BOP dataset's).
+std::vector<GtImage> groundTruthOf(const fs::path& path, std::string& root) {
+  if (fs::is_directory(path)) {
+    const std::string coco = cocoFileIn(path);
+    if (!coco.empty()) {
+      root = path.string();
+      return readCocoAmodal(coco);
+    }
+    if (isBopSplit(path.string())) {
+      root = path.string();
+      return readBopSplit(path.string());
+    }
+    throw InputError(path.string(), "", "no COCO-amodal file (coco_*.json) in the folder, and no BOP scene folders");
+  }
+  root = path.parent_path().string();
+  return readCocoAmodal(path.string());
 }
 
 }  // namespace
@@ -56,9 +74,7 @@ int runSegmentJob(const SegmentJob& job) {
   const fs::path in = job.input;
   const std::string ext = in.extension().string();
   if (fs::is_directory(in) || ext == ".json") {
-    const std::string coco = fs::is_directory(in) ? cocoFileIn(in) : in.string();
-    dataset = readCocoAmodal(coco);
-    root = fs::path(coco).parent_path().string();
+    dataset = groundTruthOf(in, root);
   } else if (ext == ".yaml" || ext == ".yml") {
     const Frame f = renderScene(loadScene(in.string(), catalog), catalog);
     single.rgb = f.rgb;
@@ -109,7 +125,8 @@ int runSegmentJob(const SegmentJob& job) {
 
 SegmentationReport evaluateFiles(const std::string& predictions, const std::string& ground_truth,
                                  const std::string& annotation, double min_score) {
-  const std::vector<GtImage> gt = readCocoAmodal(ground_truth);
+  std::string root;
+  const std::vector<GtImage> gt = groundTruthOf(ground_truth, root);
   const std::vector<PredictionRecord> pred = readCocoResults(predictions);
   std::map<long, const GtImage*> by_id;
   std::vector<EvalTruth> truths;

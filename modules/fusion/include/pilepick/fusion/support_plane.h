@@ -33,8 +33,7 @@ struct SupportPlane {
 };
 
 /// \brief The plane holding the most points of `cloud` (3 channels, camera frame, NaN
-/// holes), by RANSAC over sampled points and a least-squares refit of its inliers; the
-/// same cloud gives the same plane. Not found when fewer than 100 points are finite or no
+/// holes), by PCL's RANSAC over sampled points and a least-squares refit of its inliers. Not found when fewer than 100 points are finite or no
 /// plane holds min_inlier_share of them.
 SupportPlane estimateSupportPlane(const Image<float>& cloud, const SupportPlaneParams& params = {});
 

@@ -6,11 +6,12 @@
 #include <optional>
 #include <string>
 
-#include "pilepick/fusion/support_plane.h"
 #include "pilepick/core/frame.h"
 #include "pilepick/fusion/fusion.h"
+#include "pilepick/fusion/support_plane.h"
 #include "pilepick/occupancy/occupancy_map.h"
 #include "pilepick/pipeline/perception_defaults.h"
+#include "pilepick/pipeline/recorded_frame.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
@@ -21,14 +22,7 @@ namespace pilepick {
 /// unless the segmenter is `cluster`).
 struct PerceiveJob {
   std::string scene;      ///< scene YAML: rendered by the synthetic camera
-  std::string cloud;      ///< recorded PCD, organized or not (RecordedInput has the rules of all recorded inputs)
-  std::string camera;     ///< camera YAML or BOP scene_camera.json; without it a cloud's intrinsics are fitted from its points
-  std::string cloud_frame = "camera";  ///< an unorganized cloud's frame: camera | world
-  std::string depth;      ///< 16-bit depth PNG
-  std::string rgb;        ///< its colour image
-  double depth_scale = 0; ///< millimetres per depth unit; 0: the camera file's, else 1
-  std::string bop;        ///< a BOP split folder; with bop_scene and bop_image
-  int bop_scene = -1, bop_image = -1;
+  RecordedInput recorded; ///< or a recorded frame: a cloud, a depth image, a BOP image (and its camera file)
   std::string masks;      ///< COCO results JSON or a folder of mask PNGs (one instance each)
   std::string segmenter;  ///< oracle | net | file | cluster; empty: oracle for scenes, file with masks, else cluster
   std::string model;      ///< net backend's model file
