@@ -17,7 +17,8 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--cloud", job->recorded.cloud, "Recorded cloud (PCD); an unorganized one needs --camera to be projected");
   cmd->add_option("--cloud-frame", job->recorded.cloud_frame, "Frame of an unorganized cloud's points: camera | world")->capture_default_str();
   cmd->add_option("--depth", job->recorded.depth, "Recorded 16-bit depth image (PNG, millimetres unless --depth-scale)");
-  cmd->add_option("--rgb", job->recorded.rgb, "Colour image of the depth camera (same size)");
+  cmd->add_option("--rgb", job->recorded.rgb, "Colour image of the depth camera (same size), or of --rgb-camera");
+  cmd->add_option("--rgb-camera", job->recorded.rgb_camera, "Camera file of another colour camera (with its pose): colour registered to depth");
   cmd->add_option("--depth-scale", job->recorded.depth_scale, "Millimetres per depth unit (default: the camera file's, else 1)");
   cmd->add_option("--bop", job->recorded.bop, "BOP split folder (scene folders 000000, ...): perceive one of its images");
   cmd->add_option("--scene", job->recorded.scene, "With --bop: scene id");

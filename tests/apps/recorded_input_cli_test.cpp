@@ -88,6 +88,54 @@ TEST(RecordedInputCli, DepthAndColourImagesGiveTheSegmentsOfTheCloud) {
   expectSameSegments(cloud, perceive("--depth " + (r / "depth.png").string() + camera, "depth", dir), 1.0);
 }
 
+TEST(RecordedInputCli, ColourFromAnotherCameraIsRegisteredToTheDepth) {
+  const TempDir dir;
+  const fs::path r = rendered(dir);
+  // A colour camera at the depth camera's pose with half its resolution: its pixel (u, v)
+  // sees what the depth pixel (2u, 2v) sees.
+  const Image<std::uint8_t> full = readPng((r / "rgb.png").string());
+  Image<std::uint8_t> half(full.width / 2, full.height / 2, 3);
+  for (int v = 0; v < half.height; ++v)
+    for (int u = 0; u < half.width; ++u)
+      for (int c = 0; c < 3; ++c)
+        half.data[3 * (static_cast<std::size_t>(v) * half.width + u) + c] =
+            full.data[3 * (static_cast<std::size_t>(2 * v) * full.width + 2 * u) + c];
+  CameraModel colour = loadCamera((r / "camera.yaml").string());
+  colour.width /= 2;
+  colour.height /= 2;
+  colour.fx /= 2;
+  colour.fy /= 2;
+  colour.cx /= 2;
+  colour.cy /= 2;
+  const std::string args = "--depth " + (r / "depth.png").string() + " --camera " + (r / "camera.yaml").string() + " --rgb " +
+                           dir.write("half.png", encodePng(half)) + " --rgb-camera " +
+                           dir.write("colour.yaml", encodeCamera(colour)) + " --segmenter cluster";
+  const fs::path out = dir.path() / "registered";
+  const CliResult run = runPilepick("perceive " + args + " --out " + out.string(), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The fused cloud carries the registered colour: at the even pixels, the original's.
+  const RecordedCloud fused = readPcd(out / "cloud.pcd");
+  ASSERT_EQ(fused.rgb.width, full.width);
+  std::size_t same = 0, compared = 0;
+  for (int v = 0; v < full.height; v += 2)
+    for (int u = 0; u < full.width; u += 2) {
+      const std::size_t i = static_cast<std::size_t>(v) * full.width + u;
+      if (!std::isfinite(fused.cloud.data[3 * i + 2])) continue;
+      ++compared;
+      same += std::equal(&fused.rgb.data[3 * i], &fused.rgb.data[3 * i] + 3, &full.data[3 * i]);
+    }
+  EXPECT_GT(compared, 10000u);
+  EXPECT_GE(same, compared * 99 / 100);
+  // Without the colour camera's pose there is nothing to register with.
+  CameraModel no_pose_colour = colour;
+  std::string yaml = encodeCamera(no_pose_colour);
+  yaml = yaml.substr(0, yaml.find("pose:"));
+  const std::string no_pose = dir.write("no_pose.yaml", yaml);
+  expectRefused(dir, "--depth " + (r / "depth.png").string() + " --camera " + (r / "camera.yaml").string() + " --rgb " +
+                         (dir.path() / "half.png").string() + " --rgb-camera " + no_pose,
+                no_pose, "poses");
+}
+
 TEST(RecordedInputCli, AnUnorganizedCloudProjectedBackGivesTheSameSegments) {
   const TempDir dir;
   const fs::path r = rendered(dir);

@@ -69,4 +69,24 @@ ProjectedCloud projectCloud(const Image<float>& points, const Image<std::uint8_t
   return out;
 }
 
+Image<std::uint8_t> registerColour(const Image<float>& cloud, const CameraModel& depth_camera,
+                                   const Image<std::uint8_t>& rgb, const CameraModel& colour_camera) {
+  if (rgb.channels != 3 || rgb.width != colour_camera.width || rgb.height != colour_camera.height)
+    throw std::invalid_argument("registerColour: the colour image must be 3 channels of the colour camera's size");
+  const Eigen::Isometry3d colour_T_depth = colour_camera.pose.inverse() * depth_camera.pose;
+  Image<std::uint8_t> out(cloud.width, cloud.height, 3, 0);
+  for (std::size_t i = 0; i < cloud.pixels(); ++i) {
+    const Eigen::Vector3d p(cloud.data[3 * i], cloud.data[3 * i + 1], cloud.data[3 * i + 2]);
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3d q = colour_T_depth * p;
+    if (q.z() <= 0) continue;
+    const long u = std::lround(colour_camera.fx * q.x() / q.z() + colour_camera.cx);
+    const long v = std::lround(colour_camera.fy * q.y() / q.z() + colour_camera.cy);
+    if (u < 0 || v < 0 || u >= colour_camera.width || v >= colour_camera.height) continue;
+    const std::size_t from = 3 * (static_cast<std::size_t>(v) * colour_camera.width + static_cast<std::size_t>(u));
+    for (int c = 0; c < 3; ++c) out.data[3 * i + c] = rgb.data[from + c];
+  }
+  return out;
+}
+
 }  // namespace pilepick

@@ -182,15 +182,32 @@ RecordedFrame readRecordedFrame(const RecordedInput& given) {
     if (!in.rgb.empty()) {
       f.rgb = readPng(in.rgb);
       if (f.rgb.channels != 3) throw InputError(in.rgb, "", "expected a colour image (3 channels)");
-      if (f.rgb.width != depth.width || f.rgb.height != depth.height)
+      if (!in.rgb_camera.empty()) {
+        // Another camera: its colour carried onto the depth pixels through the two poses.
+        CameraFile colour = readCameraFile(in.rgb_camera, in.image);
+        if (!colour.sized) {
+          colour.camera.width = f.rgb.width;
+          colour.camera.height = f.rgb.height;
+        }
+        if (f.rgb.width != colour.camera.width || f.rgb.height != colour.camera.height)
+          throw InputError(in.rgb_camera, "width/height", "camera is " + std::to_string(colour.camera.width) + "x" +
+                                                              std::to_string(colour.camera.height) + ", the colour image " +
+                                                              std::to_string(f.rgb.width) + "x" + std::to_string(f.rgb.height));
+        if (!cam->pose || !colour.pose)
+          throw InputError(cam->pose ? in.rgb_camera : in.camera, "pose",
+                           "missing: registering colour to depth needs both cameras' poses in one frame");
+        f.rgb = registerColour(f.cloud, cam->camera, f.rgb, colour.camera);
+      } else if (f.rgb.width != depth.width || f.rgb.height != depth.height) {
         throw InputError(in.rgb, "width/height", "colour is " + std::to_string(f.rgb.width) + "x" + std::to_string(f.rgb.height) +
                                                      ", the depth " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
-                                                     ": colour from another camera needs registering to the depth first");
+                                                     ": give --rgb-camera (with its pose) to register it");
+      }
     }
     f.note = "depth image, " + std::to_string(mm_per_unit) + " mm per unit";
   } else {
     f.source = in.cloud;
-    if (!in.rgb.empty()) throw InputError("--rgb", "", "goes with --depth; a cloud carries its own colours");
+    if (!in.rgb.empty() || !in.rgb_camera.empty())
+      throw InputError("--rgb", "", "goes with --depth; a cloud carries its own colours");
     RecordedCloud rec = readPcd(in.cloud);
     if (rec.finite_points == 0) throw InputError(in.cloud, "DATA", "the cloud has no finite point");
     if (rec.cloud.height >= 2) {

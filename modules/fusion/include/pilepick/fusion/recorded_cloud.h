@@ -31,4 +31,12 @@ struct ProjectedCloud {
 /// a pixel without one stays NaN. `rgb` (3 channels, one per point) may be empty.
 ProjectedCloud projectCloud(const Image<float>& points, const Image<std::uint8_t>& rgb, const CameraModel& camera);
 
+/// \brief The colour of each point of `cloud` (organized, in `depth_camera`'s frame) as the
+/// colour camera saw it: the point carried into `colour_camera`'s frame by the two cameras'
+/// world poses, projected with its intrinsics, the nearest pixel's colour taken; black where
+/// the point falls outside the colour image or there is no point. Throws
+/// std::invalid_argument when `rgb` is not 3 channels of `colour_camera`'s size.
+Image<std::uint8_t> registerColour(const Image<float>& cloud, const CameraModel& depth_camera,
+                                   const Image<std::uint8_t>& rgb, const CameraModel& colour_camera);
+
 }  // namespace pilepick

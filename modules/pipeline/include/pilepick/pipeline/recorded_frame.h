@@ -18,7 +18,8 @@ struct RecordedInput {
   std::string cloud;        ///< PCD; unorganized ones need `camera`
   std::string cloud_frame = "camera";  ///< camera | world (an unorganized cloud's points; world needs a pose)
   std::string depth;        ///< 16-bit depth PNG
-  std::string rgb;          ///< colour image of the same camera (optional)
+  std::string rgb;          ///< colour image (optional): of the depth camera, or of `rgb_camera`
+  std::string rgb_camera;   ///< the colour camera (YAML with its world pose, as `camera`'s): the colour is registered onto the depth
   std::string camera;       ///< camera YAML or a BOP scene_camera.json
   double depth_scale = 0;   ///< millimetres per depth unit; 0: the camera file's (BOP), else 1
   std::string bop;          ///< a BOP split folder holding scene folders (000000, 000001, ...)
@@ -38,7 +39,8 @@ struct RecordedFrame {
 };
 
 /// \brief Reads and checks the frame. Throws InputError naming the file, the field and the
-/// problem: an 8-bit or colour depth image, depth and colour of different sizes, a camera
+/// problem: an 8-bit or colour depth image, depth and colour of different sizes without a
+/// colour camera, cameras without the poses registering needs, a camera
 /// file with fx <= 0 or without intrinsics, a BOP folder without the scene or image, an
 /// unorganized cloud without a camera, a cloud without a finite point.
 RecordedFrame readRecordedFrame(const RecordedInput& in);
