@@ -230,8 +230,6 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       s.target_seen = s.target_seen || (seg.class_name == target_class && !seg.hidden());
     }
 
-    // Decide, plan; when a grasp has no path, decide again without that segment.
-    Path path;
     // Where a grasp slipped before, the same grasp would slip again: those segments are
     // passed over like ones without a path.
     std::vector<int> unplannable;
@@ -241,13 +239,17 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
           unplannable.push_back(static_cast<int>(k));
           break;
         }
+    // Decide, plan; when a grasp has no path, decide again without that segment.
+    Path path;
     std::optional<PlanningSetup> setup;
     for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
       v.decision = m.decide(v, target, target_class, v.fits, unplannable, futile, rng);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
-      s.action = toString(action.kind);
+      // A sweep with the target in sight is a push of what stands in the way.
+      const bool push = action.kind == ActionKind::Sweep && !v.decision.instances.empty();
+      s.action = push ? "push" : toString(action.kind);
       s.decision = headline(v.decision, v.segments);
       s.segment = action.kind == ActionKind::Grasp ? action.grasp.segment : -1;
       s.segment_class = s.segment >= 0 ? v.segments[static_cast<std::size_t>(s.segment)].class_name : "";
@@ -351,7 +353,7 @@ std::string stepSummary(const EpisodeStep& s) {
   if (!s.planned) return line + "no plan: " + s.plan_reason;
   if (!s.removed.empty()) return line + "took " + s.removed;
   if (s.action == "grasp") return line + (s.holds_on_true_shape ? "lifted nothing" : "slipped on the true shape");
-  return line + "swept";
+  return line + (s.action == "push" ? "pushed" : "swept");
 }
 
 namespace {

@@ -61,7 +61,7 @@ struct EpisodeStep {
   int segments = 0;                  ///< what perception found
   std::vector<std::string> seen;     ///< classes of the segments
   bool target_seen = false;          ///< a segment of the target class has visible points
-  std::string action = "none";       ///< grasp | sweep | none
+  std::string action = "none";       ///< grasp | sweep | push (a sweep through a seen object that cannot be grasped) | none
   int segment = -1;                  ///< grasped segment, or -1
   std::string segment_class;
   std::string decision;              ///< the decision's headline
@@ -92,7 +92,7 @@ struct EpisodeRecord {
   bool success = false;      ///< the target is out of the bin
   std::string end;           ///< "target out", "step limit", "no plan twice", "nothing to do twice"
   int actions = 0;           ///< steps whose path was carried out
-  int sweeps = 0;
+  int sweeps = 0;            ///< sweeps and pushes
   int wrong_picks = 0;
   int disturbed = 0;         ///< objects moved > 1 cm without being picked, summed over steps
   int fell_out = 0;          ///< objects that left the bin without being picked
