@@ -24,6 +24,16 @@ std::string joined(const std::vector<std::string>& lines) {
   return s;
 }
 
+// A sponge with a mint box and a tuna can side by side on it.
+Segments twoOnTheSponge() {
+  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
+                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
+                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
+  hideUnder(segs[0], segs[1]);
+  hideUnder(segs[0], segs[2]);
+  return segs;
+}
+
 }  // namespace
 
 TEST(DecisionMaker, TargetOnTopIsGrasped) {
@@ -98,12 +108,8 @@ TEST(DecisionMaker, ChainOfThreeIsPickedTopDown) {
 }
 
 TEST(DecisionMaker, TwoObjectsOnTheTargetEitherFirstBothInTheOrder) {
-  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
-                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
-                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
-  hideUnder(segs[0], segs[1]);
-  hideUnder(segs[0], segs[2]);
-  OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
+  const Segments segs = twoOnTheSponge();
+  const OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
   BoxOccupancy occ;
   occ.addSegments(segs);
   const Decision d = DecisionMaker().decide(sponge(), segs, graph, &occ);
@@ -228,12 +234,8 @@ TEST(DecisionMaker, StuckTargetIsPushedThroughItsMiddle) {
 }
 
 TEST(DecisionMaker, UnplannableSegmentsAreLeftForTheNext) {
-  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03),
-                boxSegment(kMint, "mint_box", {-0.02, 0.0}, 0.05, 0.05, 0.03, 0.055),
-                boxSegment(kTuna, "tuna_can", {0.02, 0.0}, 0.05, 0.05, 0.03, 0.058)};
-  hideUnder(segs[0], segs[1]);
-  hideUnder(segs[0], segs[2]);
-  OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
+  const Segments segs = twoOnTheSponge();
+  const OcclusionGraph graph{3, {edge(1, 0, 300), edge(2, 0, 350)}};
   BoxOccupancy occ;
   occ.addSegments(segs);
   DecisionParams params;
