@@ -211,7 +211,11 @@ RecordedFrame readRecordedFrame(const RecordedInput& given) {
     RecordedCloud rec = readPcd(in.cloud);
     if (rec.finite_points == 0) throw InputError(in.cloud, "DATA", "the cloud has no finite point");
     if (rec.cloud.height >= 2) {
-      if (cam && cam->sized && (cam->camera.width != rec.cloud.width || cam->camera.height != rec.cloud.height))
+      if (cam && !cam->sized) {
+        cam->camera.width = rec.cloud.width;
+        cam->camera.height = rec.cloud.height;
+      }
+      if (cam && (cam->camera.width != rec.cloud.width || cam->camera.height != rec.cloud.height))
         throw InputError(in.camera, "width/height", "camera is " + std::to_string(cam->camera.width) + "x" +
                                                         std::to_string(cam->camera.height) + ", the cloud " +
                                                         std::to_string(rec.cloud.width) + "x" + std::to_string(rec.cloud.height));
