@@ -660,6 +660,10 @@ TEST(LikelyPicks, AnUnlikelyPickIsNotGraspedWhenTheLikelyOneHasNoHold) {
   DecisionParams params;
   params.blocking.model = &judge;
   const TargetSpec sponge{12, "sponge", Eigen::Vector3d(0.11, 0.07, 0.04)};
+  const Decision pushed = DecisionMaker({}, {}, params).decide(sponge, segs, graph, nullptr);
+  ASSERT_EQ(pushed.action.kind, ActionKind::Sweep) << pushed.action.reason;  // the cereal box is pushed
+  EXPECT_NE(pushed.action.reason.find("push segment 1"), std::string::npos) << pushed.action.reason;
+  params.push_when_stuck = false;
   const Decision d = DecisionMaker({}, {}, params).decide(sponge, segs, graph, nullptr);
   EXPECT_EQ(d.action.kind, ActionKind::None) << d.action.reason;
   EXPECT_EQ(d.next_object, 1);

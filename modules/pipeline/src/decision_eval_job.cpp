@@ -384,6 +384,9 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       segmentAndFuse(p, looking, catalog, net.get());
       const OccupancyMap occupancy = occupancyOf(p, job.resolution);
       DecisionParams pile_params = params[r];
+      // The tool scores the pick the decision names: a push, the loop's way out when that
+      // pick has no grasp, would hide the miss it scores as "no grasp".
+      pile_params.push_when_stuck = false;
       ShapeFits fits;
       if (pile_params.blocking.model || records.pairs) {
         fits = fitter.fitAll(p.fusion.segments, {&p.camera, &p.fusion.depth}, &bin);
