@@ -162,6 +162,14 @@ TEST(RecordedInputCli, AnUnorganizedCloudProjectedBackGivesTheSameSegments) {
   EXPECT_NE(projected["input"].get<std::string>().find("projected"), std::string::npos) << projected["input"];
   // The colours went back to their pixels too.
   EXPECT_EQ(slurp(dir.path() / "organized" / "overlay.png"), slurp(dir.path() / "projected" / "overlay.png"));
+  // The same points in the world frame, as a merged cloud comes, with the camera's pose.
+  Image<float> world = row;
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Map<Eigen::Vector3f> p(&world.data[3 * i]);
+    if (p.allFinite()) p = (frame.camera.pose.cast<float>() * Eigen::Vector3f(p)).eval();
+  }
+  const std::string in_world = dir.write("world.pcd", encodePcd(world, &colours));
+  expectSameSegments(organized, perceive("--cloud " + in_world + " --cloud-frame world" + camera, "world", dir), 1.0);
 }
 
 TEST(RecordedInputCli, WithoutAPoseUpComesFromTheFloor) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "json_reader.h"
@@ -203,7 +204,9 @@ RecordedFrame readRecordedFrame(const RecordedInput& given) {
                                                      ": give --rgb-camera (with its pose) to register it");
       }
     }
-    f.note = "depth image, " + std::to_string(mm_per_unit) + " mm per unit";
+    char note[64];
+    std::snprintf(note, sizeof note, "depth image, %g mm per unit", mm_per_unit);
+    f.note = note;
   } else {
     f.source = in.cloud;
     if (!in.rgb.empty() || !in.rgb_camera.empty())
