@@ -43,12 +43,15 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   return d;
 }
 
+bool DecisionMaker::unplannable(int segment) const {
+  return std::find(params_.unplannable.begin(), params_.unplannable.end(), segment) != params_.unplannable.end();
+}
+
 std::vector<GraspCandidate> DecisionMaker::candidatesOf(const Segments& segments, int segment,
                                                         const OccupancyQuery* occupancy, const GraspWays* ways) const {
   std::vector<GraspCandidate> candidates =
       ways ? ways->candidates[static_cast<std::size_t>(segment)] : grasps_.estimate(segments[static_cast<std::size_t>(segment)], segment, occupancy);
-  const auto& no_path = params_.unplannable;
-  if (std::find(no_path.begin(), no_path.end(), segment) != no_path.end())
+  if (unplannable(segment))
     for (GraspCandidate& c : candidates)
       if (c.feasible) {
         c.feasible = false;
@@ -229,8 +232,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
     bool on_shape = false;
-    const bool no_path = std::find(params_.unplannable.begin(), params_.unplannable.end(), c.segment) != params_.unplannable.end();
-    if (!best && !no_path && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
+    if (!best && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
                                                                params_.fitted_grasp_max_residual, occupancy);
       if (bestGrasp(shaped)) {

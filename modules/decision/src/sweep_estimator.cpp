@@ -77,24 +77,24 @@ std::vector<Place> findPlaces(const Eigen::Vector3d& dims, const Segments& segme
 // The line through the first place, of the four along the bin's axes: for a push it goes
 // push_length past the place's centre and prefers heading away from the walls.
 void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double height, bool push,
-                const OccupancyQuery* occupancy, const std::vector<SweepAction>& futile, const GripperModel& gripper_,
-                const BinGeometry& bin_, const SweepParams& params_) {
-  const Eigen::Vector2d half(0.5 * bin_.inner_size.x() - est.margin, 0.5 * bin_.inner_size.y() - est.margin);
+                const OccupancyQuery* occupancy, const std::vector<SweepAction>& futile, const GripperModel& gripper,
+                const BinGeometry& bin, const SweepParams& params) {
+  const Eigen::Vector2d half(0.5 * bin.inner_size.x() - est.margin, 0.5 * bin.inner_size.y() - est.margin);
   if (half.minCoeff() < 0) {
     est.evidence.push_back("the bin is too small to sweep " + text::num("%.3f", est.margin) + " m from its walls");
     return;
   }
   // Aim at the most probable place, kept inside the safe rectangle.
   const Place& aim = places.front();
-  const Eigen::Vector3d aim_bin = bin_.toBin(aim.place.center);
+  const Eigen::Vector3d aim_bin = bin.toBin(aim.place.center);
   const Eigen::Vector2d focus = aim_bin.head<2>().cwiseMax(-half).cwiseMin(half);
-  est.focus = bin_.toWorld(Eigen::Vector3d(focus.x(), focus.y(), height));
+  est.focus = bin.toWorld(Eigen::Vector3d(focus.x(), focus.y(), height));
 
   // Footprints in the bin frame, for the line's start and the crossed probability.
   std::vector<footprint::Polygon> areas;
   for (const auto& p : places) {
     footprint::Polygon local;
-    for (const auto& v : p.area) local.push_back(bin_.toBin(Eigen::Vector3d(v.x(), v.y(), aim.place.center.z())).head<2>());
+    for (const auto& v : p.area) local.push_back(bin.toBin(Eigen::Vector3d(v.x(), v.y(), aim.place.center.z())).head<2>());
     areas.push_back(local);
   }
 
@@ -114,17 +114,17 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
     l.dir = dirs[k];
     // Start just before the covering segment so the tool comes down beside it, not on it.
     const Eigen::Vector2d back = footprint::extent(areas.front(), focus, l.dir);
-    l.start = (focus + l.dir * (std::min(back.x(), 0.0) - params_.approach_gap)).cwiseMax(-half).cwiseMin(half);
+    l.start = (focus + l.dir * (std::min(back.x(), 0.0) - params.approach_gap)).cwiseMax(-half).cwiseMin(half);
     const double far = half.dot(l.dir.cwiseAbs());  // the safe boundary ahead, along the direction
     // Far enough to move the cover off the place (or a pushed object by push_length), no
     // farther: a longer line crowds the pile against the far wall.
-    const double reach = push ? params_.push_length : back.y() + params_.sweep_past;
+    const double reach = push ? params.push_length : back.y() + params.sweep_past;
     l.end = focus + l.dir * std::min(far - focus.dot(l.dir), std::max(reach, 0.0));
     if (push && focus.norm() > 1e-6) l.inward = -l.dir.dot(focus.normalized());
     l.length = (l.end - l.start).dot(l.dir);
     if (l.length <= 1e-6) continue;
     // Near a wall the start is pulled in, possibly onto the covering segment.
-    l.start_beside = footprint::extent(areas.front(), l.start, l.dir).x() >= params_.approach_gap - 1e-6;
+    l.start_beside = footprint::extent(areas.front(), l.start, l.dir).x() >= params.approach_gap - 1e-6;
     for (std::size_t p = 0; p < places.size(); ++p) {
       bool hit = false;
       for (double t = 0; t <= l.length && !hit; t += 0.005) hit = footprint::contains(areas[p], l.start + l.dir * t);
@@ -133,15 +133,15 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
     if (occupancy) {
       // The closed gripper, broad side first, lowered to the sweep height at the start.
       OrientedBox tool;
-      const double tall = gripper_.finger_length + gripper_.palm_height;
-      tool.center = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height + 0.5 * tall));
-      tool.size = Eigen::Vector3d(gripper_.palm_depth, gripper_.palm_width, tall);
-      tool.rotation = Eigen::Quaterniond(bin_.pose.linear()) *
+      const double tall = gripper.finger_length + gripper.palm_height;
+      tool.center = bin.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height + 0.5 * tall));
+      tool.size = Eigen::Vector3d(gripper.palm_depth, gripper.palm_width, tall);
+      tool.rotation = Eigen::Quaterniond(bin.pose.linear()) *
                       Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(l.dir.y(), l.dir.x()), Eigen::Vector3d::UnitZ()));
       l.start_free = !occupancy->blocked(tool, -1);
     }
-    const Eigen::Vector3d start_world = bin_.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height));
-    const Eigen::Vector3d dir_world = bin_.pose.linear() * Eigen::Vector3d(l.dir.x(), l.dir.y(), 0);
+    const Eigen::Vector3d start_world = bin.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height));
+    const Eigen::Vector3d dir_world = bin.pose.linear() * Eigen::Vector3d(l.dir.x(), l.dir.y(), 0);
     for (const SweepAction& f : futile)
       if ((f.start - start_world).head<2>().norm() < 0.02 && f.direction.dot(dir_world) > 0.9) l.fresh = false;
     est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
@@ -155,15 +155,15 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
   }
   const auto best = std::max_element(lines.begin(), lines.end(), [&](const Line& a, const Line& b) {
     auto key = [&](const Line& l) {
-      return std::make_tuple(l.fresh, l.start_free, l.start_beside, l.length >= params_.min_length, l.inward > 0.5,
+      return std::make_tuple(l.fresh, l.start_free, l.start_beside, l.length >= params.min_length, l.inward > 0.5,
                              l.crossed, l.length);
     };
     return key(a) < key(b);  // ties keep the first direction: +x, -x, +y, -y
   });
   est.found = true;
   est.sweep.height = height;
-  est.sweep.start = bin_.toWorld(Eigen::Vector3d(best->start.x(), best->start.y(), height));
-  est.sweep.end = bin_.toWorld(Eigen::Vector3d(best->end.x(), best->end.y(), height));
+  est.sweep.start = bin.toWorld(Eigen::Vector3d(best->start.x(), best->start.y(), height));
+  est.sweep.end = bin.toWorld(Eigen::Vector3d(best->end.x(), best->end.y(), height));
   est.sweep.direction = (est.sweep.end - est.sweep.start).normalized();
   est.evidence.push_back("sweep from " + xy(est.sweep.start) + " to " + xy(est.sweep.end) + " at " + text::num("%.3f", height) +
                          " m through segment " + std::to_string(aim.place.segment) + ", " + text::num("%.3f", est.margin) +

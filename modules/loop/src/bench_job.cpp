@@ -118,22 +118,15 @@ BenchShard shardFromEnvironment() {
 
 namespace {
 
-// The classes of `scene` of which `frame` shows no pixel.
-std::vector<std::string> unseenClasses(const Scene& scene, const Frame& frame) {
-  std::set<std::string> seen, unseen;
-  for (std::size_t o = 0; o < scene.objects.size(); ++o)
-    (countPixels(frame.visibleMask(o)) > 0 ? seen : unseen).insert(scene.objects[o].class_name);
-  std::vector<std::string> out;
-  for (const std::string& c : unseen)
-    if (!seen.count(c)) out.push_back(c);
+// Bounding-box volume per class name (0 for a class without a mesh).
+std::map<std::string, double> classVolumes(const Catalog& catalog) {
+  const std::map<int, Eigen::Vector3d> sizes = catalog.sizes();
+  std::map<std::string, double> out;
+  for (const ObjectClass& c : catalog.classes()) {
+    const auto it = sizes.find(c.id);
+    out[c.name] = it == sizes.end() ? 0.0 : it->second.prod();
+  }
   return out;
-}
-
-double volume(const Catalog& catalog, const std::string& name) {
-  const ObjectClass* c = catalog.find(name);
-  const auto sizes = catalog.sizes();
-  const auto it = c ? sizes.find(c->id) : sizes.end();
-  return it == sizes.end() ? 0.0 : it->second.prod();
 }
 
 }  // namespace
@@ -153,8 +146,9 @@ BenchPile benchPile(const BenchConfig& cfg, const Catalog& catalog, int index) {
     // until no pixel of that class is seen.
     std::vector<std::string> unseen = unseenClasses(pile.scene, first);
     std::vector<std::string> classes = drawClasses(cfg.classes, cfg.objects, pile.seed);
+    const std::map<std::string, double> volume = classVolumes(catalog);
     std::stable_sort(classes.begin(), classes.end(),
-                     [&](const std::string& a, const std::string& b) { return volume(catalog, a) < volume(catalog, b); });
+                     [&](const std::string& a, const std::string& b) { return volume.at(a) < volume.at(b); });
     for (int attempt = 1; unseen.empty() && attempt <= 8; ++attempt) {
       Scene again = pile.scene;
       again.objects = dropPile(again.bin, catalog, classes, seedFor(pile.seed, 0x41dd + static_cast<std::uint64_t>(attempt))).objects;

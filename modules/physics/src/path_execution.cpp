@@ -69,6 +69,9 @@ std::array<OrientedBox, 3> gripperBoxes(const GripperModel& g, const Eigen::Isom
   return {g.palmBox(tcp), g.fingerBox(tcp, opening, +1), g.fingerBox(tcp, opening, -1)};
 }
 
+// A stopped sweep's tool rises at this speed (m/s), the contact speed of configs/planner.yaml.
+constexpr double kRetreatSpeed = 0.05;
+
 // Within this of any movable body (m), the gripper's motion is simulated step by step.
 constexpr double kNearBody = 0.02;
 
@@ -222,7 +225,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     Eigen::Isometry3d up = at;
     up.translation().z() = std::max(at.translation().z(), w[k + 1].pose.translation().z());
     const double rise = up.translation().z() - at.translation().z();
-    moveTo(up, at_opening, rise / 0.05 + dt, false);
+    moveTo(up, at_opening, rise / kRetreatSpeed + dt, false);
   }
   for (auto& part : parts) m.world->removeRigidBody(&part->body);
   if (held) {

@@ -22,15 +22,20 @@ Scene droppedPile(const PileRecipe& r, const Catalog& catalog, int index) {
   return dropped;
 }
 
-std::string pileTarget(const Scene& scene, const Frame& frame, const PileRecipe& r, int index) {
-  const std::uint64_t seed = seedFor(r.seed, static_cast<std::uint64_t>(index));
-  Rng rng(seedFor(seed, 0x7a26));
+std::vector<std::string> unseenClasses(const Scene& scene, const Frame& frame) {
   std::set<std::string> seen, hidden;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     (countPixels(frame.visibleMask(i)) > 0 ? seen : hidden).insert(scene.objects[i].class_name);
   std::vector<std::string> unseen;
   for (const auto& c : hidden)
     if (!seen.count(c)) unseen.push_back(c);
+  return unseen;
+}
+
+std::string pileTarget(const Scene& scene, const Frame& frame, const PileRecipe& r, int index) {
+  const std::uint64_t seed = seedFor(r.seed, static_cast<std::uint64_t>(index));
+  Rng rng(seedFor(seed, 0x7a26));
+  const std::vector<std::string> unseen = unseenClasses(scene, frame);
   if (!unseen.empty() && rng.uniform() < r.hidden_target_share) return unseen[rng.below(unseen.size())];
   return scene.objects[rng.below(scene.objects.size())].class_name;
 }

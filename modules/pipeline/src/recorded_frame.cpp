@@ -36,7 +36,7 @@ CameraFile readCameraYaml(const std::string& path) {
   CameraFile f;
   f.camera = loadCamera(path);
   f.sized = true;
-  f.pose = cameraFileHasPose(path);
+  f.pose = root.has("pose");
   return f;
 }
 

@@ -160,8 +160,6 @@ CameraModel loadCamera(const std::string& path) {
   return readCamera(yaml::Field::load(path), Bin{});
 }
 
-bool cameraFileHasPose(const std::string& path) { return yaml::Field::load(path).has("pose"); }
-
 namespace {
 
 Scene readScene(const yaml::Field& root, const Catalog& catalog) {

@@ -90,6 +90,8 @@ private:
   // The decision without the push fallback.
   Decision decideGrasp(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
                        const OccupancyQuery* occupancy) const;
+  // Whether the planner found no path to the segment (params().unplannable).
+  bool unplannable(int segment) const;
   // The segment's grasp candidates, none feasible when the planner found no path to it.
   std::vector<GraspCandidate> candidatesOf(const Segments& segments, int segment, const OccupancyQuery* occupancy,
                                            const GraspWays* ways) const;

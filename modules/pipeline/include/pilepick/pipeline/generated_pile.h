@@ -27,6 +27,9 @@ struct PileRecipe {
 /// seen by the default camera (tilted as the recipe says).
 Scene droppedPile(const PileRecipe& recipe, const Catalog& catalog, int index);
 
+/// \brief The classes of `scene` of which `frame` shows no pixel, in name order.
+std::vector<std::string> unseenClasses(const Scene& scene, const Frame& frame);
+
 /// \brief The target of pile `index`, rendered as `frame`: a random object's class, or for
 /// the recipe's share of piles a class of which no pixel is seen (when there is one).
 std::string pileTarget(const Scene& scene, const Frame& frame, const PileRecipe& recipe, int index);

@@ -78,10 +78,6 @@ Scene parseScene(const std::string& text, const std::string& origin, const Catal
 /// 0.60 m above the world origin looking straight down. Throws InputError.
 CameraModel loadCamera(const std::string& path);
 
-/// \brief Whether the camera YAML at `path` gives the camera's world pose (loadCamera
-/// otherwise puts it above the default bin).
-bool cameraFileHasPose(const std::string& path);
-
 /// \brief A camera file that loadCamera reads back to the same values.
 std::string encodeCamera(const CameraModel& camera);
 
