@@ -16,6 +16,7 @@ pilepick_module(decision
   src/picking_order.cpp
   src/shape_fit.cpp
   src/shape_heights.cpp
+  src/suction_grasps.cpp
   src/sweep_estimator.cpp
 )
 target_link_libraries(pilepick_decision PUBLIC pilepick::core)

@@ -504,13 +504,15 @@ TEST(EvalDecisionsCli, TheModelAndTheJudgesCanBeSwappedFromTheCommandLine) {
   }
 }
 
-// Jaws of 80 mm span no cereal box lying flat: the decision names one and has no action.
-// Such piles are counted apart, since the valid-grasp rate counts only piles that grasp.
+// Jaws of 80 mm span no cereal box lying flat: a hand without a suction cup names one and
+// has no action. Such piles are counted apart, since the valid-grasp rate counts only piles
+// that grasp. The reference hand's cup takes them.
 TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  const std::string config =
-      dir.write("wide.yaml", "name: wide\npiles: 2\nobjects: 3\nclasses: [cereal_box]\nseed: 5\nsegmenters: [oracle]\n");
+  const std::string jaws = dir.write("jaws.yaml", "max_opening: 0.08\n");
+  const std::string piles = "name: wide\npiles: 2\nobjects: 3\nclasses: [cereal_box]\nseed: 5\nsegmenters: [oracle]\n";
+  const std::string config = dir.write("wide.yaml", piles + "gripper: " + jaws + "\n");
   const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json runs = load(out / "decisions_eval.json");
@@ -527,6 +529,17 @@ TEST(EvalDecisionsCli, ANamedObjectWithoutAGraspIsCountedApart) {
   EXPECT_DOUBLE_EQ(runs[0]["no_grasp"].get<double>(), 1.0);
   const std::string table = readAll(out / "decisions_eval.md");
   EXPECT_NE(table.find("| named object without a grasp (no action) | 100.0 % (2/2) |"), std::string::npos) << table;
+
+  const fs::path with_cup = dir.path() / "cup";
+  const CliResult c = runPilepick("eval-decisions --config " + dir.write("cup.yaml", piles) + " --out " + with_cup.string(), dir);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const json cup = load(with_cup / "decisions_eval.json");
+  EXPECT_EQ(cup[0]["counts"]["no_grasp"].get<int>(), 0);
+  EXPECT_EQ(cup[0]["counts"]["grasps"].get<int>(), 2);
+  std::ifstream cup_lines(with_cup / "decisions_piles.jsonl");
+  int suction = 0;
+  for (std::string line; std::getline(cup_lines, line);) suction += json::parse(line)["tool"] == "suction";
+  EXPECT_EQ(suction, 2);
 }
 
 TEST(EvalDecisionsCli, AThresholdOutOfRangeIsRejectedWithOneLine) {

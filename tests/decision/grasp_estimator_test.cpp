@@ -227,3 +227,113 @@ TEST(GraspEstimator, ABowlTooWideToSpanIsTakenByItsWall) {
     return c.rejection.rfind("too wide for the gripper", 0) == 0;
   })) << "across the whole bowl the jaws cannot open wide enough";
 }
+
+namespace {
+
+GripperModel withCup() {
+  GripperModel g;
+  g.suction.diameter = 0.030;
+  return g;
+}
+
+// The upper half of a cylinder lying along x, as the camera sees it from above.
+Segment lyingCylinder(double radius, double length) {
+  Segment s;
+  s.class_id = 2;
+  s.class_name = "can";
+  for (double x = -0.5 * length; x <= 0.5 * length + 1e-9; x += 0.003)
+    for (double a = -1.4; a <= 1.4 + 1e-9; a += 0.003 / radius) {
+      s.points.emplace_back(static_cast<float>(x), static_cast<float>(radius * std::sin(a)),
+                            static_cast<float>(radius + radius * std::cos(a)));
+      s.normals.emplace_back(0.f, static_cast<float>(std::sin(a)), static_cast<float>(std::cos(a)));
+    }
+  s.centroid = Eigen::Vector3d(0, 0, 1.6 * radius);
+  s.top = Eigen::Vector3d(0, 0, 2 * radius);
+  return s;
+}
+
+// A box segment whose seen face is turned `tilt` about world x.
+Segment tiltedFace(double tilt) {
+  Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.10, 0, 0.05);
+  const Eigen::AngleAxisd turn(tilt, Eigen::Vector3d::UnitX());
+  for (auto& p : s.points) p = (turn * (p.cast<double>() - Eigen::Vector3d(0, 0, 0.05)) + Eigen::Vector3d(0, 0, 0.08)).cast<float>();
+  for (auto& n : s.normals) n = (turn * n.cast<double>()).cast<float>();
+  s.centroid = Eigen::Vector3d(0, 0, 0.08);
+  s.top = s.centroid;
+  s.full_box = OrientedBox{};
+  return s;
+}
+
+}  // namespace
+
+TEST(GraspEstimator, TheSuctionCupTakesAFaceTooWideForTheJaws) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05);
+  const auto candidates = GraspEstimator(withCup()).estimate(s, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_EQ(best->tool, Tool::Suction);
+  EXPECT_NEAR(best->pose.translation().z(), 0.05, 1e-4);  // the lip on the face
+  EXPECT_NEAR(best->pose.linear().col(2).dot(-Eigen::Vector3d::UnitZ()), 1.0, 1e-6);
+  EXPECT_EQ(best->opening, 0);
+  // Kept apart: no two suction candidates within a cup's radius.
+  for (const auto& a : candidates)
+    for (const auto& b : candidates)
+      if (&a != &b && a.feasible && b.feasible)
+        EXPECT_GE((a.pose.translation() - b.pose.translation()).norm(), 0.015 - 1e-9);
+  // Without a cup only the jaws' rejections remain.
+  const auto jaws_only = GraspEstimator().estimate(s, 0, nullptr);
+  EXPECT_EQ(bestGrasp(jaws_only), nullptr);
+}
+
+TEST(GraspEstimator, TheJawsComeFirstWhereBothCanTakeIt) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
+  const auto candidates = GraspEstimator(withCup()).estimate(s, 0, nullptr);
+  ASSERT_NE(bestGrasp(candidates), nullptr);
+  EXPECT_EQ(bestGrasp(candidates)->tool, Tool::Jaws);
+  EXPECT_TRUE(std::any_of(candidates.begin(), candidates.end(),
+                          [](const GraspCandidate& c) { return c.feasible && c.tool == Tool::Suction; }));
+}
+
+TEST(GraspEstimator, NoSuctionOnACansCurvedSide) {
+  const auto candidates = GraspEstimator(withCup()).estimate(lyingCylinder(0.033, 0.12), 0, nullptr);
+  bool no_seal = false;  // near the top; the flanks are too steep besides
+  for (const auto& c : candidates)
+    if (c.tool == Tool::Suction) {
+      EXPECT_FALSE(c.feasible);
+      no_seal |= startsWith(c.rejection, "no seal: the surface leaves the lip by");
+    }
+  EXPECT_TRUE(no_seal);
+  // Its jaws grasp is still there: 66 mm across.
+  ASSERT_NE(bestGrasp(candidates), nullptr);
+  EXPECT_EQ(bestGrasp(candidates)->tool, Tool::Jaws);
+}
+
+TEST(GraspEstimator, TheCupComesInAlongATiltedFacesNormalUpToItsLimit) {
+  const GraspEstimator estimator(withCup());
+  const auto at30 = estimator.estimate(tiltedFace(0.5236), 0, nullptr);
+  const GraspCandidate* best = nullptr;
+  for (const auto& c : at30)
+    if (c.feasible && c.tool == Tool::Suction && !best) best = &c;
+  ASSERT_NE(best, nullptr) << rejectionSummary(at30);
+  const Eigen::Vector3d normal = Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(best->pose.linear().col(2).dot(-normal), 1.0, 1e-4);
+  const auto at70 = estimator.estimate(tiltedFace(1.2217), 0, nullptr);
+  for (const auto& c : at70)
+    if (c.tool == Tool::Suction) {
+      EXPECT_FALSE(c.feasible);
+      EXPECT_TRUE(startsWith(c.rejection, "too steep for suction: the face turns 70 deg")) << c.rejection;
+    }
+}
+
+TEST(GraspEstimator, ANeighbourOverTheFaceBlocksTheCupThere) {
+  Segments segs{boxSegment(1, "wide", {0, 0}, 0.13, 0.10, 0, 0.05), boxSegment(2, "post", {0, 0}, 0.02, 0.02, 0.05, 0.12)};
+  hideUnder(segs[0], segs[1]);
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const auto candidates = GraspEstimator(withCup()).estimate(segs[0], 0, &occ);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_EQ(best->tool, Tool::Suction);
+  // The cup and the hand behind it stay clear of the post.
+  for (const OrientedBox& box : withCup().boxes(best->pose, 0, Tool::Suction)) EXPECT_FALSE(occ.blocked(box, 0));
+}

@@ -19,7 +19,7 @@ double length(const yaml::Field& f, const std::string& key, double fallback, boo
 
 GripperModel loadGripperConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force"});
+  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force", "suction"});
   GripperModel g;
   g.max_opening = length(root, "max_opening", g.max_opening);
   if (root.has("finger")) {
@@ -40,6 +40,20 @@ GripperModel loadGripperConfig(const std::string& path) {
   g.max_push_force = root.getDouble("max_push_force", g.max_push_force);
   if (!(g.max_push_force > 0) || g.max_push_force > 1000)
     root["max_push_force"].fail("must be > 0 and <= 1000 (newtons), got " + root["max_push_force"].node().Scalar());
+  if (root.has("suction")) {
+    const yaml::Field c = root["suction"];
+    c.requireMapWith({"diameter", "reach", "flatness", "max_tilt_deg", "lip_sectors"});
+    SuctionCup& cup = g.suction;
+    cup.diameter = length(c, "diameter", 0.0, true);
+    cup.reach = length(c, "reach", cup.reach);
+    cup.flatness = length(c, "flatness", cup.flatness);
+    const double tilt = c.getDouble("max_tilt_deg", cup.max_tilt * 180 / 3.14159265358979323846);
+    if (!(tilt >= 0 && tilt <= 90)) c["max_tilt_deg"].fail("must be 0..90 (degrees from straight down), got " + c["max_tilt_deg"].node().Scalar());
+    cup.max_tilt = tilt * 3.14159265358979323846 / 180;
+    const long sectors = c.getInt("lip_sectors", cup.lip_sectors);
+    if (sectors < 3 || sectors > 64) c["lip_sectors"].fail("must be 3..64, got " + c["lip_sectors"].node().Scalar());
+    cup.lip_sectors = static_cast<int>(sectors);
+  }
   return g;
 }
 

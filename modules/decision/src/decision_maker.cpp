@@ -147,9 +147,10 @@ Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& se
     auto candidates = candidatesOf(segments, d.target, occupancy, nullptr);
     if (const GraspCandidate* best = bestGrasp(candidates)) {
       d.action.kind = ActionKind::Grasp;
-      d.action.grasp = {d.target, best->pose, best->opening, {}};
-      d.action.reason = "nothing blocks the target: grasp it (score " + text::num("%.2f", best->score) + ", opening " +
-                        text::num("%.3f", best->opening) + " m)";
+      d.action.grasp = {d.target, best->pose, best->opening, {}, best->tool};
+      d.action.reason = "nothing blocks the target: grasp it (score " + text::num("%.2f", best->score) +
+                        (best->tool == Tool::Suction ? std::string(", by suction)")
+                                                     : ", opening " + text::num("%.3f", best->opening) + " m)");
       d.action.grasp.candidates = std::move(candidates);
     } else {
       d.action.reason = "nothing blocks the target but there is no grasp for it: " + rejectionSummary(candidates);
@@ -178,7 +179,7 @@ Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& se
     const int steps = relation.stepsToTarget(b);
     d.next_object = b;
     d.action.kind = ActionKind::Grasp;
-    d.action.grasp = {b, best->pose, best->opening, {}};
+    d.action.grasp = {b, best->pose, best->opening, {}, best->tool};
     d.action.reason = text::segment(segments, b) + " blocks the target " +
                       (steps == 1 ? std::string("directly") : "through " + std::to_string(steps - 1) + " other(s)") +
                       " and nothing blocks it; " +
@@ -186,7 +187,8 @@ Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& se
                                     text::num("%.3f", topHeight(segments[b])) + " m, hides " +
                                     std::to_string(relation.occludedTargetPx(b)) + " target px"
                               : "the preferred ones have no grasp") +
-                      "; grasp score " + text::num("%.2f", best->score);
+                      "; grasp score " + text::num("%.2f", best->score) +
+                      (best->tool == Tool::Suction ? " by suction" : "");
     d.action.grasp.candidates = std::move(candidates);
     return d;
   }
@@ -253,12 +255,13 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     d.next_object = c.segment;
     d.target = c.toward;
     d.action.kind = ActionKind::Grasp;
-    d.action.grasp = {c.segment, best->pose, best->opening, {}};
+    d.action.grasp = {c.segment, best->pose, best->opening, {}, best->tool};
     d.action.reason = (is_target ? "the target" : text::segment(segments, c.segment)) + " is free with probability " +
                       text::num("%.2f", c.free) +
                       (is_target ? std::string() : " and blocks the target with " + text::num("%.2f", c.useful)) +
                       (k == 0 ? ": the most likely pick" : ": the more likely picks have no grasp") + "; grasp score " +
-                      text::num("%.2f", best->score) + (on_shape ? ", planned on its fitted shape" : "");
+                      text::num("%.2f", best->score) + (best->tool == Tool::Suction ? " by suction" : "") +
+                      (on_shape ? ", planned on its fitted shape" : "");
     d.action.grasp.candidates = std::move(candidates);
     break;
   }

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "footprint.h"
+#include "suction_grasps.h"
 #include "text.h"
 
 namespace pilepick {
@@ -246,9 +247,12 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
       }
     }
   }
+  for (GraspCandidate& c : suctionCandidates(s, index, occupancy, gripper_, bin_, params_)) out.push_back(std::move(c));
   std::stable_sort(out.begin(), out.end(), [](const GraspCandidate& x, const GraspCandidate& y) {
     if (x.feasible != y.feasible) return x.feasible;
-    return x.feasible && x.score > y.score;
+    if (!x.feasible) return false;
+    if (x.tool != y.tool) return x.tool == Tool::Jaws;
+    return x.score > y.score;
   });
   return out;
 }

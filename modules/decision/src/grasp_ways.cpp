@@ -12,13 +12,18 @@ GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, cons
   w.in_way.assign(n, std::vector<double>(n, 0.0));
   for (int i = 0; i < n; ++i) {
     const std::vector<GraspCandidate>& candidates = w.candidates[i] = grasps.estimate(segments[i], i, &occupancy);
+    // The judges weigh what the jaws meet: the suction cup finds a way past neighbours that
+    // says little of which lies on which.
+    int jaws = 0;
     for (const GraspCandidate& c : candidates) {
+      if (c.tool != Tool::Jaws) continue;
+      ++jaws;
       w.graspable[i] |= c.feasible;
       for (const int j : c.colliders)
         if (j >= 0 && j < n && j != i) w.in_way[i][j] += 1;
     }
-    if (!candidates.empty())
-      for (double& v : w.in_way[i]) v /= static_cast<double>(candidates.size());
+    if (jaws > 0)
+      for (double& v : w.in_way[i]) v /= static_cast<double>(jaws);
   }
   return w;
 }

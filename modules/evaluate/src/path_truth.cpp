@@ -88,8 +88,7 @@ PathTruth checkPathOnTruth(const Path& path, const GripperModel& gripper, int gr
       Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
       tcp.translation() = p0 + u * (p1 - p0);
       tcp.linear() = q0.slerp(u, q1).toRotationMatrix();
-      const std::vector<OrientedBox> boxes{gripper.palmBox(tcp), gripper.fingerBox(tcp, to.opening, +1),
-                                           gripper.fingerBox(tcp, to.opening, -1)};
+      const std::vector<OrientedBox> boxes = gripper.boxes(tcp, to.opening, sweep ? Tool::Jaws : path.tool);
       // Carried to the drop-off, the true object may not meet a fixture either (on the lift
       // it rises along the walls it lay against).
       if (to.holding && to.kind == WaypointKind::Transfer && !truth.touches) {

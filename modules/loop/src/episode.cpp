@@ -61,6 +61,7 @@ bool outOfBin(const SceneObject& o, const Bin& bin) {
 GraspCandidate executedGrasp(const Path& path) {
   GraspCandidate g;
   g.segment = path.segment;
+  g.tool = path.tool;
   for (const Waypoint& w : path.waypoints)
     if (w.kind == WaypointKind::Approach) {
       g.pose = w.pose;

@@ -65,10 +65,6 @@ void aabbOf(const OrientedBox& box, double margin, btVector3& lo, btVector3& hi)
   hi = bt(Eigen::Vector3d(box.center + half));
 }
 
-std::array<OrientedBox, 3> gripperBoxes(const GripperModel& g, const Eigen::Isometry3d& tcp, double opening) {
-  return {g.palmBox(tcp), g.fingerBox(tcp, opening, +1), g.fingerBox(tcp, opening, -1)};
-}
-
 // A stopped sweep's tool rises at this speed (m/s), the contact speed of configs/planner.yaml.
 constexpr double kRetreatSpeed = 0.05;
 
@@ -112,7 +108,9 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   solver.m_numIterations = kExecutionIterations;
   // Nothing is woken: a settled pile sleeps, and Bullet wakes what the gripper (always
   // active) touches; waking everything would let a pile's slow creep count as disturbance.
-  for (const OrientedBox& box : gripperBoxes(gripper, w.front().pose, w.front().opening)) {
+  // A sweep pushes with the closed jaws; a grasp brings the tool its path was planned for.
+  const Tool tool = path.action == ActionKind::Grasp ? path.tool : Tool::Jaws;
+  for (const OrientedBox& box : gripper.boxes(w.front().pose, w.front().opening, tool)) {
     parts.push_back(std::make_unique<KinematicBox>(box, m.config.friction));
     m.world->addRigidBody(&parts.back()->body);
   }
@@ -128,7 +126,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   Eigen::Isometry3d at = w.front().pose;
   double at_opening = w.front().opening;
   // No movable body awake, and none within kNearBody of the gripper or what it holds.
-  const auto quiet = [&](const std::array<OrientedBox, 3>& boxes, const btRigidBody* holding, const Eigen::Isometry3d& held_pose) {
+  const auto quiet = [&](const std::vector<OrientedBox>& boxes, const btRigidBody* holding, const Eigen::Isometry3d& held_pose) {
     std::vector<std::pair<btVector3, btVector3>> tool;
     for (const OrientedBox& box : boxes) {
       btVector3 lo, hi;
@@ -164,7 +162,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       double opening = (1 - s) * from_opening + s * to_opening;
       widest = std::max(widest, opening);
       if (!closes) opening = widest;
-      const std::array<OrientedBox, 3> boxes = gripperBoxes(gripper, tcp, opening);
+      const std::vector<OrientedBox> boxes = gripper.boxes(tcp, opening, tool);
       // A gripper far from a pile at rest moves nothing: it is put where it goes without a
       // step, which is most of a path's time and changes no body.
       if (!guarded && quiet(boxes, held, held ? tcp * tool_T_held : Eigen::Isometry3d::Identity())) {

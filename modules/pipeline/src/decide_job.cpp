@@ -81,7 +81,9 @@ std::string headline(const Decision& d, const Segments& segments) {
   const Action& a = d.action;
   if (a.kind == ActionKind::Grasp) {
     const int s = a.grasp.segment;
-    std::string line = "next: grasp " + name(segments, s) + ", jaws " + std::to_string(std::lround(a.grasp.opening * 1000)) + " mm";
+    std::string line = "next: grasp " + name(segments, s) +
+                       (a.grasp.tool == Tool::Suction ? std::string(" by suction")
+                                                      : ", jaws " + std::to_string(std::lround(a.grasp.opening * 1000)) + " mm");
     if (s != d.target) line += " (it blocks the " + d.target_class_name + ")";
     return line;
   }
@@ -111,12 +113,12 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   json action = {{"kind", toString(a.kind)}, {"reason", a.reason}};
   if (a.kind == ActionKind::Grasp) {
     for (const auto& c : a.grasp.candidates)
-      candidates.push_back({{"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
+      candidates.push_back({{"tool", toString(c.tool)}, {"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
                             {"depth", number(c.depth)}, {"angle", number(c.angle)}, {"score", number(c.score)},
                             {"feasible", c.feasible}, {"rejection", c.rejection},
                             {"on_fitted_shapes", c.on_fitted_shapes}});
     action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},
-                       {"pose", poseJson(a.grasp.pose)}, {"opening", number(a.grasp.opening)}, {"candidates", candidates}};
+                       {"tool", toString(a.grasp.tool)}, {"pose", poseJson(a.grasp.pose)}, {"opening", number(a.grasp.opening)}, {"candidates", candidates}};
   } else if (a.kind == ActionKind::Sweep) {
     action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", number(a.sweep.height)},
                        {"direction", vec(a.sweep.direction)}};

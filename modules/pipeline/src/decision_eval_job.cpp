@@ -276,7 +276,9 @@ std::string pileLine(int index, const std::string& segmenter, const Pile& pile, 
             {"touches", score.path.found ? nlohmann::json(score.truth.what) : nlohmann::json(nullptr)}};
   return nlohmann::json({{"pile", index}, {"segmenter", segmenter}, {"target", pile.target},
                          {"target_visible", t.target_visible == 1}, {"found", t.found_visible == 1},
-                         {"action", toString(d.action.kind)}, {"next_object", nameOf(d.next_object)},
+                         {"action", toString(d.action.kind)},
+                         {"tool", d.action.kind == ActionKind::Grasp ? nlohmann::json(toString(d.action.grasp.tool)) : nlohmann::json(nullptr)},
+                         {"next_object", nameOf(d.next_object)},
                          {"correct", t.correct_pick == 1}, {"grasp_holds", t.grasps ? nlohmann::json(t.valid_top3 == 1) : nlohmann::json(nullptr)},
                          {"order", order}, {"order_exact", t.ltd_scored ? nlohmann::json(t.ltd_exact == 1) : nlohmann::json(nullptr)},
                          {"reason", d.action.reason}, {"truth", truth}, {"edges", edges}, {"grasp_failures", score.grasp_failures},
@@ -328,7 +330,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     if (file == "none") cfg.blocking_models.erase(segmenter);
     else cfg.blocking_models[segmenter] = file;
   }
-  const GripperModel gripper = loadGripperConfig(dataFile("configs/gripper.yaml"));
+  const GripperModel gripper = loadGripperConfig(dataFile(cfg.gripper));
   const PlannerSettings planner = loadPlannerConfig(dataFile("configs/planner.yaml"), plannerNames());
   std::unique_ptr<NetSegmenter> net;
   PerceiveJob job;

@@ -70,6 +70,12 @@ PlanFile readPlanFile(const std::string& file) {
   p.found = flag(r, j, "found", "");
   p.action = actionOf(r, text(r, j, "action", ""));
   p.segment = static_cast<int>(r.number(j, "segment", ""));
+  if (j.contains("tool")) {
+    const std::string tool = text(r, j, "tool", "");
+    if (tool != toString(Tool::Jaws) && tool != toString(Tool::Suction))
+      throw InputError(file, "tool", "\"" + tool + "\" is not a tool (jaws, suction)");
+    p.tool = tool == toString(Tool::Suction) ? Tool::Suction : Tool::Jaws;
+  }
   if (j.contains("class") && j["class"].is_string()) out.class_name = j["class"].get<std::string>();
   if (j.contains("reason") && j["reason"].is_string()) p.reason = j["reason"].get<std::string>();
   const json& waypoints = arrayAt(r, j, "waypoints", "");
@@ -106,6 +112,11 @@ PlanFile readPlanFile(const std::string& file) {
       *value = r.number(g, key, "gripper.");
       if (*value < 0 || *value > 10) throw InputError(file, std::string("gripper.") + key, "must be 0..10 m");
     }
+    for (auto [key, value] : {std::pair{"suction_diameter", &m.suction.diameter}, {"suction_reach", &m.suction.reach}})
+      if (g.contains(key)) {
+        *value = r.number(g, key, "gripper.");
+        if (*value < 0 || *value > 1) throw InputError(file, std::string("gripper.") + key, "must be 0..1 m");
+      }
   }
   if (j.contains("occupancy_resolution")) out.resolution = r.number(j, "occupancy_resolution", "");
   if (j.contains("occupancy_occupied_voxels")) {

@@ -89,6 +89,7 @@ std::string encodePlanJson(const Path& path, const DecidedView& view, const Plan
   j["found"] = path.found;
   j["action"] = toString(path.action);
   j["segment"] = path.segment;
+  if (path.action == ActionKind::Grasp) j["tool"] = toString(path.tool);
   if (path.segment >= 0 && path.segment < static_cast<int>(view.segments.size()))
     j["class"] = view.segments[path.segment].class_name;
   j["reason"] = path.reason;
@@ -119,7 +120,8 @@ std::string encodePlanJson(const Path& path, const DecidedView& view, const Plan
   j["gripper"] = {{"max_opening", number(g.max_opening)},         {"finger_width", number(g.finger_width)},
                   {"finger_thickness", number(g.finger_thickness)}, {"finger_length", number(g.finger_length)},
                   {"palm_width", number(g.palm_width)},           {"palm_depth", number(g.palm_depth)},
-                  {"palm_height", number(g.palm_height)},         {"approach_clearance", number(g.approach_clearance)}};
+                  {"palm_height", number(g.palm_height)},         {"approach_clearance", number(g.approach_clearance)},
+                  {"suction_diameter", number(g.suction.diameter)}, {"suction_reach", number(g.suction.reach)}};
   j["planner"] = {{"name", settings.planner},
                   {"seed", settings.seed},
                   {"time_limit", number(settings.time_limit)},

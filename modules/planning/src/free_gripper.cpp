@@ -33,16 +33,16 @@ std::optional<Configuration> FreeGripper::configurationFor(const Eigen::Isometry
   return Configuration{p.x(), p.y(), p.z(), r.w(), r.x(), r.y(), r.z()};
 }
 
-std::vector<OrientedBox> FreeGripper::collisionBoxes(const Configuration& q, double opening) const {
-  const Eigen::Isometry3d tcp = toolPose(q);
-  return {gripper_.palmBox(tcp), gripper_.fingerBox(tcp, opening, +1), gripper_.fingerBox(tcp, opening, -1)};
+std::vector<OrientedBox> FreeGripper::collisionBoxes(const Configuration& q, double opening, Tool tool) const {
+  return gripper_.boxes(toolPose(q), opening, tool);
 }
 
 double FreeGripper::reach() const {
   const GripperModel& g = gripper_;
   const double half_x = 0.5 * g.footprintWidth(g.max_opening);
   const double half_y = 0.5 * std::max(g.palm_depth, g.finger_width);
-  return std::sqrt(half_x * half_x + half_y * half_y + std::pow(g.finger_length + g.palm_height, 2));
+  const double cup = g.suction.present() ? g.suction.reach : 0.0;
+  return std::sqrt(half_x * half_x + half_y * half_y + std::pow(g.finger_length + g.palm_height + cup, 2));
 }
 
 }  // namespace pilepick

@@ -94,10 +94,11 @@ public:
       : robot_(robot), world_(world), scene_(scene), settings_(settings) {}
 
   double opening = 0;
+  Tool tool = Tool::Jaws;
   const OrientedBox* held = nullptr;  // tool frame
 
   std::vector<OrientedBox> boxesAt(const Configuration& q) const {
-    std::vector<OrientedBox> boxes = robot_.collisionBoxes(q, opening);
+    std::vector<OrientedBox> boxes = robot_.collisionBoxes(q, opening, tool);
     if (held) {
       const Eigen::Isometry3d tcp = robot_.toolPose(q);
       boxes.push_back(held->movedBy(tcp));
@@ -146,7 +147,7 @@ public:
         problem = "the lifted pose lies outside the robot's workspace";
         break;
       }
-      const std::vector<OrientedBox> gripper = robot_.collisionBoxes(*next, opening);
+      const std::vector<OrientedBox> gripper = robot_.collisionBoxes(*next, opening, tool);
       const OrientedBox slab = liftSlab(at_grasp, pose.translation() - start.translation());
       if (world_.collides(gripper, Obstacles::AllButTarget, settings_.contact_padding, /*voxel_centres=*/true)) {
         problem = "going up the gripper meets " +
@@ -299,12 +300,18 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
       const GraspCandidate& c = candidates[ci];
       Path p = path;
       p.segment = g.segment;
+      p.tool = c.tool;
       p.held_box = held.movedBy(c.pose.inverse());
       tries.push_back(p);
       Path& t = tries.back();
-      attempt.opening = c.opening;
+      attempt.opening = c.tool == Tool::Suction ? 0.0 : c.opening;
+      attempt.tool = c.tool;
       attempt.held = nullptr;
-      if (c.opening > gripper_.max_opening + 1e-9) {
+      if (c.tool == Tool::Suction && !gripper_.suction.present()) {
+        t.reason = "no suction cup: the grasp needs one and the hand has none";
+        continue;
+      }
+      if (c.tool == Tool::Jaws && c.opening > gripper_.max_opening + 1e-9) {
         t.reason = "the opening is too small: the grasp needs " + millimetres(c.opening) + ", the jaws open " +
                    millimetres(gripper_.max_opening);
         continue;
@@ -334,8 +341,8 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
                                               : "the approach column is blocked: the fingers meet " + joined(who);
         continue;
       }
-      // Jaws closed on the object: it travels with the tool from here on.
-      const double closed = std::clamp(c.width, 0.0, c.opening);
+      // Jaws closed on the object (or the cup sealed on it): it travels with the tool from here on.
+      const double closed = c.tool == Tool::Suction ? 0.0 : std::clamp(c.width, 0.0, c.opening);
       attempt.opening = closed;
       attempt.held = &t.held_box;
       // Up until the object's lowest point clears the pile by 2 cm, and at least to
@@ -361,13 +368,13 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
         break;
       }
       // The planned motions last: the checks above are cheap and fail first.
-      t.waypoints.push_back({settings_.home, *home, WaypointKind::Start, 0, c.opening, false});
-      attempt.opening = c.opening;
+      const double open = attempt.opening = c.tool == Tool::Suction ? 0.0 : c.opening;
+      t.waypoints.push_back({settings_.home, *home, WaypointKind::Start, 0, open, false});
       attempt.held = nullptr;
       if (!freeMotion(t, *home, *q_pre, Obstacles::All, seedOf(settings_.seed, ci, 0), WaypointKind::Free,
                       "from home to the pre-grasp"))
         continue;
-      t.waypoints.push_back({c.pose, *q_grasp, WaypointKind::Approach, 0, c.opening, false});
+      t.waypoints.push_back({c.pose, *q_grasp, WaypointKind::Approach, 0, open, false});
       t.waypoints.push_back({robot_.toolPose(*q_lift), *q_lift, WaypointKind::Lift, 0, closed, true});
       attempt.opening = closed;
       attempt.held = &t.held_box;
@@ -459,7 +466,8 @@ bool MotionPlanner::benchmarkFreeMotion(const Action& action, const PlanningScen
   Attempt attempt(robot_, world, scene, settings_);
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
   if (grasp) {
-    attempt.opening = action.grasp.opening;
+    attempt.opening = action.grasp.tool == Tool::Suction ? 0.0 : action.grasp.opening;
+    attempt.tool = action.grasp.tool;
     goal = action.grasp.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
   } else {
     goal = sweepPose(action.sweep);

@@ -31,9 +31,9 @@ std::string PathValidator::check(const Path& path) const {
       Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
       tcp.translation() = p0 + u * (p1 - p0);
       tcp.linear() = q0.slerp(u, q1).toRotationMatrix();
-      std::vector<std::pair<const char*, OrientedBox>> parts{{"palm", gripper_.palmBox(tcp)},
-                                                             {"finger +x", gripper_.fingerBox(tcp, to.opening, +1)},
-                                                             {"finger -x", gripper_.fingerBox(tcp, to.opening, -1)}};
+      std::vector<std::pair<const char*, OrientedBox>> parts;
+      for (const GripperModel::Part& part : gripper_.parts(tcp, to.opening, sweep ? Tool::Jaws : path.tool))
+        parts.push_back({part.name, part.box});
       if (to.holding) {
         // Lifted, the object is tested where it goes: above its own top when the lift began
         // (where it lay, it touches its support and neighbours).

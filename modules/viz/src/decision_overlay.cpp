@@ -29,7 +29,15 @@ Image<std::uint8_t> drawDecision(const Image<std::uint8_t>& rgb, const std::vect
                 cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   const Action& a = decision.action;
-  if (a.kind == ActionKind::Grasp) {
+  if (a.kind == ActionKind::Grasp && a.grasp.tool == Tool::Suction) {
+    const cv::Scalar green(60, 255, 60);
+    drawBox(img, camera, gripper.cupBox(a.grasp.pose), green);
+    cv::Point c;
+    if (project(camera, a.grasp.pose.translation(), c)) {
+      cv::circle(img, c, 4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+      cv::circle(img, c, 4, green, 1, cv::LINE_AA);
+    }
+  } else if (a.kind == ActionKind::Grasp) {
     const cv::Scalar green(60, 255, 60);
     for (int side : {-1, 1}) drawBox(img, camera, gripper.fingerBox(a.grasp.pose, a.grasp.opening, side), green);
     cv::Point p0, p1;

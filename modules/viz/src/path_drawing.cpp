@@ -27,8 +27,8 @@ constexpr float kTrackRadius = 0.002f;  // m
 // The held object in the world at a waypoint (the path keeps it in the tool frame).
 OrientedBox heldAt(const Path& path, const Waypoint& w) { return path.held_box.movedBy(w.pose); }
 
-std::vector<OrientedBox> gripperAt(const GripperModel& g, const Waypoint& w) {
-  return {g.palmBox(w.pose), g.fingerBox(w.pose, w.opening, +1), g.fingerBox(w.pose, w.opening, -1)};
+std::vector<OrientedBox> gripperAt(const GripperModel& g, const Path& path, const Waypoint& w) {
+  return g.boxes(w.pose, w.opening, path.action == ActionKind::Grasp ? path.tool : Tool::Jaws);
 }
 
 std::string headline(const Path& path) {
@@ -58,7 +58,7 @@ Image<std::uint8_t> drawPath(const Image<std::uint8_t>& rgb, const CameraModel& 
   }
   for (std::size_t k = 1; k < path.waypoints.size(); ++k) {
     const Waypoint& w = path.waypoints[k];
-    for (const OrientedBox& box : gripperAt(gripper, w)) drawing::drawBox(img, camera, box, scalar(colourOf(w.kind)));
+    for (const OrientedBox& box : gripperAt(gripper, path, w)) drawing::drawBox(img, camera, box, scalar(colourOf(w.kind)));
     if (w.holding && w.kind == WaypointKind::Lift) drawing::drawBox(img, camera, heldAt(path, w), scalar(kHeld));
   }
   drawing::text(img, headline(path).substr(0, 110), cv::Point(8, 20), 0.5);
@@ -70,7 +70,7 @@ ViewLayer pathLayer(const Path& path, const GripperModel& gripper) {
   layer.name = "path";
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
     const Waypoint& w = path.waypoints[k];
-    for (const OrientedBox& b : gripperAt(gripper, w)) layer.boxes.push_back({b, colourOf(w.kind)});
+    for (const OrientedBox& b : gripperAt(gripper, path, w)) layer.boxes.push_back({b, colourOf(w.kind)});
     if (w.holding) layer.boxes.push_back({heldAt(path, w), kHeld});
     if (k == 0) continue;
     const Eigen::Vector3d a = path.waypoints[k - 1].pose.translation(), b = w.pose.translation();

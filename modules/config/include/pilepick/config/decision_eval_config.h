@@ -27,6 +27,7 @@ struct DecisionEvalConfig {
   double camera_max_tilt_deg = 0;
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the data folder); empty: perception's (kPerceptionModel)
+  std::string gripper = "configs/gripper.yaml";  ///< the hand whose grasps are scored (relative paths: to the data folder)
   // Perception's settings for this run: each one unset takes perception's default
   // (PerceiveJob), which is stated there alone.
   std::optional<double> score_threshold;  ///< the lowest detection score kept

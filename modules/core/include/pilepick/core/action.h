@@ -8,20 +8,24 @@
 
 #include <Eigen/Geometry>
 
+#include "pilepick/core/tool.h"
+
 namespace pilepick {
 
-/// \brief One top-down parallel-jaw grasp considered for a segment, kept whether it was
-/// accepted or not so a person can see why the chosen one won.
+/// \brief One grasp considered for a segment, kept whether it was accepted or not so a
+/// person can see why the chosen one won: the jaws from above, or the suction cup along a
+/// face's normal.
 struct GraspCandidate {
   int segment = -1;              ///< segment index it grasps
+  Tool tool = Tool::Jaws;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_T_tcp (see GripperModel)
-  double opening = 0;            ///< jaw opening to command: width + margin (m)
-  double width = 0;              ///< measured width of the object between the jaws (m)
+  double opening = 0;            ///< jaw opening to command: width + margin (m); 0 for suction
+  double width = 0;              ///< measured width of the object between the jaws (m); suction: the cup's
   double depth = 0;              ///< how far the fingertips reach below the local top (m)
   double angle = 0;              ///< closing axis turned this much from the narrow PCA axis (rad)
   double score = 0;              ///< weighted mean of the four terms below, 0..1; 0 when rejected
-  double width_margin = 0;       ///< 0..1: spare opening, (max_opening - opening) / max_opening
-  double alignment = 0;          ///< 0..1: closing axis across the narrow side
+  double width_margin = 0;       ///< 0..1: spare opening, (max_opening - opening) / max_opening; suction: flatness to spare
+  double alignment = 0;          ///< 0..1: closing axis across the narrow side; suction: approach near vertical
   double clearance = 0;          ///< 0..1: free room around the fingers
   double centrality = 0;         ///< 0..1: closeness to the segment's centroid
   bool feasible = false;         ///< fits the gripper and collides with nothing
@@ -46,6 +50,7 @@ struct GraspAction {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< best candidate's world_T_tcp
   double opening = 0;                                      ///< best candidate's opening (m)
   std::vector<GraspCandidate> candidates;                  ///< all, feasible first, best first
+  Tool tool = Tool::Jaws;                                  ///< best candidate's tool
 };
 
 /// \brief Push through the pile with the closed gripper along a straight line.

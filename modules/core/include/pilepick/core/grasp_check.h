@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// \brief Whether a parallel-jaw grasp closes on an object's shape and hits nothing else:
+/// \brief Whether a grasp (jaws or suction cup) holds on an object's shape and hits nothing else:
 /// the simulator's truth scores grasps with it on the true meshes, the decision-maker on
 /// the fitted ones.
 #include <string>
@@ -14,11 +14,11 @@ namespace pilepick {
 
 /// \brief The verdict on one grasp against a set of shapes.
 struct GraspCheck {
-  bool closes = false;        ///< the grasped object lies between the jaws and fits the opening
+  bool closes = false;        ///< the object lies between the jaws and fits the opening; suction: the lip seals
   bool collides = false;      ///< a finger (at the opening) or the palm hits something
   std::string reason;         ///< "kind: details" for each failure, "; "-joined; empty when valid
   int colliding_object = -1;  ///< object index hit (may be the grasped one), -2 an obstacle, -1 none
-  int points_between = 0;     ///< surface samples of the grasped object inside the closing region
+  int points_between = 0;     ///< surface samples of the grasped object inside the closing region (suction: under the lip)
   double extent = 0;          ///< the object's width along the closing axis where the jaws sweep (m)
 
   /// \brief The grasp would hold: it closes on the object and hits nothing.
@@ -34,6 +34,12 @@ struct GraspCheck {
 /// when a surface sample of any mesh (the grasped object included) lies in either finger
 /// box at the opening or in the palm box, or when a finger or the palm lies wholly inside
 /// an object. Meshes are sampled about `spacing` apart, only near the gripper.
+///
+/// A suction grasp (`g.tool`) seals when every one of the cup's `lip_sectors` finds the
+/// object's surface under the lip (the outer fifth of its radius) within `flatness` of the
+/// first contact, met within half the cup's reach of the planned lip along its axis; it
+/// collides when, at that contact, another mesh meets the palm, the closed fingers or the
+/// cup, or the grasped object fills the cup or meets the hand.
 /// Throws std::out_of_range when `object` is not an index of `objects`, and
 /// std::invalid_argument when `spacing` <= 0.
 GraspCheck checkGrasp(const GraspCandidate& g, const GripperModel& gripper, int object,

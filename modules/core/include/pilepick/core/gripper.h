@@ -3,12 +3,28 @@
 /// \brief The parallel-jaw gripper as boxes: what grasp estimation checks against the
 /// occupancy and what planning sweeps along a path (configs/gripper.yaml).
 #include <algorithm>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "pilepick/core/oriented_box.h"
+#include "pilepick/core/tool.h"
 
 namespace pilepick {
+
+/// \brief A suction cup on a short stem between the closed fingers, its lip `reach` in front
+/// of the fingertips. It holds where its whole lip lies on a surface flat to `flatness`.
+/// With the suction tool the TCP is the centre of the lip, z along the approach (into the
+/// surface), and the hand (palm, closed fingers) sits `reach` behind it.
+struct SuctionCup {
+  double diameter = 0;           ///< lip diameter (m); 0: the hand has no suction cup
+  double reach = 0.020;          ///< lip in front of the closed fingertips (m)
+  double flatness = 0.0015;      ///< most the surface may leave the lip's plane for a seal (m)
+  double max_tilt = 1.0472;      ///< steepest approach from straight down (rad)
+  int lip_sectors = 12;          ///< the lip is sealed when every sector of it lies on the surface
+
+  bool present() const { return diameter > 0; }
+};
 
 /// \brief A parallel-jaw gripper (reference: about a Franka Hand), in metres.
 ///
@@ -28,6 +44,41 @@ struct GripperModel {
   /// \brief A sweep is a guarded move: it stops where the pile pushes back harder than this
   /// (N), as a force-limited arm does, instead of crushing objects into the wall.
   double max_push_force = 60.0;
+  SuctionCup suction;                ///< the second tool; absent when its diameter is 0
+
+  /// \brief A box of the hand, named for messages.
+  struct Part {
+    const char* name;
+    OrientedBox box;
+  };
+
+  /// \brief Where the hand's own frame is for a tool centre point: the tcp for the jaws, `reach`
+  /// behind the lip for suction.
+  Eigen::Isometry3d handPose(const Eigen::Isometry3d& tcp, Tool tool) const {
+    return tool == Tool::Suction ? tcp * Eigen::Translation3d(0, 0, -suction.reach) : tcp;
+  }
+
+  /// \brief The boxes the hand fills with `tool` at `tcp`: palm and fingers (`opening` apart;
+  /// closed for suction), and for suction the cup and its stem in front of the fingertips.
+  std::vector<Part> parts(const Eigen::Isometry3d& tcp, double opening, Tool tool) const {
+    const Eigen::Isometry3d hand = handPose(tcp, tool);
+    const double jaws = tool == Tool::Suction ? 0.0 : opening;
+    std::vector<Part> out{{"palm", palmBox(hand)}, {"+x finger", fingerBox(hand, jaws, +1)}, {"-x finger", fingerBox(hand, jaws, -1)}};
+    if (tool == Tool::Suction) out.push_back({"suction cup", cupBox(tcp)});
+    return out;
+  }
+
+  /// \brief The boxes of parts(), without their names.
+  std::vector<OrientedBox> boxes(const Eigen::Isometry3d& tcp, double opening, Tool tool) const {
+    std::vector<OrientedBox> out;
+    for (const Part& p : parts(tcp, opening, tool)) out.push_back(p.box);
+    return out;
+  }
+
+  /// \brief The cup and its stem: the lip's square from the lip back to the fingertips.
+  OrientedBox cupBox(const Eigen::Isometry3d& tcp) const {
+    return box(tcp, {0, 0, -0.5 * suction.reach}, {suction.diameter, suction.diameter, suction.reach});
+  }
 
   /// \brief The finger on the +x side (`side` > 0) or the -x side of the closing axis, with
   /// the pads `opening` apart.

@@ -62,6 +62,7 @@ struct Path {
   bool found = false;
   ActionKind action = ActionKind::None;
   int segment = -1;          ///< the grasped segment (grasp only)
+  Tool tool = Tool::Jaws;    ///< what holds it (grasp only); a sweep pushes with the closed jaws
   std::string reason;        ///< "kind: details" when not found
   std::vector<std::string> notes;  ///< what people should know of a found path (a sweep cut short)
   std::vector<Waypoint> waypoints;

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// \brief Top-down parallel-jaw grasps for one segment from its visible points: the jaws
-/// close across the narrow side of the points' footprint, near the top, and every finger,
-/// the palm and the approach column are checked against the occupancy.
+/// \brief Grasps for one segment from its visible points: top-down parallel-jaw grasps that
+/// close across the narrow side of the points' footprint, near the top, and, when the hand
+/// has a suction cup, the cup along the normal of every face patch flat enough to seal.
+/// Every finger, the palm, the cup and the approach column are checked against the occupancy.
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct GraspParams {
   double w_alignment = 0.30;       ///< weight of the alignment term
   double w_clearance = 0.20;       ///< weight of the clearance term
   double w_centrality = 0.25;      ///< weight of the centroid-closeness term
+  int suction_min_points = 20;     ///< seen points within a cup's radius needed to try a patch
+  int suction_max = 6;             ///< suction candidates kept per segment (and as many rejected)
 };
 
 /// \brief Makes, checks and ranks the grasp candidates of a segment.
@@ -53,6 +56,10 @@ struct GraspParams {
 /// collision, or an occupied-or-unknown finger, palm or approach column (the object's own
 /// voxels ignored). Feasible ones are scored by width margin, alignment, clearance and
 /// centrality, each 0..1.
+///
+/// With a suction cup (GripperModel::suction), suction candidates follow (suctionCandidates):
+/// feasible jaws first, then feasible suction, then the rejected of both, so the cup takes
+/// what the jaws cannot.
 class GraspEstimator {
 public:
   /// \brief Uses `gripper` for geometry and `bin` for the floor and walls.

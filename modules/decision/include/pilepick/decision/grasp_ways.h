@@ -15,8 +15,8 @@ class GraspEstimator;
 /// \brief Per segment, from its grasp candidates.
 struct GraspWays {
   std::vector<std::vector<GraspCandidate>> candidates;  ///< [i]: GraspEstimator::estimate of i, kept for the decision
-  std::vector<char> graspable;              ///< [i]: i has a feasible candidate
-  std::vector<std::vector<double>> in_way;  ///< [i][j]: share of i's candidates that j is in the way of
+  std::vector<char> graspable;              ///< [i]: i has a feasible jaw candidate
+  std::vector<std::vector<double>> in_way;  ///< [i][j]: share of i's jaw candidates that j is in the way of
 };
 
 /// \brief GraspWays of every segment of `segments`, with `grasps` against `occupancy`.

@@ -20,8 +20,8 @@ public:
   Eigen::Isometry3d toolPose(const Configuration& q) const override;
   std::optional<Configuration> configurationFor(const Eigen::Isometry3d& tool,
                                                 const Configuration* near = nullptr) const override;
-  /// \brief Palm and the two fingers (GripperModel's boxes).
-  std::vector<OrientedBox> collisionBoxes(const Configuration& q, double opening) const override;
+  /// \brief Palm, the two fingers and, for suction, the cup (GripperModel's boxes).
+  std::vector<OrientedBox> collisionBoxes(const Configuration& q, double opening, Tool tool) const override;
   double reach() const override;
 
   /// \brief The gripper's sizes.

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "pilepick/core/oriented_box.h"
+#include "pilepick/core/tool.h"
 
 namespace pilepick {
 
@@ -42,8 +43,9 @@ public:
   virtual std::optional<Configuration> configurationFor(const Eigen::Isometry3d& tool,
                                                         const Configuration* near = nullptr) const = 0;
 
-  /// \brief The boxes the robot fills at `q`, its jaws `opening` apart (world frame).
-  virtual std::vector<OrientedBox> collisionBoxes(const Configuration& q, double opening) const = 0;
+  /// \brief The boxes the robot fills at `q` holding `tool` ready, its jaws `opening` apart
+  /// (world frame).
+  virtual std::vector<OrientedBox> collisionBoxes(const Configuration& q, double opening, Tool tool) const = 0;
 
   /// \brief The farthest any point of the robot lies from the tool centre point (m): how far
   /// a turn of one radian moves it, which sets how finely rotations are checked.
