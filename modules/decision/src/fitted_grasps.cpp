@@ -23,6 +23,14 @@ void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates,
     if (!c.feasible) continue;
     const GraspCheck check = checkGrasp(c, gripper, segment, shapes, {});
     c.on_fitted_shapes = check.valid() ? "holds" : check.reason;
+    // The cup is the fallback tool and its seal hangs on the surface's curvature, which the
+    // seen points show less surely than the class's shape does: a seal the shape refuses is
+    // not tried.
+    if (c.tool == Tool::Suction && !check.closes) {
+      c.feasible = false;
+      c.score = 0;
+      c.rejection = "no seal on the fitted shape: " + check.reason;
+    }
   }
   // Only feasible candidates can hold; the rest keep their order behind them.
   std::stable_partition(candidates.begin(), candidates.end(),

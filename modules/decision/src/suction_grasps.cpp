@@ -129,7 +129,7 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     c.pose = c.pose * Eigen::Translation3d(0, 0, contact);
     const Eigen::Isometry3d hand = gripper.handPose(c.pose, Tool::Suction);
     std::vector<GripperModel::Part> parts = gripper.parts(c.pose, 0, Tool::Suction);
-    parts.push_back({"the approach column above the palm", gripper.approachBox(hand, 0)});
+    parts.push_back({"approach column", gripper.approachBox(hand, 0)});
     std::string collision;
     for (const auto& part : parts) {
       const std::string wall = bin.collision(part.box);
@@ -137,9 +137,13 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
         collision = std::string("bin collision: the ") + part.name + " " + wall;
         break;
       }
-      if (occupancy && occupancy->blocked(part.box, index)) {
+      // Only the lip touches the object: the hand behind it must stay out of it too (a cup
+      // reaching into a mug would put the palm through its wall).
+      const int own = std::string(part.name) == "suction cup" ? index : -1;
+      if (occupancy && occupancy->blocked(part.box, own)) {
         collision = std::string(part.name) + " blocked: it overlaps occupied or unknown space";
-        for (const int o : occupancy->occupants(part.box, index)) c.colliders.push_back(o);
+        for (const int o : occupancy->occupants(part.box, own))
+          if (o != index) c.colliders.push_back(o);
         break;
       }
     }

@@ -17,7 +17,8 @@ class OccupancyQuery;
 /// \brief Checks the feasible `candidates` of segment `segment` on the fitted shapes
 /// (checkGrasp with every fitted mesh as an object) and moves those that hold there ahead
 /// of those that do not, each group in its old order; each checked candidate says what
-/// the check found (`on_fitted_shapes`). Nothing changes when the segment has no fit.
+/// the check found (`on_fitted_shapes`); a suction candidate whose cup does not seal on the
+/// fitted shape becomes infeasible. Nothing changes when the segment has no fit.
 /// Throws std::out_of_range when `segment` has no entry in `fits`.
 void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates, int segment, const ShapeFits& fits,
                                         const GripperModel& gripper);
