@@ -160,6 +160,9 @@ TEST(BenchCli, BadInputIsRefusedInOneLine) {
   const fs::path bad = dir.path() / "bad.yaml";
   std::ofstream(bad) << "name: bad\npolicies: [pilepick, greedy]\n";
   refused("--config " + bad.string() + " --out " + (dir.path() / "x").string(), "greedy");
+  const fs::path loud = dir.path() / "loud.yaml";
+  std::ofstream(loud) << "name: loud\nnoise: {axial_a: 3}\n";
+  refused("--config " + loud.string() + " --out " + (dir.path() / "z").string(), "noise.axial_a");
   refused("--config " + kSmoke + " --shard 2/2 --out " + (dir.path() / "y").string(), "--shard");
   refused("--config " + kSmoke + " --out " + reference().out.string(), "--resume");
 }

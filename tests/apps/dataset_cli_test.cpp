@@ -192,3 +192,32 @@ TEST(DatasetCli, StatsOnTheGeneratedDataset) {
   EXPECT_EQ(from_bop["images"], 3);
   EXPECT_TRUE(fs::exists(out / "stats.html"));
 }
+
+// A preset's noise share renders that share of its images through the depth noise, the rest
+// clean, and each noisy image's parameters stray by its jitter; nothing else changes.
+TEST(DatasetCli, ANoiseShareRendersPartOfTheImagesNoisy) {
+  TempDir dir;
+  const std::string piles = "name: mix\nsplit: train\npiles: 8\nobjects: 4\nseed: 3\n";
+  const fs::path clean = dir.path() / "clean", mixed = dir.path() / "mixed";
+  generate(dir.write("clean.yaml", piles + "noise: {enabled: false}\n"), clean, "", dir);
+  generate(dir.write("mixed.yaml", piles + "noise: {enabled: true, share: 0.5, jitter: 0.3}\n"), mixed, "", dir);
+  const json coco = readJson(clean / "coco_train.json");
+  int noisy = 0, images = 0;
+  for (const auto& im : coco["images"]) {
+    const std::string depth = im["depth_file_name"].get<std::string>();
+    ++images;
+    noisy += slurp(clean / depth) != slurp(mixed / depth);
+    // The colour image and the masks are the same: only the depth is noisy.
+    EXPECT_EQ(slurp(clean / im["file_name"].get<std::string>()), slurp(mixed / im["file_name"].get<std::string>()));
+  }
+  EXPECT_EQ(images, 8);
+  EXPECT_GT(noisy, 0);
+  EXPECT_LT(noisy, images);
+  const CliResult bad = runPilepick("dataset generate --quiet --config " +
+                                        dir.write("bad.yaml", piles + "noise: {share: 1.5}\n") + " --out " +
+                                        (dir.path() / "bad").string(),
+                                    dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("noise.share"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "bad" / "coco_train.json"));
+}

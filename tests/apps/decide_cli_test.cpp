@@ -315,6 +315,44 @@ TEST(EvalDecisionsCli, TiltedCamerasSeeTheSamePilesFromWithinTheCone) {
   EXPECT_FALSE(fs::exists(dir.path() / "steep" / "decisions_eval.json"));
 }
 
+// The camera's noise block: the same piles, seen through noisy depth, each pile with its own
+// noise seed; saved piles keep it, so a replay gives the same records.
+TEST(EvalDecisionsCli, NoisyDepthSeesTheSamePilesThroughTheCamerasNoise) {
+  const TempDir dir;
+  const std::string common = "piles: 3\nobjects: 8\nseed: 5\nsegmenters: [oracle]\n";
+  const std::string clean = dir.write("clean.yaml", "name: noise\n" + common);
+  const std::string noisy = dir.write("noisy.yaml", "name: noise\nnoise: {axial_a: 0.002}\n" + common);
+  auto run = [&](const std::string& config, const std::string& name, const std::string& extra) {
+    const fs::path out = dir.path() / name;
+    const CliResult r = runPilepick("eval-decisions --threads 1 --config " + config + extra + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  };
+  const fs::path a = run(clean, "clean", " --scenes"), b = run(noisy, "noisy", " --scenes");
+  const pilepick::Catalog catalog = pilepick::Catalog::load(std::string(std::getenv("PILEPICK_DATA_DIR")) + "/configs/catalog.yaml");
+  std::vector<unsigned> seeds;
+  for (const char* file : {"pile_000.yaml", "pile_001.yaml", "pile_002.yaml"}) {
+    const pilepick::Scene x = pilepick::loadScene((a / "piles" / file).string(), catalog);
+    const pilepick::Scene y = pilepick::loadScene((b / "piles" / file).string(), catalog);
+    ASSERT_EQ(x.objects.size(), y.objects.size()) << file;
+    for (std::size_t k = 0; k < x.objects.size(); ++k) EXPECT_TRUE(x.objects[k].pose.isApprox(y.objects[k].pose, 1e-9));
+    EXPECT_FALSE(x.camera.noise.enabled);
+    EXPECT_TRUE(y.camera.noise.enabled);
+    EXPECT_DOUBLE_EQ(y.camera.noise.axial_a, 0.002);
+    seeds.push_back(y.camera.noise.seed);
+  }
+  EXPECT_NE(seeds[0], seeds[1]);
+  EXPECT_NE(readAll(a / "decisions_piles.jsonl"), readAll(b / "decisions_piles.jsonl"));
+  const fs::path replay = run(noisy, "replay", " --piles-from " + b.string());
+  EXPECT_EQ(readAll(replay / "decisions_piles.jsonl"), readAll(b / "decisions_piles.jsonl"));
+  // A dataset preset's mix is no eval key.
+  const std::string mixed = dir.write("mixed.yaml", "name: noise\nnoise: {share: 0.5}\n" + common);
+  const CliResult bad = runPilepick("eval-decisions --config " + mixed + " --out " + (dir.path() / "mixed").string(), dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("noise.share"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "mixed"));
+}
+
 // Piles decided in parallel, the learned masks among them, give the bytes of one at a time.
 TEST(EvalDecisionsCli, TheRecordsAreTheSameWhateverTheThreads) {
   const TempDir dir;

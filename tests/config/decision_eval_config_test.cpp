@@ -56,6 +56,19 @@ TEST(DecisionEvalConfig, AbsentKeysTakeEveryClassTheOracleAndPerceptionsSettings
   EXPECT_FALSE(c.wanted_score);
   EXPECT_FALSE(c.second_look_below);
   EXPECT_TRUE(c.blocking_models.empty());
+  EXPECT_FALSE(c.noise.enabled);
+  EXPECT_EQ(c.gripper, "configs/gripper.yaml");
+}
+
+TEST(DecisionEvalConfig, TheNoiseBlockTurnsTheCamerasNoiseOn) {
+  TempDir dir;
+  const DecisionEvalConfig c = loadDecisionEvalConfig(
+      dir.write("e.yaml", "name: x\nnoise: {axial_a: 0.002, lateral_px: 1.5}\ngripper: hands/jaws.yaml\n"), kClasses, kSegmenters);
+  EXPECT_TRUE(c.noise.enabled);
+  EXPECT_DOUBLE_EQ(c.noise.axial_a, 0.002);
+  EXPECT_DOUBLE_EQ(c.noise.lateral_px, 1.5);
+  EXPECT_DOUBLE_EQ(c.noise.axial_b, DepthNoise{}.axial_b);
+  EXPECT_EQ(c.gripper, "hands/jaws.yaml");
 }
 
 TEST(DecisionEvalConfig, BadValuesNameTheField) {

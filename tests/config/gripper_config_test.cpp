@@ -2,6 +2,8 @@
 // with one line naming the field.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "load_error.h"
 #include "pilepick/config/gripper_config.h"
 #include "pilepick/core/error.h"
@@ -26,6 +28,21 @@ TEST(GripperConfig, ShippedFileHoldsTheReferenceGripper) {
   EXPECT_DOUBLE_EQ(g.palm_depth, 0.030);
   EXPECT_DOUBLE_EQ(g.palm_height, 0.030);
   EXPECT_DOUBLE_EQ(g.approach_clearance, 0.050);
+  EXPECT_TRUE(g.suction.present());
+  EXPECT_DOUBLE_EQ(g.suction.diameter, 0.030);
+  EXPECT_DOUBLE_EQ(g.suction.reach, 0.020);
+  EXPECT_DOUBLE_EQ(g.suction.flatness, 0.0015);
+  EXPECT_NEAR(g.suction.max_tilt, 60 * M_PI / 180, 1e-12);
+  EXPECT_EQ(g.suction.lip_sectors, 12);
+}
+
+TEST(GripperConfig, AHandWithoutASuctionBlockHasNoCup) {
+  TempDir dir;
+  EXPECT_FALSE(loadGripperConfig(dir.write("g.yaml", "max_opening: 0.08\n")).suction.present());
+  EXPECT_FALSE(loadGripperConfig(dir.write("h.yaml", "suction: {diameter: 0}\n")).suction.present());
+  const GripperModel g = loadGripperConfig(dir.write("c.yaml", "suction: {diameter: 0.04, max_tilt_deg: 30}\n"));
+  EXPECT_DOUBLE_EQ(g.suction.diameter, 0.04);
+  EXPECT_NEAR(g.suction.max_tilt, M_PI / 6, 1e-12);
 }
 
 TEST(GripperConfig, ValuesAreRead) {
@@ -46,6 +63,11 @@ TEST(GripperConfig, BadValuesAreInputErrors) {
             "g.yaml: approach_clearance: must be >= 0 and <= 1 (metres), got -0.01");
   EXPECT_EQ(errorOf("max_opening: wide\n"), "g.yaml: max_opening: expected a number, got 'wide'");
   EXPECT_EQ(errorOf("max_opening: .nan\n"), "g.yaml: max_opening: not a finite number");
+  EXPECT_EQ(errorOf("suction: {diameter: 30}\n"), "g.yaml: suction.diameter: must be >= 0 and <= 1 (metres), got 30");
+  EXPECT_EQ(errorOf("suction: {max_tilt_deg: 120}\n"),
+            "g.yaml: suction.max_tilt_deg: must be 0..90 (degrees from straight down), got 120");
+  EXPECT_EQ(errorOf("suction: {lip_sectors: 2}\n"), "g.yaml: suction.lip_sectors: must be 3..64, got 2");
+  EXPECT_EQ(errorOf("suction: {flat: 0.001}\n"), "g.yaml: suction.flat: unknown key");
 }
 
 TEST(GripperConfig, UnknownKeysAreInputErrors) {

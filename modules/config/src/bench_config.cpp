@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "class_list.h"
+#include "depth_noise_field.h"
 #include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
@@ -30,7 +31,7 @@ BenchConfig loadBenchConfig(const std::string& path, const std::vector<std::stri
                             const std::vector<std::string>& known_policies,
                             const std::vector<std::string>& known_segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "step_limit", "policies", "segmenters"});
+  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "step_limit", "policies", "segmenters", "noise"});
   BenchConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, kMaxBenchPiles));
@@ -41,6 +42,7 @@ BenchConfig loadBenchConfig(const std::string& path, const std::vector<std::stri
   c.classes = readClassList(root, known_classes);
   c.policies = nameList(root, "policies", known_policies, "policy", c.policies);
   c.segmenters = nameList(root, "segmenters", known_segmenters, "segmenter", c.segmenters);
+  readDepthNoise(root, c.noise);
   return c;
 }
 

@@ -1,6 +1,7 @@
 #include "pilepick/config/dataset_config.h"
 
 #include "class_list.h"
+#include "depth_noise_field.h"
 #include "pilepick/config/yaml_field.h"
 
 namespace pilepick {
@@ -39,18 +40,10 @@ DatasetConfig loadDatasetConfig(const std::string& path, const std::vector<std::
     c.max_tilt_deg = boundedDouble(cam, "max_tilt_deg", c.max_tilt_deg, 0, 60);
     c.target_jitter = boundedDouble(cam, "target_jitter", c.target_jitter, 0, 0.2);
   }
-  if (root.has("noise")) {
-    const yaml::Field n = root["noise"];
-    n.requireMapWith({"enabled", "axial_a", "axial_b", "axial_z0", "lateral_px", "edge_threshold", "edge_dropout"});
-    DepthNoise& d = c.camera.noise;
-    d.enabled = n.getBool("enabled", true);
-    d.axial_a = boundedDouble(n, "axial_a", d.axial_a, 0, 1);
-    d.axial_b = boundedDouble(n, "axial_b", d.axial_b, 0, 1);
-    d.axial_z0 = boundedDouble(n, "axial_z0", d.axial_z0, 0, 10);
-    d.lateral_px = boundedDouble(n, "lateral_px", d.lateral_px, 0, 10);
-    d.edge_threshold = boundedDouble(n, "edge_threshold", d.edge_threshold, 0, 1);
-    d.edge_dropout = boundedDouble(n, "edge_dropout", d.edge_dropout, 0, 1);
-  }
+  NoiseMix mix;
+  readDepthNoise(root, c.camera.noise, &mix);
+  c.noise_share = mix.share;
+  c.noise_jitter = mix.jitter;
   c.lighting_jitter = boundedDouble(root, "lighting_jitter", c.lighting_jitter, 0, 0.9);
   c.colour_jitter = boundedDouble(root, "colour_jitter", c.colour_jitter, 0, 0.9);
   c.min_visible_fraction = boundedDouble(root, "min_visible_fraction", c.min_visible_fraction, 0, 1);

@@ -87,6 +87,16 @@ void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& r
   for (int v = 0; v < c.views_per_pile; ++v) {
     scene.camera = viewCamera(c, bin, rng);
     scene.camera.noise.seed = static_cast<unsigned>(seedFor(seed, 100 + v));
+    if (scene.camera.noise.enabled) {
+      // A generator of its own: a preset's other draws stay what they were without the mix.
+      Rng mix(seedFor(seed, 200 + v));
+      DepthNoise& n = scene.camera.noise;
+      n.enabled = mix.uniform() < c.noise_share;
+      const auto jittered = [&](double value) { return value * (1 + mix.uniform(-1, 1) * c.noise_jitter); };
+      n.axial_a = jittered(n.axial_a);
+      n.axial_b = jittered(n.axial_b);
+      n.lateral_px = jittered(n.lateral_px);
+    }
     RenderOptions options;
     options.threads = 1;  // scenes run in parallel already
     options.lighting.ambient *= static_cast<float>(1 + rng.uniform(-1, 1) * c.lighting_jitter);

@@ -19,6 +19,8 @@ Scene droppedPile(const PileRecipe& r, const Catalog& catalog, int index) {
     const double distance = (dropped.bin.pose.inverse() * dropped.camera.pose.translation()).norm();
     dropped.camera = tiltedCamera(dropped.camera, dropped.bin, distance, randomTilt(r.camera_max_tilt_deg, rng));
   }
+  dropped.camera.noise = r.noise;
+  dropped.camera.noise.seed = static_cast<unsigned>(seedFor(seed, 0x401e));
   return dropped;
 }
 

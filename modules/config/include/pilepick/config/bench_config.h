@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/camera.h"
+
 namespace pilepick {
 
 /// \brief The most piles a bench holds.
@@ -22,6 +24,7 @@ struct BenchConfig {
   int step_limit = 10;                    ///< actions per episode at most
   std::vector<std::string> policies{"pilepick"};
   std::vector<std::string> segmenters{"oracle"};
+  DepthNoise noise;                       ///< the camera's depth noise (off unless the config gives `noise`)
 };
 
 /// \brief Reads and validates a config: classes against `known_classes`, policies against

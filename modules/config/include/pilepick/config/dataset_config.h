@@ -20,6 +20,8 @@ struct DatasetConfig {
   std::vector<std::string> classes;     ///< drawn from uniformly
   std::uint64_t seed = 0;
   CameraModel camera;                   ///< intrinsics, range and noise; the pose is drawn
+  double noise_share = 1;               ///< with noise enabled: images rendered with it
+  double noise_jitter = 0;              ///< relative spread of the noise parameters per noisy image
   double camera_distance = 0.6;         ///< from the bin floor's centre, metres
   double max_tilt_deg = 15;             ///< off the vertical
   double target_jitter = 0.02;          ///< metres, of the point looked at

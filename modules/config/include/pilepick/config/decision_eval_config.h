@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/camera.h"
+
 namespace pilepick {
 
 /// \brief The most piles a run holds, and the highest index of its first pile.
@@ -27,6 +29,7 @@ struct DecisionEvalConfig {
   double camera_max_tilt_deg = 0;
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the data folder); empty: perception's (kPerceptionModel)
+  DepthNoise noise;                       ///< the camera's depth noise (off unless the config gives `noise`)
   std::string gripper = "configs/gripper.yaml";  ///< the hand whose grasps are scored (relative paths: to the data folder)
   // Perception's settings for this run: each one unset takes perception's default
   // (PerceiveJob), which is stated there alone.
