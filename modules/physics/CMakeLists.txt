@@ -1,6 +1,7 @@
 find_package(Bullet REQUIRED)
 
 pilepick_module(physics
+  src/arrangements.cpp
   src/path_execution.cpp
   src/pile_simulator.cpp
 )

@@ -71,6 +71,17 @@ TEST(DecisionEvalConfig, TheNoiseBlockTurnsTheCamerasNoiseOn) {
   EXPECT_EQ(c.gripper, "hands/jaws.yaml");
 }
 
+TEST(DecisionEvalConfig, ArrangementsAreSharesOfThePile) {
+  TempDir dir;
+  const DecisionEvalConfig c = loadDecisionEvalConfig(
+      dir.write("e.yaml", "name: x\narrangements: {upright: 0.2, nested: 0.1}\n"), kClasses, kSegmenters);
+  EXPECT_DOUBLE_EQ(c.arrangements.upright, 0.2);
+  EXPECT_DOUBLE_EQ(c.arrangements.nested, 0.1);
+  EXPECT_DOUBLE_EQ(c.arrangements.stacked, 0);
+  EXPECT_TRUE(c.arrangements.any());
+  EXPECT_FALSE(loadDecisionEvalConfig(dir.write("f.yaml", "name: x\n"), kClasses, kSegmenters).arrangements.any());
+}
+
 TEST(DecisionEvalConfig, BadValuesNameTheField) {
   EXPECT_EQ(errorOf("name: x\npiles: 0\n"), "e.yaml: piles: must be in 1..100000");
   EXPECT_EQ(errorOf("name: x\nfirst_pile: -1\n"), "e.yaml: first_pile: must be in 0..100000");
@@ -82,4 +93,8 @@ TEST(DecisionEvalConfig, BadValuesNameTheField) {
   EXPECT_EQ(errorOf("name: x\nblocking_models: {cluster: j.json}\n"), "e.yaml: blocking_models.cluster: unknown key");
   EXPECT_EQ(errorOf("name: x\nscore: 1.5\n").substr(0, 25), "e.yaml: score: must be in");
   EXPECT_EQ(errorOf("piles: 3\n"), "e.yaml: name: missing");
+  EXPECT_EQ(errorOf("name: x\narrangements: {upright: 0.7, nested: 0.5}\n"),
+            "e.yaml: arrangements: the shares add up to more than 1");
+  EXPECT_EQ(errorOf("name: x\narrangements: {upright: 1.5}\n").substr(0, 41), "e.yaml: arrangements.upright: must be in ");
+  EXPECT_EQ(errorOf("name: x\narrangements: {lying: 0.1}\n"), "e.yaml: arrangements.lying: unknown key");
 }

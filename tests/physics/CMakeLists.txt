@@ -1,2 +1,2 @@
-pilepick_test(physics_test pile_simulator_test.cpp path_execution_test.cpp)
+pilepick_test(physics_test arrangements_test.cpp pile_simulator_test.cpp path_execution_test.cpp)
 target_link_libraries(physics_test PRIVATE pilepick::physics)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "class_list.h"
+#include "arrangements_field.h"
 #include "depth_noise_field.h"
 #include "pilepick/config/yaml_field.h"
 
@@ -31,7 +32,7 @@ BenchConfig loadBenchConfig(const std::string& path, const std::vector<std::stri
                             const std::vector<std::string>& known_policies,
                             const std::vector<std::string>& known_segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "step_limit", "policies", "segmenters", "noise"});
+  root.requireMapWith({"name", "piles", "objects", "classes", "seed", "hidden_target_share", "step_limit", "policies", "segmenters", "noise", "arrangements"});
   BenchConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, kMaxBenchPiles));
@@ -43,6 +44,7 @@ BenchConfig loadBenchConfig(const std::string& path, const std::vector<std::stri
   c.policies = nameList(root, "policies", known_policies, "policy", c.policies);
   c.segmenters = nameList(root, "segmenters", known_segmenters, "segmenter", c.segmenters);
   readDepthNoise(root, c.noise);
+  c.arrangements = readArrangements(root);
   return c;
 }
 

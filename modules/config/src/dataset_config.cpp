@@ -1,6 +1,7 @@
 #include "pilepick/config/dataset_config.h"
 
 #include "class_list.h"
+#include "arrangements_field.h"
 #include "depth_noise_field.h"
 #include "pilepick/config/yaml_field.h"
 
@@ -10,7 +11,7 @@ using yaml::boundedInt;
 
 DatasetConfig loadDatasetConfig(const std::string& path, const std::vector<std::string>& known_classes) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "split", "piles", "views_per_pile", "objects", "classes", "seed", "camera", "noise",
+  root.requireMapWith({"name", "split", "piles", "views_per_pile", "objects", "classes", "seed", "camera", "noise", "arrangements",
                        "lighting_jitter", "colour_jitter", "min_visible_fraction"});
   DatasetConfig c;
   c.name = root.require("name").asString();
@@ -40,6 +41,7 @@ DatasetConfig loadDatasetConfig(const std::string& path, const std::vector<std::
     c.max_tilt_deg = boundedDouble(cam, "max_tilt_deg", c.max_tilt_deg, 0, 60);
     c.target_jitter = boundedDouble(cam, "target_jitter", c.target_jitter, 0, 0.2);
   }
+  c.arrangements = readArrangements(root);
   NoiseMix mix;
   readDepthNoise(root, c.camera.noise, &mix);
   c.noise_share = mix.share;

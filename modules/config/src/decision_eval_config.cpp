@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "class_list.h"
+#include "arrangements_field.h"
 #include "depth_noise_field.h"
 #include "pilepick/config/yaml_field.h"
 
@@ -11,7 +12,7 @@ namespace pilepick {
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::vector<std::string>& known_classes,
                                           const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models", "gripper", "noise"});
+  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models", "gripper", "noise", "arrangements"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, kMaxDecisionEvalPiles));
@@ -29,6 +30,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::ve
   c.model = root.getString("model", "");
   c.gripper = root.getString("gripper", c.gripper);
   readDepthNoise(root, c.noise);
+  c.arrangements = readArrangements(root);
   c.classes = readClassList(root, known_classes);
   if (root.has("segmenters")) {
     const yaml::Field list = root["segmenters"];

@@ -134,7 +134,7 @@ std::map<std::string, double> classVolumes(const Catalog& catalog) {
 BenchPile benchPile(const BenchConfig& cfg, const Catalog& catalog, int index) {
   if (index < 0 || index >= cfg.piles)
     throw InputError("--pile", "", std::to_string(index) + " is not a pile of " + cfg.name + " (0.." + std::to_string(cfg.piles - 1) + ")");
-  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, 0.0, cfg.noise};
+  const PileRecipe recipe{cfg.seed, cfg.classes, cfg.objects, 0, 0.0, cfg.noise, cfg.arrangements};
   BenchPile pile;
   pile.seed = seedFor(cfg.seed, static_cast<std::uint64_t>(index));
   pile.scene = droppedPile(recipe, catalog, index);

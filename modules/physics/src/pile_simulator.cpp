@@ -122,7 +122,7 @@ std::vector<std::string> drawClasses(const std::vector<std::string>& pool, int c
 }
 
 DropReport dropPile(const Bin& bin, const Catalog& catalog, const std::vector<std::string>& classes,
-                    std::uint64_t seed, const PhysicsConfig& config) {
+                    std::uint64_t seed, const PhysicsConfig& config, const std::vector<SceneObject>& placed_first) {
   PileSimulator sim(bin, catalog, config);
   Rng rng(seedFor(seed, 2));
   DropReport report;
@@ -133,7 +133,12 @@ DropReport dropPile(const Bin& bin, const Catalog& catalog, const std::vector<st
   std::deque<Drop> pending;
   for (const auto& c : classes) pending.push_back({c, 0});
   std::vector<int> attempt_of;  // per body of `sim`
-  while (!pending.empty()) {
+  for (const SceneObject& o : placed_first) {
+    sim.add(o);
+    attempt_of.push_back(0);
+  }
+  if (!placed_first.empty()) sim.step(config.batch_interval);
+  do {
     std::vector<Eigen::AlignedBox3f> placed;  // bin frame
     for (const SceneObject& o : sim.objects())
       placed.push_back(bounds(transformed(objectMesh(o, catalog), bin.pose.inverse())));
@@ -180,7 +185,7 @@ DropReport dropPile(const Bin& bin, const Catalog& catalog, const std::vector<st
       sim.remove(i);
       attempt_of.erase(attempt_of.begin() + static_cast<long>(i));
     }
-  }
+  } while (!pending.empty());
   report.objects = sim.objects();
   report.max_penetration = sim.maxPenetration();
   return report;

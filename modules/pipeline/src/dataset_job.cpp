@@ -16,7 +16,7 @@
 #include "pilepick/core/read_file.h"
 #include "pilepick/core/random.h"
 #include "pilepick/dataset/bop_writer.h"
-#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/physics/arrangements.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/sensor/depth_camera.h"
 
@@ -70,7 +70,7 @@ void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& r
   const std::uint64_t seed = seedFor(c.seed, static_cast<std::uint64_t>(index));
   auto t = Clock::now();
   const Bin bin;
-  const DropReport pile = dropPile(bin, catalog, drawClasses(c.classes, c.objects, seed), seed);
+  const DropReport pile = dropArrangedPile(bin, catalog, drawClasses(c.classes, c.objects, seed), c.arrangements, seed);
   Scene scene;
   scene.bin = bin;
   scene.objects = pile.objects;

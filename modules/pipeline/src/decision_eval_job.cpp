@@ -90,7 +90,7 @@ std::pair<std::string, Scene> savedPile(const DecisionEvalConfig& cfg, const Cat
 // Pile `index` is dropped, or read from `piles_dir` where an earlier run saved it. Either
 // way it is what its scene file says, to the last digit, so a replay sees the same pile.
 PileRecipe recipeOf(const DecisionEvalConfig& cfg) {
-  return {cfg.seed, cfg.classes, cfg.objects, cfg.camera_max_tilt_deg, cfg.hidden_target_share, cfg.noise};
+  return {cfg.seed, cfg.classes, cfg.objects, cfg.camera_max_tilt_deg, cfg.hidden_target_share, cfg.noise, cfg.arrangements};
 }
 
 Pile makePile(const DecisionEvalConfig& cfg, const Catalog& catalog, int index, const std::string& piles_dir) {

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "pilepick/core/random.h"
-#include "pilepick/physics/pile_simulator.h"
+#include "pilepick/physics/arrangements.h"
 #include "pilepick/scene/catalog.h"
 
 namespace pilepick {
@@ -11,7 +11,7 @@ namespace pilepick {
 Scene droppedPile(const PileRecipe& r, const Catalog& catalog, int index) {
   const std::uint64_t seed = seedFor(r.seed, static_cast<std::uint64_t>(index));
   Scene dropped;
-  dropped.objects = dropPile(dropped.bin, catalog, drawClasses(r.classes, r.objects, seed), seed).objects;
+  dropped.objects = dropArrangedPile(dropped.bin, catalog, drawClasses(r.classes, r.objects, seed), r.arrangements, seed).objects;
   dropped.seed = static_cast<unsigned>(seed);
   dropped.camera = defaultCamera(dropped.bin);
   if (r.camera_max_tilt_deg > 0) {

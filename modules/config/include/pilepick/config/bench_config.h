@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/arrangements.h"
 #include "pilepick/core/camera.h"
 
 namespace pilepick {
@@ -25,6 +26,7 @@ struct BenchConfig {
   std::vector<std::string> policies{"pilepick"};
   std::vector<std::string> segmenters{"oracle"};
   DepthNoise noise;                       ///< the camera's depth noise (off unless the config gives `noise`)
+  Arrangements arrangements;              ///< objects placed, not dropped
 };
 
 /// \brief Reads and validates a config: classes against `known_classes`, policies against

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/arrangements.h"
 #include "pilepick/core/camera.h"
 
 namespace pilepick {
@@ -22,6 +23,7 @@ struct DatasetConfig {
   CameraModel camera;                   ///< intrinsics, range and noise; the pose is drawn
   double noise_share = 1;               ///< with noise enabled: images rendered with it
   double noise_jitter = 0;              ///< relative spread of the noise parameters per noisy image
+  Arrangements arrangements;            ///< objects placed, not dropped
   double camera_distance = 0.6;         ///< from the bin floor's centre, metres
   double max_tilt_deg = 15;             ///< off the vertical
   double target_jitter = 0.02;          ///< metres, of the point looked at

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/arrangements.h"
 #include "pilepick/core/camera.h"
 
 namespace pilepick {
@@ -30,6 +31,7 @@ struct DecisionEvalConfig {
   std::vector<std::string> segmenters{"oracle"};  ///< scored side by side
   std::string model;                      ///< the net's model file (relative paths: to the data folder); empty: perception's (kPerceptionModel)
   DepthNoise noise;                       ///< the camera's depth noise (off unless the config gives `noise`)
+  Arrangements arrangements;              ///< objects placed, not dropped
   std::string gripper = "configs/gripper.yaml";  ///< the hand whose grasps are scored (relative paths: to the data folder)
   // Perception's settings for this run: each one unset takes perception's default
   // (PerceiveJob), which is stated there alone.

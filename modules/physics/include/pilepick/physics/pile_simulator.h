@@ -105,9 +105,11 @@ private:
 
 /// \brief Drops objects of the given classes into the bin in batches, from random places
 /// and orientations just above the pile; settles; and drops again (up to max_redrops)
-/// any that left the bin.
+/// any that left the bin. Objects `placed_first` (arrange()) stand in the bin before the
+/// first batch falls; one that leaves the bin is dropped again like any other.
 DropReport dropPile(const Bin& bin, const Catalog& catalog, const std::vector<std::string>& classes,
-                    std::uint64_t seed, const PhysicsConfig& config = {});
+                    std::uint64_t seed, const PhysicsConfig& config = {},
+                    const std::vector<SceneObject>& placed_first = {});
 
 /// \brief `count` class names drawn uniformly from `pool` with the generator seeded by `seed`.
 std::vector<std::string> drawClasses(const std::vector<std::string>& pool, int count, std::uint64_t seed);

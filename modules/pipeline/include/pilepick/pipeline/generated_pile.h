@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pilepick/core/arrangements.h"
 #include "pilepick/core/camera.h"
 #include "pilepick/core/frame.h"
 #include "pilepick/scene/scene.h"
@@ -23,9 +24,10 @@ struct PileRecipe {
   double camera_max_tilt_deg = 0;    ///< the default camera tilted up to this far, towards a random side
   double hidden_target_share = 0;    ///< piles whose target is a class nobody can see, when there is one
   DepthNoise noise;                  ///< the camera's depth noise; each pile draws its own from its seed
+  Arrangements arrangements;         ///< objects placed standing, nested, stacked or leaning before the drop
 };
 
-/// \brief Pile `index`: its objects dropped into the reference bin and settled by Bullet,
+/// \brief Pile `index`: its objects arranged and dropped into the reference bin and settled by Bullet,
 /// seen by the default camera (tilted as the recipe says, with the recipe's noise).
 Scene droppedPile(const PileRecipe& recipe, const Catalog& catalog, int index);
 
