@@ -1,6 +1,8 @@
 #include "pilepick/config/yaml_field.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <set>
 
 #include "pilepick/core/camera.h"
 #include "pilepick/core/read_file.h"
@@ -9,10 +11,36 @@ namespace pilepick::yaml {
 
 Field Field::load(const std::string& file) { return parse(readWholeFile(file), file); }
 
+std::string plainNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+namespace {
+
+// yaml-cpp keeps one of two equal keys silently; a file that says a thing twice is wrong.
+void refuseDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      const std::string where = path.empty() ? key : path + "." + key;
+      if (!seen.insert(key).second) throw InputError(file, where, "given twice");
+      refuseDuplicateKeys(kv.second, file, where);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) refuseDuplicateKeys(node[i], file, path + "[" + std::to_string(i) + "]");
+  }
+}
+
+}  // namespace
+
 Field Field::parse(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) throw InputError(file, "", "empty document");
+    refuseDuplicateKeys(root, file, "");
     return Field(root, file, "");
   } catch (const YAML::Exception& e) {
     throw InputError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML (" + e.msg + ")");

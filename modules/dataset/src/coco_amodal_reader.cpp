@@ -33,6 +33,8 @@ std::vector<GtImage> readCocoAmodal(const std::string& path) {
       g.depth_scale = im.value("depth_scale", 0.1);
       if (g.width <= 0 || g.height <= 0 || g.width > 8192 || g.height > 8192)
         throw InputError(path, "images[" + std::to_string(i) + "]", "bad image size");
+      if (index.count(g.id))
+        throw InputError(path, "images[" + std::to_string(i) + "].id", "image id " + std::to_string(g.id) + " given twice");
       index[g.id] = images.size();
       images.push_back(std::move(g));
     }

@@ -1,7 +1,10 @@
 #include "pilepick/fusion/pcd_reader.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -11,6 +14,31 @@
 
 namespace pilepick {
 namespace {
+
+constexpr std::uint64_t kMaxPoints = 8192ull * 8192ull;
+
+// WIDTH, HEIGHT and POINTS as the header writes them, bounded before PCL sizes anything by
+// them: PCL allocates what they say and reads a negative one as a huge unsigned count.
+void checkCounts(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t width = 1, height = 1;
+  std::string line;
+  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string key, value;
+    words >> key >> value;
+    if (key == "DATA") break;
+    if (key != "WIDTH" && key != "HEIGHT" && key != "POINTS") continue;
+    char* end = nullptr;
+    const long long v = std::strtoll(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || v <= 0 || static_cast<std::uint64_t>(v) > kMaxPoints)
+      throw InputError(file, key, "must be a count of 1.." + std::to_string(kMaxPoints) + " points, got '" + value + "'");
+    if (key == "WIDTH") width = static_cast<std::uint64_t>(v);
+    if (key == "HEIGHT") height = static_cast<std::uint64_t>(v);
+  }
+  if (width * height > kMaxPoints)
+    throw InputError(file, "WIDTH/HEIGHT", "more than " + std::to_string(kMaxPoints) + " points (8192 x 8192)");
+}
 
 const pcl::PCLPointField* field(const pcl::PCLPointCloud2& blob, const char* name) {
   for (const auto& f : blob.fields)
@@ -25,6 +53,7 @@ pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(file, "file", "does not exist or is not a file");
   if (std::filesystem::file_size(path, ec) == 0) throw InputError(file, "file", "is empty");
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // our one-line errors replace PCL's
+  checkCounts(file);
 
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
@@ -36,7 +65,7 @@ pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
     throw InputError(file, "header", "is not a valid PCD header");
   if (header.fields.empty()) throw InputError(file, "header", "has no FIELDS: not a PCD file");
   if (header.width == 0 || header.height == 0) throw InputError(file, "POINTS", "the cloud has no points");
-  if (static_cast<std::uint64_t>(header.width) * header.height > 8192ull * 8192ull)
+  if (static_cast<std::uint64_t>(header.width) * header.height > kMaxPoints)
     throw InputError(file, "WIDTH/HEIGHT", "more than 8192 x 8192 points");
   const pcl::PCLPointField *fx = field(header, "x"), *fy = field(header, "y"), *fz = field(header, "z");
   if (!fx || !fy || !fz) throw InputError(file, "FIELDS", "has no x y z");

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pilepick/core/error.h"
+#include "pilepick/core/read_file.h"
 
 namespace pilepick {
 namespace {
@@ -19,9 +20,42 @@ std::string encode(const cv::Mat& mat) {
   return std::string(buf.begin(), buf.end());
 }
 
+// The chunks of a PNG walked before any decoder sees it: libpng prints its own complaints
+// on stderr, and a header may ask for any size. Returns the file's bytes; throws on a file
+// that is not a whole PNG.
+std::string checkedPng(const std::string& path) {
+  std::string bytes = readWholeFile(path);
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 8 || bytes.compare(0, 8, kSignature, 8) != 0) throw InputError(path, "", "not a readable PNG image");
+  const auto u32 = [&](std::size_t at) {
+    return (std::uint32_t(std::uint8_t(bytes[at])) << 24) | (std::uint32_t(std::uint8_t(bytes[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(bytes[at + 2])) << 8) | std::uint32_t(std::uint8_t(bytes[at + 3]));
+  };
+  constexpr std::uint32_t kMaxSide = 16384;
+  bool ended = false;
+  for (std::size_t at = 8; !ended;) {
+    if (at + 12 > bytes.size()) throw InputError(path, "", "truncated PNG: a chunk header runs past the end of the file");
+    const std::uint32_t length = u32(at);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (length > bytes.size() - at - 12) throw InputError(path, type, "truncated PNG: the chunk runs past the end of the file");
+    if (type == "IHDR") {
+      if (length < 8) throw InputError(path, "IHDR", "too short");
+      const std::uint32_t w = u32(at + 8), h = u32(at + 12);
+      if (w == 0 || h == 0 || w > kMaxSide || h > kMaxSide)
+        throw InputError(path, "IHDR", "image size " + std::to_string(w) + " x " + std::to_string(h) + " outside 1.." +
+                                           std::to_string(kMaxSide) + " per side");
+    }
+    ended = type == "IEND";
+    at += 12 + length;
+  }
+  return bytes;
+}
+
 cv::Mat readAny(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "cannot open file (No such file or directory)");
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+  const std::string bytes = checkedPng(path);
+  cv::Mat m = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data())),
+                           cv::IMREAD_UNCHANGED);
   if (m.empty()) throw InputError(path, "", "not a readable PNG image");
   return m;
 }

@@ -87,10 +87,13 @@ inline long boundedInt(const Field& f, const std::string& key, long fallback, lo
   return v;
 }
 
+/// A bound as people write it: 0.5, 45, 1e-06.
+std::string plainNumber(double v);
+
 /// A number key within lo..hi, or `fallback` when absent.
 inline double boundedDouble(const Field& f, const std::string& key, double fallback, double lo, double hi) {
   const double v = f.getDouble(key, fallback);
-  if (v < lo || v > hi) f[key].fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  if (v < lo || v > hi) f[key].fail("must be in " + plainNumber(lo) + ".." + plainNumber(hi) + ", got " + f[key].node().Scalar());
   return v;
 }
 

@@ -1,0 +1,2 @@
+name: x
+arrangements: {nested: -0.1}

@@ -1,0 +1,2 @@
+name: x
+policies: [pilepick, greedy]

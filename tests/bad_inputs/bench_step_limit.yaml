@@ -1,0 +1,2 @@
+name: x
+step_limit: 0

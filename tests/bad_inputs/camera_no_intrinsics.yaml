@@ -1,0 +1,2 @@
+width: 64
+height: 48

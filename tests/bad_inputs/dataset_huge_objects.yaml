@@ -1,0 +1,2 @@
+name: x
+objects: 100000

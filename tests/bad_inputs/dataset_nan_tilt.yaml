@@ -1,0 +1,2 @@
+name: x
+camera: {max_tilt_deg: .nan}

@@ -1,0 +1,2 @@
+name: x
+noise: {share: 2}

@@ -1,0 +1,2 @@
+name: x
+piles: -3

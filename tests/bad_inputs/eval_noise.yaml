@@ -1,0 +1,2 @@
+name: x
+noise: {lateral_px: .inf}

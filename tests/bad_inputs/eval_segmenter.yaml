@@ -1,0 +1,2 @@
+name: x
+segmenters: [oracle, magic]

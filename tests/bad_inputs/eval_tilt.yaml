@@ -1,0 +1,2 @@
+name: x
+camera_max_tilt_deg: 90

@@ -1,0 +1,3 @@
+name: x
+dataset: nowhere
+model: m.pt

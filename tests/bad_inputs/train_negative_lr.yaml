@@ -1,0 +1,4 @@
+name: x
+dataset: d
+model: m.pt
+learning_rate: -1
