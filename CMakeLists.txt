@@ -12,6 +12,7 @@ endif()
 
 option(PILEPICK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PILEPICK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PILEPICK_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 add_compile_options(-Wall -Wextra)
 
@@ -54,4 +55,7 @@ add_subdirectory(apps/pilepick)
 if(PILEPICK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PILEPICK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -237,11 +237,7 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
         }
         c.clearance = params_.clearance_steps.empty() ? 1.0 : double(free_steps) / params_.clearance_steps.size();
 
-        const double wsum = params_.w_width + params_.w_alignment + params_.w_clearance + params_.w_centrality;
-        c.score = wsum > 0 ? (params_.w_width * c.width_margin + params_.w_alignment * c.alignment +
-                              params_.w_clearance * c.clearance + params_.w_centrality * c.centrality) /
-                                 wsum
-                           : 0.0;
+        c.score = graspScore(c, params_);
         c.feasible = true;
         out.push_back(c);
       }
@@ -255,6 +251,14 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
     return x.score > y.score;
   });
   return out;
+}
+
+double graspScore(const GraspCandidate& c, const GraspParams& p) {
+  const double wsum = p.w_width + p.w_alignment + p.w_clearance + p.w_centrality;
+  if (!(wsum > 0)) return 0.0;
+  return (p.w_width * c.width_margin + p.w_alignment * c.alignment + p.w_clearance * c.clearance +
+          p.w_centrality * c.centrality) /
+         wsum;
 }
 
 const GraspCandidate* bestGrasp(const std::vector<GraspCandidate>& candidates) {

@@ -154,17 +154,14 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
       continue;
     }
     OrientedBox room = gripper.cupBox(c.pose);
-    room.size.x() += 2 * params.clearance_steps.front();
-    room.size.y() += 2 * params.clearance_steps.front();
+    const double grow = params.clearance_steps.empty() ? 0.0 : params.clearance_steps.front();
+    room.size.x() += 2 * grow;
+    room.size.y() += 2 * grow;
     c.width_margin = std::clamp(1 - worst / cup.flatness, 0.0, 1.0);
     c.alignment = cup.max_tilt > 0 ? std::clamp(1 - tilt / cup.max_tilt, 0.0, 1.0) : 1.0;
     c.clearance = !occupancy || !occupancy->blocked(room, index) ? 1.0 : 0.0;
     c.centrality = 1 - std::clamp((c.pose.translation().head<2>() - centroid).norm() / half_length, 0.0, 1.0);
-    const double wsum = params.w_width + params.w_alignment + params.w_clearance + params.w_centrality;
-    c.score = wsum > 0 ? (params.w_width * c.width_margin + params.w_alignment * c.alignment +
-                          params.w_clearance * c.clearance + params.w_centrality * c.centrality) /
-                             wsum
-                       : 0.0;
+    c.score = graspScore(c, params);
     c.feasible = true;
     feasible.push_back(c);
   }

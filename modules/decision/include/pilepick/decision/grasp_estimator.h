@@ -82,6 +82,10 @@ private:
   GraspParams params_;
 };
 
+/// \brief The weighted mean of a candidate's four terms (width margin, alignment, clearance,
+/// centrality) with the weights of `params`; 0 when they are all 0.
+double graspScore(const GraspCandidate& c, const GraspParams& params);
+
 /// \brief The first feasible candidate, or null. It points into `candidates`.
 const GraspCandidate* bestGrasp(const std::vector<GraspCandidate>& candidates);
 /// \brief Not of a temporary: the pointer would dangle.

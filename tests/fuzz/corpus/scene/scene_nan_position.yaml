@@ -1,0 +1,4 @@
+camera: {width: 64, height: 48, fx: 60, fy: 60}
+objects:
+  - class: soda_can
+    pose: {position: [.nan, 0, 0.061]}

@@ -1,0 +1,4 @@
+camera: {width: wide, height: 48, fx: 60, fy: 60}
+objects:
+  - class: soda_can
+    pose: {position: [0, 0, 0.061], quaternion: [1, 0, 0, 0]}
