@@ -50,7 +50,8 @@ Field Field::parse(const std::string& text, const std::string& file) {
 void Field::requireMapWith(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail("expected a map");
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail("a key must be a plain name, not a list or a map");
+    const std::string key = kv.first.Scalar();
     const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known) Field(kv.second, file_, child(key)).fail("unknown key");
   }

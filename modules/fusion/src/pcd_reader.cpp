@@ -61,8 +61,13 @@ pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
   Eigen::Quaternionf orientation;
   int version = 0, type = 0;
   unsigned int data_index = 0;
-  if (reader.readHeader(file, header, origin, orientation, version, type, data_index) < 0)
-    throw InputError(file, "header", "is not a valid PCD header");
+  // PCL indexes its header's lists unchecked on some malformed lines and throws from there.
+  int header_read = -1;
+  try {
+    header_read = reader.readHeader(file, header, origin, orientation, version, type, data_index);
+  } catch (const std::exception&) {
+  }
+  if (header_read < 0) throw InputError(file, "header", "is not a valid PCD header");
   if (header.fields.empty()) throw InputError(file, "header", "has no FIELDS: not a PCD file");
   if (header.width == 0 || header.height == 0) throw InputError(file, "POINTS", "the cloud has no points");
   if (static_cast<std::uint64_t>(header.width) * header.height > kMaxPoints)
@@ -73,10 +78,19 @@ pcl::PCLPointCloud2 readBlob(const std::filesystem::path& path) {
     if (f->datatype != pcl::PCLPointField::FLOAT32) throw InputError(file, "TYPE", "x y z must be 32-bit floats");
 
   pcl::PCLPointCloud2 blob;
-  if (reader.read(file, blob, origin, orientation, version) < 0)
-    throw InputError(file, "DATA", "is truncated or corrupt");
+  int data_read = -1;
+  try {
+    data_read = reader.read(file, blob, origin, orientation, version);
+  } catch (const std::exception&) {
+  }
+  if (data_read < 0) throw InputError(file, "DATA", "is truncated or corrupt");
   if (blob.data.size() < static_cast<std::size_t>(blob.width) * blob.height * blob.point_step)
     throw InputError(file, "DATA", "holds fewer points than WIDTH x HEIGHT");
+  // x, y, z and the colour are read as 4 bytes each: SIZE must say so, whatever TYPE says.
+  for (const char* name : {"x", "y", "z", "rgb", "rgba"})
+    if (const pcl::PCLPointField* f = field(blob, name);
+        f && (pcl::getFieldSize(f->datatype) != 4 || f->offset + 4 > blob.point_step))
+      throw InputError(file, "SIZE", std::string(name) + " must be 4 bytes");
   return blob;
 }
 

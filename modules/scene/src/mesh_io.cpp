@@ -122,7 +122,7 @@ TriangleMesh readPly(const std::string& path, const std::string& bytes) {
   std::string line, format;
   long n_vertex = -1, n_face = -1;
   std::vector<std::string> vertex_types;  // type of each vertex property, in order
-  int x_index = -1;
+  int x_index = -1, y_index = -1, z_index = -1;
   std::string face_count_type, face_index_type, current;
   while (std::getline(header, line)) {
     std::istringstream ls(line);
@@ -143,6 +143,8 @@ TriangleMesh readPly(const std::string& path, const std::string& bytes) {
         std::string name;
         ls >> name;
         if (name == "x") x_index = static_cast<int>(vertex_types.size());
+        if (name == "y") y_index = static_cast<int>(vertex_types.size());
+        if (name == "z") z_index = static_cast<int>(vertex_types.size());
         vertex_types.push_back(type);
       } else if (current == "face" && type == "list") {
         ls >> face_count_type >> face_index_type;
@@ -151,6 +153,10 @@ TriangleMesh readPly(const std::string& path, const std::string& bytes) {
   }
   if (n_vertex < 0 || n_face < 0) throw InputError(path, "header", "needs vertex and face elements");
   if (x_index < 0) throw InputError(path, "header", "vertex element has no x property");
+  // Read as three numbers of one type side by side, as every exporter writes them.
+  if (y_index != x_index + 1 || z_index != x_index + 2 || vertex_types[y_index] != vertex_types[x_index] ||
+      vertex_types[z_index] != vertex_types[x_index])
+    throw InputError(path, "header", "vertex properties x, y, z must follow one another with one type");
   std::size_t pos = bytes.find('\n', header_end);
   pos = pos == std::string::npos ? bytes.size() : pos + 1;
   TriangleMesh m;
