@@ -56,6 +56,26 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
   for (std::size_t k = 0; k < pts.size(); ++k)
     seeds.emplace(std::pair{std::lround(std::floor(pts[k].x() / cell)), std::lround(std::floor(pts[k].y() / cell))}, k);
 
+  // Every point a seed's patch or lip can reach lies within `reach_far` of the seed: the lip's
+  // centre is within r of it, the lip r around that and half the reach deep. A grid of that
+  // cell gives each seed the few points of its 3 x 3 cells instead of all of them.
+  const double reach_far = r + std::hypot(r, 0.5 * cup.reach) + 1e-6;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
+  const auto cellOf = [&](const Eigen::Vector3d& p) {
+    return std::pair{std::lround(std::floor(p.x() / reach_far)), std::lround(std::floor(p.y() / reach_far))};
+  };
+  for (std::size_t k = 0; k < pts.size(); ++k) grid[cellOf(pts[k])].push_back(k);
+  // The points near `p`, ascending, so every sum and median is taken in the order of all points.
+  const auto around = [&](const Eigen::Vector3d& p) {
+    const auto [cx, cy] = cellOf(p);
+    std::vector<std::size_t> out;
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy)
+        if (const auto it = grid.find({cx + dx, cy + dy}); it != grid.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+
   const Eigen::Vector2d centroid = s.centroid.allFinite() ? Eigen::Vector2d(s.centroid.head<2>()) : Eigen::Vector2d::Zero();
   double half_length = r;
   for (const auto& p : pts) half_length = std::max(half_length, (p.head<2>() - centroid).norm());
@@ -66,8 +86,9 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     c.segment = index;
     c.tool = Tool::Suction;
     c.width = cup.diameter;
+    const std::vector<std::size_t> candidates = around(pts[k]);
     std::vector<std::size_t> near;
-    for (std::size_t q = 0; q < pts.size(); ++q)
+    for (const std::size_t q : candidates)
       if ((pts[q] - pts[k]).norm() <= r) near.push_back(q);
     if (static_cast<int>(near.size()) < params.suction_min_points) continue;  // an edge or a sliver: no patch
     Eigen::Vector3d mean = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
@@ -95,7 +116,7 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     const Eigen::Isometry3d local = c.pose.inverse();
     std::vector<std::vector<double>> lip(static_cast<std::size_t>(cup.lip_sectors));
     std::vector<char> inner(static_cast<std::size_t>(cup.lip_sectors), 0);
-    for (std::size_t q = 0; q < pts.size(); ++q) {
+    for (const std::size_t q : candidates) {
       const Eigen::Vector3d p = local * pts[q];
       const double d = p.head<2>().norm();
       if (d > r || std::abs(p.z()) > 0.5 * cup.reach) continue;
