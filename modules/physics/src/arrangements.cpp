@@ -117,8 +117,6 @@ public:
     return o;
   }
 
-  const Bin& bin() const { return bin_; }
-
 private:
   const Bin& bin_;
   Rng rng_;
