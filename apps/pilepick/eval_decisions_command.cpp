@@ -1,5 +1,5 @@
 // pilepick eval-decisions --config configs/eval/NAME.yaml --out DIR [--first-pile N] [--piles N] [--scenes]
-//   [--piles-from DIR] [--pairs] [--model FILE] [--blocking-model SEGMENTER=FILE|none]...
+//   [--piles-from DIR] [--pairs] [--model FILE] [--blocking-model SEGMENTER=FILE|none]... [--resume]
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -35,7 +35,7 @@ void addEvalDecisions(CLI::App& app) {
     std::string config, out, catalog = defaultCatalog(), piles_from, model, first_pile, piles;
     std::vector<std::string> judges;
     int threads = 0;
-    bool scenes = false, pairs = false;
+    bool scenes = false, pairs = false, resume = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("eval-decisions", "The Decision-maker Accuracy Tool on simulated piles");
@@ -53,6 +53,7 @@ void addEvalDecisions(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--pairs", args->pairs, "Also write blocking_pairs.csv: every candidate blocking pair, its features and the truth, for pilepick train-blocking");
   cmd->add_option("--model", args->model, "The net's model file instead of the config's (FILE,FILE...: an ensemble)");
+  cmd->add_flag("--resume", args->resume, "Go on with the piles a killed run left in --out");
   cmd->add_option("--blocking-model", args->judges,
                   "SEGMENTER=FILE: that segmenter's learned blocking judge instead of the config's (FILE \"none\": the thresholds); repeatable");
   cmd->callback([args, first_pile, piles] {
@@ -77,21 +78,34 @@ void addEvalDecisions(CLI::App& app) {
     std::vector<std::string> piles, pairs;
     std::vector<std::pair<std::string, std::string>> scenes;
     const std::string piles_dir = args->piles_from.empty() ? "" : (std::filesystem::path(args->piles_from) / "piles").string();
-    const auto runs = evaluateDecisions(args->config, args->catalog, args->threads,
-                                        {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr}, piles_dir,
-                                        overrides);
+    // Each finished pile is kept in --out/partial/ until the run's files are written.
+    const std::filesystem::path out = args->out, partial = out / "partial";
+    if (std::filesystem::exists(partial) && !args->resume)
+      throw InputError(partial.string(), "", "holds the piles of a run that was stopped: --resume to go on with it");
+    const bool fresh_out = !std::filesystem::exists(out);
+    std::vector<std::pair<std::string, DecisionTally>> runs;
+    try {
+      runs = evaluateDecisions(args->config, args->catalog, args->threads,
+                               {&piles, args->scenes ? &scenes : nullptr, args->pairs ? &pairs : nullptr, partial.string()},
+                               piles_dir, overrides);
+    } catch (const InputError&) {
+      // Bad input found half-way leaves nothing behind; a resumed run keeps what it had.
+      if (!args->resume) std::filesystem::remove_all(fresh_out ? out : partial);
+      throw;
+    }
     if (args->pairs) {
       std::string csv = blockingPairsHeader() + "\n";
       for (const auto& row : pairs) csv += row + "\n";
-      writeFileAtomically(std::filesystem::path(args->out) / "blocking_pairs.csv", csv);
+      writeFileAtomically(out / "blocking_pairs.csv", csv);
     }
-    for (const auto& [name, text] : scenes) writeFileAtomically(std::filesystem::path(args->out) / "piles" / name, text);
+    for (const auto& [name, text] : scenes) writeFileAtomically(out / "piles" / name, text);
     std::string lines;
     for (const auto& l : piles) lines += l + "\n";
-    writeFileAtomically(std::filesystem::path(args->out) / "decisions_piles.jsonl", lines);
+    writeFileAtomically(out / "decisions_piles.jsonl", lines);
     const std::string md = decisionMarkdown(runs);
-    writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.json", decisionJson(runs));
-    writeFileAtomically(std::filesystem::path(args->out) / "decisions_eval.md", md);
+    writeFileAtomically(out / "decisions_eval.json", decisionJson(runs));
+    writeFileAtomically(out / "decisions_eval.md", md);
+    std::filesystem::remove_all(partial);
     std::cout << md << planningTimes(runs);
   });
 }

@@ -1,4 +1,5 @@
 // pilepick: one program, one subcommand per stage of the picking stack.
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   } catch (const pilepick::InputError& e) {
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder that cannot be made or read (a full disk, a read-only mount): the user's to fix.
+    std::cerr << (e.path1().empty() ? std::string("pilepick") : e.path1().string()) << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";

@@ -7,6 +7,7 @@ pilepick_module(pipeline
   src/pick_ranker_training.cpp
   src/dataset_job.cpp
   src/decision_eval_job.cpp
+  src/decision_eval_partial.cpp
   src/decide_job.cpp
   src/occlusion_eval_job.cpp
   src/perceive_job.cpp

@@ -3,7 +3,7 @@ find_package(MPI COMPONENTS C REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(nlohmann_json 3 REQUIRED)
 
-pilepick_test(cli_test render_cli_test.cpp bad_input_cli_test.cpp pile_cli_test.cpp dataset_cli_test.cpp segment_cli_test.cpp perceive_cli_test.cpp decide_cli_test.cpp data_folder_cli_test.cpp plan_cli_test.cpp view_cli_test.cpp view_browser_test.cpp episode_cli_test.cpp bench_cli_test.cpp recorded_input_cli_test.cpp bad_inputs_test.cpp)
+pilepick_test(cli_test render_cli_test.cpp bad_input_cli_test.cpp pile_cli_test.cpp dataset_cli_test.cpp segment_cli_test.cpp perceive_cli_test.cpp decide_cli_test.cpp data_folder_cli_test.cpp plan_cli_test.cpp view_cli_test.cpp view_browser_test.cpp episode_cli_test.cpp bench_cli_test.cpp recorded_input_cli_test.cpp bad_inputs_test.cpp crash_safety_test.cpp)
 # The segmenter and the renderer make the tests' own fixture model (fixture_model.h).
 target_link_libraries(cli_test PRIVATE pilepick::viz pilepick::fusion pilepick::scene pilepick::segment pilepick::sensor pilepick::core
                       nlohmann_json::nlohmann_json)

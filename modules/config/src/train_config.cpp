@@ -25,8 +25,10 @@ TrainConfig loadTrainConfig(const std::string& path) {
   if (c.input != "rgb" && c.input != "depth" && c.input != "rgbd") root["input"].fail("must be rgb, depth or rgbd");
   if (root.has("input_size")) {
     const auto s = root["input_size"].asDoubles<2>();
-    if (s[0] < 32 || s[1] < 32 || s[0] > 2048 || s[1] > 2048 || static_cast<int>(s[0]) % 32 || static_cast<int>(s[1]) % 16)
-      root["input_size"].fail("must be [width, height] in 32..2048, width a multiple of 32, height of 16");
+    // At least two cells at the network's coarsest stride (32): batch norm cannot train on
+    // one value per channel, which a last batch of one image would otherwise give it.
+    if (s[0] < 64 || s[1] < 32 || s[0] > 2048 || s[1] > 2048 || static_cast<int>(s[0]) % 32 || static_cast<int>(s[1]) % 16)
+      root["input_size"].fail("must be [width, height], width in 64..2048 a multiple of 32, height in 32..2048 a multiple of 16");
     c.input_width = static_cast<int>(s[0]);
     c.input_height = static_cast<int>(s[1]);
   }

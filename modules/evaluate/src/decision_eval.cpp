@@ -18,27 +18,23 @@ std::string pctOfSome(int a, int b) { return b ? pct(a, b) : "— (0/0)"; }
 
 }  // namespace
 
+const std::vector<std::pair<const char*, int DecisionTally::*>>& tallyCounts() {
+  using T = DecisionTally;
+  static const std::vector<std::pair<const char*, int T::*>> counts{
+      {"piles", &T::piles}, {"target_visible", &T::target_visible}, {"found_visible", &T::found_visible},
+      {"target_visible10", &T::target_visible10}, {"found_visible10", &T::found_visible10},
+      {"correct_pick", &T::correct_pick}, {"sweeps_when_visible", &T::sweeps_when_visible},
+      {"hidden_piles", &T::hidden_piles}, {"sweeps_when_hidden", &T::sweeps_when_hidden},
+      {"ltd_scored", &T::ltd_scored}, {"ltd_exact", &T::ltd_exact}, {"grasps", &T::grasps},
+      {"valid_top3", &T::valid_top3}, {"no_grasp", &T::no_grasp}, {"plans_asked", &T::plans_asked},
+      {"plans_found", &T::plans_found}, {"grasp_paths", &T::grasp_paths},
+      {"grasp_paths_touching", &T::grasp_paths_touching}, {"sweep_paths", &T::sweep_paths},
+      {"sweep_paths_touching", &T::sweep_paths_touching}};
+  return counts;
+}
+
 DecisionTally& DecisionTally::operator+=(const DecisionTally& o) {
-  piles += o.piles;
-  target_visible += o.target_visible;
-  found_visible += o.found_visible;
-  target_visible10 += o.target_visible10;
-  found_visible10 += o.found_visible10;
-  correct_pick += o.correct_pick;
-  sweeps_when_visible += o.sweeps_when_visible;
-  hidden_piles += o.hidden_piles;
-  sweeps_when_hidden += o.sweeps_when_hidden;
-  ltd_scored += o.ltd_scored;
-  ltd_exact += o.ltd_exact;
-  grasps += o.grasps;
-  valid_top3 += o.valid_top3;
-  no_grasp += o.no_grasp;
-  plans_asked += o.plans_asked;
-  plans_found += o.plans_found;
-  grasp_paths += o.grasp_paths;
-  grasp_paths_touching += o.grasp_paths_touching;
-  sweep_paths += o.sweep_paths;
-  sweep_paths_touching += o.sweep_paths_touching;
+  for (const auto& [name, count] : tallyCounts()) this->*count += o.*count;
   planning_seconds.insert(planning_seconds.end(), o.planning_seconds.begin(), o.planning_seconds.end());
   return *this;
 }

@@ -1,7 +1,9 @@
 #include "pilepick/loop/bench_job.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -80,17 +82,19 @@ std::vector<json> readLines(const fs::path& file, bool truncate) {
 // One whole line per write, flushed: a kill leaves at most a partial last line.
 class LineWriter {
 public:
-  explicit LineWriter(const fs::path& file) : out_(file, std::ios::binary | std::ios::app) {
-    if (!out_) throw InputError(file.string(), "", "cannot be written");
+  explicit LineWriter(const fs::path& file) : file_(file.string()), out_(file, std::ios::binary | std::ios::app) {
+    if (!out_) throw InputError(file_, "", "cannot be written");
   }
   void write(const std::string& line) {
     const std::lock_guard<std::mutex> lock(mutex_);
+    errno = 0;
     out_ << line << '\n';
     out_.flush();
-    if (!out_) throw std::runtime_error("bench: writing an episode line failed");
+    if (!out_) throw InputError(file_, "", std::string("cannot write an episode's line (") + (errno ? std::strerror(errno) : "write failed") + ")");
   }
 
 private:
+  std::string file_;
   std::mutex mutex_;
   std::ofstream out_;
 };

@@ -13,6 +13,7 @@
 #include "pilepick/config/decision_eval_config.h"
 #include "pilepick/config/gripper_config.h"
 #include "pilepick/config/planner_config.h"
+#include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 #include "pilepick/core/parallel.h"
 #include "pilepick/core/progress.h"
@@ -35,6 +36,7 @@
 #include "pilepick/scene/scene.h"
 #include "pilepick/segment/net_segmenter.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "decision_eval_partial.h"
 #include "mask_matching.h"
 
 namespace pilepick {
@@ -356,17 +358,30 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
     params.push_back(decisionParams(catalog, judge != judges.end() ? &judge->second : nullptr));
   }
   const ShapeFitter fitter = shapeFitterOf(catalog);
-  // Piles run in parallel; what each records is put in pile order afterwards.
-  struct PileRecords {
-    std::vector<DecisionTally> tallies;
-    std::vector<std::string> lines, pairs;
-    std::string scene;
+  // What a pile's records depend on; its index is in its file's name.
+  const std::string run =
+      nlohmann::json({{"config", readWholeFile(config_path)}, {"catalog", readWholeFile(catalog_path)}, {"model", cfg.model},
+                      {"judges", cfg.blocking_models}, {"piles_from", piles_dir}, {"lines", records.piles != nullptr},
+                      {"scenes", records.scenes != nullptr}, {"pairs", records.pairs != nullptr}})
+          .dump();
+  auto partialFile = [&](int i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "pile_%05d.json", i);
+    return (std::filesystem::path(records.partial) / name).string();
   };
+  // Piles run in parallel; what each records is put in pile order afterwards.
   std::vector<PileRecords> done(static_cast<std::size_t>(cfg.piles));
   Progress progress("piles", static_cast<std::size_t>(cfg.piles), cfg.piles < 5);
   forEachIndex(done.size(), threads, [&](std::size_t k) {
     const int i = cfg.first_pile + static_cast<int>(k);
     PileRecords& out = done[k];
+    if (!records.partial.empty()) {
+      if (auto kept = readPileRecords(partialFile(i), run, runs.size())) {
+        out = std::move(*kept);
+        progress.tick();
+        return;
+      }
+    }
     const Pile pile = makePile(cfg, catalog, i, piles_dir);
     if (records.scenes) out.scene = pile.scene_text;
     const TargetSpec target = targetOf(catalog, pile.target);
@@ -417,6 +432,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       }
       out.tallies.push_back(score.tally);
     }
+    if (!records.partial.empty()) writeFileAtomically(partialFile(i), encodePileRecords(out, run));
     progress.tick();
   });
   for (std::size_t k = 0; k < done.size(); ++k) {

@@ -1,7 +1,9 @@
 #include "center_mask_net.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -191,8 +193,7 @@ torch::Tensor inputTensor(const NetShape& s, const Image<std::uint8_t>* rgb, con
   return torch::cat(planes, 0).unsqueeze(0).contiguous();
 }
 
-void saveModel(CenterMaskNet& model, const std::string& path) {
-  torch::serialize::OutputArchive archive;
+void writeModel(CenterMaskNet& model, torch::serialize::OutputArchive& archive) {
   model->save(archive);
   const NetShape& s = model->shape;
   // 20201 plus the number of flags after the width: the seen head (20202), then its pixels
@@ -203,7 +204,63 @@ void saveModel(CenterMaskNet& model, const std::string& path) {
   meta.insert(meta.end(), flags, 1);  // the pixels need the seen head: every flag is set
   for (int id : s.class_ids) meta.push_back(id);
   archive.write("pilepick_meta", torch::tensor(meta, torch::kInt64));
-  archive.save_to(path);
+}
+
+void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path) {
+  const std::string part = path + ".part";
+  errno = 0;
+  try {
+    archive.save_to(part);
+    std::filesystem::rename(part, path);
+  } catch (const std::exception&) {
+    const std::string why = errno ? std::strerror(errno) : "write failed";
+    std::error_code ignored;
+    std::filesystem::remove(part, ignored);
+    throw InputError(path, "", "cannot write file (" + why + ")");
+  }
+}
+
+void saveModel(CenterMaskNet& model, const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  writeModel(model, archive);
+  saveArchive(archive, path);
+}
+
+CenterMaskNet readModel(torch::serialize::InputArchive& archive, const std::string& path) {
+  constexpr int64_t kMaxModelClasses = 256;
+  torch::Tensor meta;
+  // Every number is bounded before a network is built from it: a file's shape must not
+  // ask for more memory than any model pilepick trains.
+  if (!archive.try_read("pilepick_meta", meta) || meta.dim() != 1 || meta.scalar_type() != torch::kInt64 ||
+      meta.numel() < 6 || meta.numel() > 5 + 2 + kMaxModelClasses)
+    throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
+  const auto m = meta.accessor<int64_t, 1>();
+  const int64_t flags = m[0] - 20201;
+  if (flags < 0 || flags > 2 || meta.numel() < 6 + flags) throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
+  auto bounded = [&](int64_t v, int64_t lo, int64_t hi, const char* what) {
+    if (v < lo || v > hi)
+      throw InputError(path, "pilepick_meta", std::string(what) + " " + std::to_string(v) + " is outside " +
+                                                  std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(v);
+  };
+  NetShape s;
+  s.input = static_cast<NetInput>(bounded(m[1], 0, 2, "input kind"));
+  s.input_width = bounded(m[2], 32, 2048, "input width");
+  s.input_height = bounded(m[3], 16, 2048, "input height");
+  s.width = bounded(m[4], 1, 256, "width");
+  s.seen_head = flags >= 1 && m[5] != 0;
+  s.seen_pixels = flags >= 2 && m[6] != 0;
+  const int64_t first_class = 5 + flags;
+  if (s.seen_pixels && !s.seen_head) throw InputError(path, "pilepick_meta", "a seen head's pixels without a seen head");
+  for (int64_t i = first_class; i < meta.numel(); ++i) s.class_ids.push_back(bounded(m[i], 0, 1 << 20, "class id"));
+  CenterMaskNet model(s);
+  try {
+    model->load(archive);
+  } catch (const std::exception& e) {
+    throw InputError(path, "weights", std::string("do not fit the architecture (") + e.what() + ")");
+  }
+  model->eval();
+  return model;
 }
 
 CenterMaskNet loadModel(const std::string& path) {
@@ -214,28 +271,7 @@ CenterMaskNet loadModel(const std::string& path) {
   } catch (const std::exception&) {
     throw InputError(path, "", "not a pilepick model file (cannot be read as a libtorch archive)");
   }
-  torch::Tensor meta;
-  const int64_t version = archive.try_read("pilepick_meta", meta) && meta.numel() >= 6 ? meta[0].item<int64_t>() : 0;
-  const int64_t flags = version - 20201;
-  if (flags < 0 || flags > 2 || meta.numel() < 6 + flags) throw InputError(path, "pilepick_meta", "not a pilepick segmenter model");
-  NetShape s;
-  s.input = static_cast<NetInput>(meta[1].item<int64_t>());
-  s.input_width = static_cast<int>(meta[2].item<int64_t>());
-  s.input_height = static_cast<int>(meta[3].item<int64_t>());
-  s.width = static_cast<int>(meta[4].item<int64_t>());
-  s.seen_head = flags >= 1 && meta[5].item<int64_t>() != 0;
-  s.seen_pixels = flags >= 2 && meta[6].item<int64_t>() != 0;
-  const int64_t first_class = 5 + flags;
-  if (s.seen_pixels && !s.seen_head) throw InputError(path, "pilepick_meta", "a seen head's pixels without a seen head");
-  for (int64_t i = first_class; i < meta.numel(); ++i) s.class_ids.push_back(static_cast<int>(meta[i].item<int64_t>()));
-  CenterMaskNet model(s);
-  try {
-    model->load(archive);
-  } catch (const std::exception& e) {
-    throw InputError(path, "weights", std::string("do not fit the architecture (") + e.what() + ")");
-  }
-  model->eval();
-  return model;
+  return readModel(archive, path);
 }
 
 }  // namespace pilepick::net

@@ -83,11 +83,10 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
   torch::optim::AdamW optimizer(cfg.seen_head_only ? model->seenHeadParameters() : model->parameters(),
                                 torch::optim::AdamWOptions(cfg.learning_rate).weight_decay(cfg.weight_decay));
   int start_epoch = 0;
-  const std::string optim_path = cfg.checkpoint + ".optim", epoch_path = cfg.checkpoint + ".epoch";
+  double resumed_loss = 0;  // what the last epoch before a resume reported
   // The network is fully convolutional: a model of another input size starts one of this
   // size (a checkpoint to resume has this size anyway).
-  auto copyWeights = [&](const std::string& path) {
-    net::CenterMaskNet saved = net::loadModel(path);
+  auto copyWeights = [&](net::CenterMaskNet saved, const std::string& path) {
     const NetShape& o = saved->shape;
     if (o.input != shape.input || o.width != shape.width || o.class_ids != shape.class_ids)
       throw InputError(path, "shape", "differs from the model being trained (input, width or classes)");
@@ -110,12 +109,25 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
     copy(saved->named_parameters(), to);
     copy(saved->named_buffers(), bto);
   };
-  if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(epoch_path)) {
-    copyWeights(cfg.checkpoint);
-    torch::load(optimizer, optim_path);
-    std::ifstream(epoch_path) >> start_epoch;
+  // A checkpoint is one file: the weights, the optimizer's state and the epochs done, so
+  // that a run killed while writing it resumes from the one before, whole.
+  if (cfg.resume && !cfg.checkpoint.empty() && std::filesystem::exists(cfg.checkpoint)) {
+    torch::serialize::InputArchive checkpoint, weights, optimizer_state;
+    torch::Tensor epochs_done;
+    try {
+      checkpoint.load_from(cfg.checkpoint);
+    } catch (const std::exception&) {
+      throw InputError(cfg.checkpoint, "", "not a training checkpoint (cannot be read as a libtorch archive)");
+    }
+    if (!checkpoint.try_read("epochs_done", epochs_done) || epochs_done.numel() != 1 ||
+        !checkpoint.try_read("model", weights) || !checkpoint.try_read("optimizer", optimizer_state))
+      throw InputError(cfg.checkpoint, "", "not a training checkpoint (no model, optimizer and epochs done)");
+    copyWeights(net::readModel(weights, cfg.checkpoint), cfg.checkpoint);
+    optimizer.load(optimizer_state);
+    start_epoch = static_cast<int>(epochs_done.item<int64_t>());
+    if (torch::Tensor loss; checkpoint.try_read("last_epoch_loss", loss) && loss.numel() == 1) resumed_loss = loss.item<double>();
   } else if (!cfg.init.empty()) {
-    copyWeights(cfg.init);
+    copyWeights(net::loadModel(cfg.init), cfg.init);
   }
 
   std::vector<Prepared> data;
@@ -129,7 +141,7 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
   const int H = shape.input_height, W = shape.input_width, h = H / net::kStride, w = W / net::kStride;
   const int steps_per_epoch = static_cast<int>((data.size() + cfg.batch - 1) / cfg.batch);
   const int total_steps = steps_per_epoch * cfg.epochs;
-  double last_epoch_loss = 0;
+  double last_epoch_loss = resumed_loss;
 
   for (int epoch = start_epoch; epoch < cfg.epochs; ++epoch) {
     if (cfg.seen_head_only) {  // the rest's batch-norm statistics must stay init's
@@ -281,9 +293,14 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
     }
     last_epoch_loss = epoch_loss / steps_per_epoch;
     if (!cfg.checkpoint.empty()) {
-      net::saveModel(model, cfg.checkpoint);
-      torch::save(optimizer, optim_path);
-      std::ofstream(epoch_path) << epoch + 1 << "\n";
+      torch::serialize::OutputArchive checkpoint, weights, optimizer_state;
+      net::writeModel(model, weights);
+      optimizer.save(optimizer_state);
+      checkpoint.write("model", weights);
+      checkpoint.write("optimizer", optimizer_state);
+      checkpoint.write("epochs_done", torch::tensor(static_cast<int64_t>(epoch + 1)));
+      checkpoint.write("last_epoch_loss", torch::tensor(last_epoch_loss, torch::kFloat64));
+      net::saveArchive(checkpoint, cfg.checkpoint);
     }
   }
   model->eval();

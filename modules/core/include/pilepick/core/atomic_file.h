@@ -7,7 +7,8 @@
 namespace pilepick {
 
 /// \brief Writes `bytes` to `path` through a temporary sibling and a rename, creating
-/// parent folders. Throws std::runtime_error naming the path when writing fails.
+/// parent folders. Throws InputError naming the path and the system's reason (a full disk, a
+/// read-only folder) when writing fails; the temporary is removed.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace pilepick

@@ -33,6 +33,9 @@ struct DecisionTally {
   DecisionTally& operator+=(const DecisionTally& o);
 };
 
+/// \brief Every count of a DecisionTally with its name (all but planning_seconds).
+const std::vector<std::pair<const char*, int DecisionTally::*>>& tallyCounts();
+
 /// \brief a / b, 1 when b is 0.
 double rate(int a, int b);
 

@@ -23,6 +23,10 @@ struct DecisionEvalRecords {
   /// they stand for, whether the first truly blocks the second, then the pair's features.
   /// What `pilepick train-blocking` learns from.
   std::vector<std::string>* pairs = nullptr;
+  /// \brief A folder where each finished pile's records are kept (pile_NNNNN.json) as the
+  /// run goes; a pile whose file is there, from a run of the same config, overrides and
+  /// records, is read back instead of run again. Empty: none kept.
+  std::string partial;
 };
 
 /// \brief What a run takes instead of its config's, so that another network or judge is

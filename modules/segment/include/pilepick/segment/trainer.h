@@ -35,7 +35,7 @@ struct TrainSettings {
   double weight_decay = 1e-4;
   std::uint64_t seed = 0;
   int threads = 0;                 ///< 0: all cores
-  std::string checkpoint;          ///< written after every epoch; read back by resume
+  std::string checkpoint;          ///< one file, written whole after every epoch: weights, optimizer, epochs done; read back by resume
   bool resume = false;
   /// Model file whose weights the training starts from (fine-tuning); its shape must be
   /// `shape`. Empty: random weights. A checkpoint read back by resume takes precedence.

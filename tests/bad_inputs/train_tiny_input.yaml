@@ -1,0 +1,4 @@
+name: x
+dataset: d
+model: m.pt
+input_size: [32, 32]
