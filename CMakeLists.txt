@@ -47,7 +47,7 @@ function(pilepick_embed_text output)
 endfunction()
 
 # Modules in floor order: each depends only on floors below it.
-foreach(module core config scene viz dataset segment evaluate fusion occupancy decision sensor physics planning pipeline loop)
+foreach(module core config scene viz paste dataset segment evaluate fusion occupancy decision sensor physics planning pipeline loop)
   add_subdirectory(modules/${module})
 endforeach()
 add_subdirectory(apps/pilepick)

@@ -18,5 +18,6 @@ add_executable(pilepick
   view_command.cpp
   episode_command.cpp
   bench_command.cpp
+  paste_command.cpp
 )
 target_link_libraries(pilepick PRIVATE pilepick::pipeline pilepick::loop CLI11::CLI11)

@@ -2,6 +2,7 @@
 // pilepick bench merge DIR... --out DIR
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "commands.h"
 #include "pilepick/core/error.h"
@@ -40,14 +41,7 @@ void addBench(CLI::App& app) {
     if (shard->empty()) {
       job->shard = shardFromEnvironment();
     } else {
-      const std::size_t slash = shard->find('/');
-      try {
-        if (slash == std::string::npos) throw std::invalid_argument(*shard);
-        job->shard.index = std::stoi(shard->substr(0, slash));
-        job->shard.count = std::stoi(shard->substr(slash + 1));
-      } catch (const std::exception&) {
-        throw InputError("--shard", "", "\"" + *shard + "\" is not K/N");
-      }
+      std::tie(job->shard.index, job->shard.count) = shardArgument(*shard);
     }
     const int ran = runBenchJob(*job);
     std::cout << "ran " << ran << " episode(s)"

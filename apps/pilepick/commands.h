@@ -2,6 +2,7 @@
 // Each subcommand registers itself on the top-level app; its callback may throw
 // InputError (exit 2) or anything else (exit 1).
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +23,9 @@ std::string defaultBlockingModel(const std::string& segmenter);
 /// planner and the blocking judges of the data folder.
 EpisodeSettings defaultEpisodeSettings();
 
+/// `--shard K/N` as (K, N); throws InputError when it is not two whole numbers with a slash.
+std::pair<int, int> shardArgument(const std::string& text);
+
 void addRender(CLI::App& app);
 void addPile(CLI::App& app);
 void addDataset(CLI::App& app);
@@ -38,5 +42,6 @@ void addPlan(CLI::App& app);
 void addView(CLI::App& app);
 void addEpisode(CLI::App& app);
 void addBench(CLI::App& app);
+void addPaste(CLI::App& app);
 
 }  // namespace pilepick::cli

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include "commands.h"
 #include "pilepick/core/atomic_file.h"
@@ -33,16 +34,7 @@ void addGenerate(CLI::App& dataset) {
   cmd->add_flag("--quiet", args->o.quiet, "No progress line");
   cmd->callback([args] {
     GenerateOptions o = args->o;
-    if (!args->shard.empty()) {
-      const auto slash = args->shard.find('/');
-      try {
-        if (slash == std::string::npos) throw std::invalid_argument("no slash");
-        o.shard_index = std::stoi(args->shard.substr(0, slash));
-        o.shard_count = std::stoi(args->shard.substr(slash + 1));
-      } catch (const std::exception&) {
-        throw InputError("--shard", "", "expected K/N, got '" + args->shard + "'");
-      }
-    }
+    if (!args->shard.empty()) std::tie(o.shard_index, o.shard_count) = shardArgument(args->shard);
     if (args->min_visible >= 0) o.min_visible_fraction = args->min_visible;
     const GenerateReport r = generateDataset(o);
     const double per = r.made ? 1.0 / r.made : 0;

@@ -1,6 +1,9 @@
 // pilepick: one program, one subcommand per stage of the picking stack.
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "commands.h"
 #include "pilepick/core/error.h"
@@ -12,6 +15,19 @@ namespace pilepick::cli {
 std::string defaultCatalog() { return dataFile("configs/catalog.yaml"); }
 
 std::string defaultModel() { return dataFile(kPerceptionModel); }
+
+std::pair<int, int> shardArgument(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_k = 0, used_n = 0;
+    const int k = std::stoi(text.substr(0, slash), &used_k), n = std::stoi(text.substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != text.size() - slash - 1) throw std::invalid_argument(text);
+    return {k, n};
+  } catch (const std::exception&) {
+    throw InputError("--shard", "", "expected K/N, got '" + text + "'");
+  }
+}
 
 std::string defaultBlockingModel(const std::string& segmenter) {
   return dataFile("datasets/models/blocking-" + segmenter + ".json");
@@ -48,6 +64,7 @@ int main(int argc, char** argv) {
   pilepick::cli::addView(app);
   pilepick::cli::addEpisode(app);
   pilepick::cli::addBench(app);
+  pilepick::cli::addPaste(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@ find_package(yaml-cpp REQUIRED)
 pilepick_module(config
   src/bench_config.cpp
   src/dataset_config.cpp
+  src/extract_config.cpp
   src/decision_eval_config.cpp
   src/gripper_config.cpp
   src/planner_config.cpp

@@ -19,14 +19,13 @@
 #include "pilepick/physics/arrangements.h"
 #include "pilepick/scene/catalog.h"
 #include "pilepick/sensor/depth_camera.h"
+#include "scene_folders.h"
 
 namespace pilepick {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-constexpr const char* kMarker = "scene_coco_amodal.json";  // written last: the scene is complete
 
 // Everything that decides the dataset's bytes; a folder holds one dataset only.
 std::string infoJson(const DatasetConfig& c) {
@@ -65,8 +64,9 @@ struct Stage {
   }
 };
 
-// Makes scene `index` into its folder: pile, views, files; the marker last.
-void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& root, int index, Stage& stage) {
+// Makes scene `index` into `folder`: pile, views, files; its COCO fragment.
+std::string makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& folder, const std::string& rel, int index,
+                      Stage& stage) {
   const std::uint64_t seed = seedFor(c.seed, static_cast<std::uint64_t>(index));
   auto t = Clock::now();
   const Bin bin;
@@ -110,24 +110,9 @@ void makeScene(const DatasetConfig& c, const Catalog& catalog, const fs::path& r
   stage.render += Stage::ns(t);
 
   t = Clock::now();
-  const std::string rel = c.split + "/" + padded6(index);
-  const std::string fragment =
-      writeBopScene(root / rel, rel, index, views, static_cast<long>(index) * c.views_per_pile);
-  writeFileAtomically(root / rel / kMarker, fragment);
+  std::string fragment = writeBopScene(folder, rel, index, views, static_cast<long>(index) * c.views_per_pile);
   stage.write += Stage::ns(t);
-}
-
-void checkOutputFolder(const fs::path& out, const std::string& info, bool may_continue) {
-  if (!fs::exists(out)) return;
-  if (!fs::is_directory(out)) throw InputError(out.string(), "", "exists and is not a folder");
-  if (fs::is_empty(out)) return;
-  const fs::path info_path = out / "dataset_info.json";
-  if (!fs::exists(info_path))
-    throw InputError(out.string(), "", "folder is not empty and holds no pilepick dataset; choose a new folder");
-  if (readWholeFile(info_path.string()) != info)
-    throw InputError(info_path.string(), "config", "the folder holds another dataset (its config differs); choose a new folder");
-  if (!may_continue)
-    throw InputError(out.string(), "", "already holds this dataset; add --resume to continue it");
+  return fragment;
 }
 
 }  // namespace
@@ -141,46 +126,29 @@ GenerateReport generateDataset(const GenerateOptions& o) {
       throw InputError("--min-visible-fraction", "", "must lie in [0, 1]");
     c.min_visible_fraction = *o.min_visible_fraction;
   }
-  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
-    throw InputError("--shard", "", "must be K/N with 0 <= K < N");
-  const fs::path root = o.out;
-  const std::string info = infoJson(c);
-  checkOutputFolder(root, info, o.resume || o.shard_count > 1);
-  writeFileAtomically(root / "dataset_info.json", info);
-
+  SceneFolderJob job;
+  job.root = o.out;
+  job.split = c.split;
+  job.info = infoJson(c);
+  job.scenes = c.piles;
+  job.shard_index = o.shard_index;
+  job.shard_count = o.shard_count;
+  job.resume = o.resume;
+  job.threads = o.threads;
+  job.quiet = o.quiet;
+  Stage stage;
+  const SceneFolderRun run = runSceneFolders(
+      job, [&](int i, const fs::path& folder, const std::string& rel) { return makeScene(c, catalog, folder, rel, i, stage); },
+      [&](const std::vector<std::string>& fragments) {
+        writeBopModels(job.root, c.camera, catalog, c.classes);
+        writeFileAtomically(job.root / ("coco_" + c.split + ".json"), mergeCocoAmodal(fragments, catalog, c.classes, c.name));
+      });
   GenerateReport report;
   report.scenes = c.piles;
-  std::vector<int> todo;
-  for (int i = o.shard_index; i < c.piles; i += o.shard_count) {
-    if (fs::exists(root / c.split / padded6(i) / kMarker))
-      ++report.kept;
-    else
-      todo.push_back(i);
-  }
-  Stage stage;
-  Progress progress("scenes", todo.size(), o.quiet);
-  forEachIndex(todo.size(), o.threads, [&](std::size_t k) {
-    makeScene(c, catalog, root, todo[k], stage);
-    progress.tick();
-  });
-  if (!todo.empty()) progress.finish();
-  report.made = static_cast<int>(todo.size());
-
-  // Merge once every scene of every shard is there.
-  std::vector<std::string> fragments;
-  for (int i = 0; i < c.piles; ++i) {
-    const fs::path marker = root / c.split / padded6(i) / kMarker;
-    if (!fs::exists(marker)) {
-      ++report.missing;
-      continue;
-    }
-    fragments.push_back(readWholeFile(marker.string()));
-  }
-  if (report.missing == 0) {
-    writeBopModels(root, c.camera, catalog, c.classes);
-    writeFileAtomically(root / ("coco_" + c.split + ".json"), mergeCocoAmodal(fragments, catalog, c.classes, c.name));
-    report.merged = true;
-  }
+  report.made = run.made;
+  report.kept = run.kept;
+  report.missing = run.missing;
+  report.merged = run.merged;
   report.physics_seconds = stage.physics / 1e9;
   report.render_seconds = stage.render / 1e9;
   report.write_seconds = stage.write / 1e9;
