@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target for a while: tools/fuzz.sh TARGET SECONDS
-# TARGET: scene, catalog, mesh, configs, pcd, coco, png, octree. Builds the `fuzz` preset
+# TARGET: scene, catalog, mesh, configs, pcd, coco, png, octree, bop, perception, weights,
+# judge, plan (tests/fuzz/corpus/ lists them). Builds the `fuzz` preset
 # (clang, ASan + UBSan) the first time; starts from tests/fuzz/corpus/TARGET and keeps what
 # it finds in build/fuzz/corpus/TARGET; a crash is written to build/fuzz/crashes/TARGET/.
 set -euo pipefail

@@ -74,7 +74,7 @@ TEST(PathExecution, ASweepPushesWhatItMeets) {
 
 TEST(PathExecution, ASweepStopsWhereThePilePushesBackTooHard) {
   // The line runs into the wall with the can caught in front of the tool.
-  const auto run = [](double limit, ExecutionReport& r) {
+  const auto run = [](double limit, ExecutionReport& r) -> Eigen::Vector3d {
     PileSimulator sim(Bin{}, catalog());
     sim.add(at("tuna_can", {0.10, 0.0, 0.0175}));
     sim.settle();

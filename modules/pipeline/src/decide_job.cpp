@@ -209,6 +209,8 @@ void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) {
 
 DecidedView decideView(const DecideJob& job) {
   const Catalog catalog = Catalog::load(job.perceive.catalog);
+  // A judge file named on the command line is checked before perception's seconds are spent.
+  if (!job.blocking_model.empty() && job.blocking_model != "none") (void)loadBlockingModel(job.blocking_model);
   DecidedView v = perceiveView(job, catalog);
   decideIn(v, job, catalog);
   return v;
