@@ -10,7 +10,7 @@ annotation: full
 input: rgbd
 input_size: [320, 240]
 width: 32
-epochs: 12
+epochs: 4
 batch: 8
 learning_rate: 0.002
 weight_decay: 0.0001

@@ -12,6 +12,7 @@
 
 #include "pilepick/core/random.h"
 #include "pilepick/viz/png.h"
+#include "read_back.h"
 #include "run_cli.h"
 
 using namespace pilepick;
@@ -19,11 +20,6 @@ using namespace pilepick::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
 
 bool endsWith(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
@@ -38,7 +34,7 @@ std::map<std::string, std::string> finished(const fs::path& root) {
     const std::string name = fs::relative(e.path(), root).string();
     if (!e.is_regular_file() || name.find(".tmp-") != std::string::npos || endsWith(name, ".part") || endsWith(name, ".log"))
       continue;
-    files[name] = slurp(e.path());
+    files[name] = readAll(e.path());
   }
   return files;
 }
@@ -57,7 +53,7 @@ bool killedAfter(const std::string& args, double seconds, const TempDir& dir) {
   const std::string cmd = "(" + std::string(PILEPICK_EXE) + " " + args + " > /dev/null 2>&1 & pid=$!; sleep " +
                           std::to_string(seconds) + "; kill -9 $pid 2> /dev/null; wait $pid; echo $? > " + status.string() + ")";
   std::system(cmd.c_str());
-  return std::stoi(slurp(status)) == 128 + 9;
+  return std::stoi(readAll(status)) == 128 + 9;
 }
 
 // `first` (then `first` + " --resume") killed at three moments drawn with `seed`, each a
@@ -138,9 +134,9 @@ TEST(CrashSafety, TrainingKilledThreeTimesEndsWithTheSameModel) {
   const double seconds = timedRun("train --threads 1 --config " + ref, dir);
   // The model; the checkpoint beside it is the run's own state (the optimizer's, as it
   // serializes itself after a reload), whose bytes are not the product.
-  const std::map<std::string, std::string> reference{{"m.pt", slurp(dir.path() / "ref/m.pt")}};
+  const std::map<std::string, std::string> reference{{"m.pt", readAll(dir.path() / "ref/m.pt")}};
   killThreeTimesThenResume("train --threads 1 --config " + killed, seconds, 202, dir);
-  expectSameFiles({{"m.pt", slurp(dir.path() / "killed/m.pt")}}, reference);
+  expectSameFiles({{"m.pt", readAll(dir.path() / "killed/m.pt")}}, reference);
 }
 
 TEST(CrashSafety, EvalDecisionsKilledThreeTimesEndsWithTheSameRecords) {
@@ -162,10 +158,10 @@ TEST(CrashSafety, BenchKilledThreeTimesEndsWithTheSameReport) {
   const double seconds = timedRun(args + ref.string(), dir);
   // The report's numbers; the episodes' lines and the HTML page also say how long stages took.
   std::map<std::string, std::string> reference;
-  for (const char* f : {"report.json", "report.md"}) reference[f] = slurp(ref / f);
+  for (const char* f : {"report.json", "report.md"}) reference[f] = readAll(ref / f);
   killThreeTimesThenResume(args + out.string(), seconds, 404, dir);
   std::map<std::string, std::string> after;
-  for (const auto& [name, bytes] : reference) after[name] = slurp(out / name);
+  for (const auto& [name, bytes] : reference) after[name] = readAll(out / name);
   expectSameFiles(after, reference);
 }
 
@@ -187,7 +183,7 @@ TEST(CrashSafety, AFullDiskGivesOneLineAndNothingHalfWrittenThenResumes) {
     EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name << " was left behind";
     if (endsWith(name, ".png") && name.find("/depth/") != std::string::npos) EXPECT_NO_THROW(readPng16(name)) << name;
     else if (endsWith(name, ".png")) EXPECT_NO_THROW(readPng(name)) << name;
-    if (endsWith(name, ".json")) EXPECT_NO_THROW((void)nlohmann::json::parse(slurp(e.path()))) << name;
+    if (endsWith(name, ".json")) EXPECT_NO_THROW((void)nlohmann::json::parse(readAll(e.path()))) << name;
   }
   EXPECT_GT(files, 0u) << "the disk filled before anything was written: nothing was tested";
   // Room made, the run goes on to the bytes it would have had.

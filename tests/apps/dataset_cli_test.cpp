@@ -9,6 +9,7 @@
 
 #include "pilepick/core/rle.h"
 #include "pilepick/viz/png.h"
+#include "read_back.h"
 #include "run_cli.h"
 
 using namespace pilepick;
@@ -18,20 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-json readJson(const fs::path& p) { return json::parse(slurp(p)); }
-
-// Every file under `root`, by relative path, with its bytes.
-std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = slurp(e.path());
-  return files;
-}
+json readJson(const fs::path& p) { return json::parse(readAll(p)); }
 
 std::string generate(const std::string& config, const fs::path& out, const std::string& extra, const TempDir& dir) {
   const CliResult r = runPilepick("dataset generate --quiet --config " + config + " --out " + out.string() + " " + extra, dir);
@@ -104,14 +92,14 @@ TEST(DatasetCli, SameBytesWhateverThreadsShardsOrInterruptions) {
                  killed = dir.path() / "killed";
   generate(config, one, "--threads 1", dir);
   generate(config, two, "--threads 2", dir);
-  const auto reference = tree(one);
+  const auto reference = fileTree(one);
   EXPECT_GT(reference.size(), 8u * 14);
-  EXPECT_EQ(tree(two), reference);
+  EXPECT_EQ(fileTree(two), reference);
 
   const std::string shard0 = generate(config, shards, "--shard 0/2", dir);
   EXPECT_NE(shard0.find("4 left for other shards"), std::string::npos) << shard0;
   generate(config, shards, "--shard 1/2", dir);
-  EXPECT_EQ(tree(shards), reference);
+  EXPECT_EQ(fileTree(shards), reference);
 
   // Kill a run after its second scene, then resume it.
   const fs::path pid_file = dir.path() / "pid";
@@ -119,7 +107,7 @@ TEST(DatasetCli, SameBytesWhateverThreadsShardsOrInterruptions) {
                killed.string() + " > /dev/null 2>&1 & echo $! > " + pid_file.string())
                   .c_str());
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const std::string pid = slurp(pid_file);
+  const std::string pid = readAll(pid_file);
   auto complete = [&] {
     int n = 0;
     for (int i = 0; i < 8; ++i) {
@@ -136,7 +124,7 @@ TEST(DatasetCli, SameBytesWhateverThreadsShardsOrInterruptions) {
   EXPECT_FALSE(fs::exists(killed / "coco_train.json"));
   const std::string resumed = generate(config, killed, "--resume", dir);
   EXPECT_NE(resumed.find("kept"), std::string::npos);
-  auto after = tree(killed);
+  auto after = fileTree(killed);
   // A kill can leave a temporary file behind; it is never mistaken for a finished one.
   for (auto it = after.begin(); it != after.end();) it = it->first.find(".tmp-") != std::string::npos ? after.erase(it) : std::next(it);
   EXPECT_EQ(after, reference);
@@ -160,11 +148,11 @@ TEST(DatasetCli, BadInputIsRefusedAndNothingIsOverwritten) {
   const std::string a = dir.write("a.yaml", "name: a\npiles: 1\nobjects: 2\nseed: 1\n");
   const std::string b = dir.write("b.yaml", "name: a\npiles: 1\nobjects: 2\nseed: 2\n");
   generate(a, out, "", dir);
-  const auto before = tree(out);
+  const auto before = fileTree(out);
   r = runPilepick("dataset generate --config " + b + " --out " + out.string() + " --resume", dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("dataset_info.json: config: the folder holds another dataset"), std::string::npos) << r.err;
-  EXPECT_EQ(tree(out), before);
+  EXPECT_EQ(fileTree(out), before);
   r = runPilepick("dataset generate --config " + a + " --out " + out.string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("already holds this dataset; add --resume"), std::string::npos) << r.err;
@@ -206,9 +194,9 @@ TEST(DatasetCli, ANoiseShareRendersPartOfTheImagesNoisy) {
   for (const auto& im : coco["images"]) {
     const std::string depth = im["depth_file_name"].get<std::string>();
     ++images;
-    noisy += slurp(clean / depth) != slurp(mixed / depth);
+    noisy += readAll(clean / depth) != readAll(mixed / depth);
     // The colour image and the masks are the same: only the depth is noisy.
-    EXPECT_EQ(slurp(clean / im["file_name"].get<std::string>()), slurp(mixed / im["file_name"].get<std::string>()));
+    EXPECT_EQ(readAll(clean / im["file_name"].get<std::string>()), readAll(mixed / im["file_name"].get<std::string>()));
   }
   EXPECT_EQ(images, 8);
   EXPECT_GT(noisy, 0);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pilepick/core/rle.h"
+#include "read_back.h"
 #include "run_cli.h"
 
 using namespace pilepick;
@@ -17,18 +18,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = slurp(e.path());
-  return files;
-}
 
 void ok(const std::string& args, const TempDir& dir) {
   const CliResult r = runPilepick(args, dir);
@@ -64,16 +53,16 @@ Mask maskOf(const json& rle) { return decodeRle({rle["size"][0], rle["size"][1],
 
 TEST(PasteCli, ExtractWritesCutOutsAReviewSheetAndTheDoubtfulOnesRejected) {
   const Inputs& in = inputs();
-  const json objects = json::parse(slurp(in.objects / "objects.json"));
+  const json objects = json::parse(readAll(in.objects / "objects.json"));
   ASSERT_EQ(objects["objects"].size(), 9u);
-  const std::string rejected = slurp(in.objects / "rejected.txt");
+  const std::string rejected = readAll(in.objects / "rejected.txt");
   for (const auto& o : objects["objects"]) {
     const std::string name = o["name"];
     EXPECT_EQ(o["doubt"] != "", rejected.find("\n" + name + " ") != std::string::npos) << name;
     if (!o["cutout"].is_null()) EXPECT_TRUE(fs::exists(in.objects / o["cutout"].get<std::string>())) << name;
   }
   EXPECT_TRUE(fs::exists(in.objects / "review.png"));
-  EXPECT_NE(slurp(in.objects / "review.html").find("soda_can/view_00"), std::string::npos);
+  EXPECT_NE(readAll(in.objects / "review.html").find("soda_can/view_00"), std::string::npos);
 }
 
 TEST(PasteCli, TheDatasetHoldsFullAndVisibleMasksAndReadsAsAnyPilepickDataset) {
@@ -81,7 +70,7 @@ TEST(PasteCli, TheDatasetHoldsFullAndVisibleMasksAndReadsAsAnyPilepickDataset) {
   const TempDir dir;
   const fs::path out = dir.path() / "paste";
   ok(generateArgs(in.objects, out), dir);
-  const json coco = json::parse(slurp(out / "coco_train.json"));
+  const json coco = json::parse(readAll(out / "coco_train.json"));
   ASSERT_EQ(coco["images"].size(), 6u);
   std::map<long, std::vector<const json*>> by_image;
   for (const auto& a : coco["annotations"]) by_image[a["image_id"].get<long>()].push_back(&a);
@@ -120,14 +109,14 @@ TEST(PasteCli, TheSameSeedGivesTheSameBytesWhateverTheThreadsOrShards) {
   ok(generateArgs(in.objects, shards) + " --shard 0/2", dir);
   EXPECT_FALSE(fs::exists(shards / "coco_train.json")) << "merged before the other shard";
   ok(generateArgs(in.objects, shards) + " --shard 1/2", dir);
-  const auto reference = tree(one);
-  EXPECT_EQ(tree(two), reference);
-  EXPECT_EQ(tree(shards), reference);
+  const auto reference = fileTree(one);
+  EXPECT_EQ(fileTree(two), reference);
+  EXPECT_EQ(fileTree(shards), reference);
   // A second run into a finished folder wants --resume, and then keeps everything.
   const CliResult again = runPilepick(generateArgs(in.objects, one), dir);
   EXPECT_EQ(again.exit_code, 2);
   ok(generateArgs(in.objects, one) + " --resume", dir);
-  EXPECT_EQ(tree(one), reference);
+  EXPECT_EQ(fileTree(one), reference);
 }
 
 TEST(PasteCli, RejectedObjectsAreLeftOut) {
@@ -137,7 +126,7 @@ TEST(PasteCli, RejectedObjectsAreLeftOut) {
   fs::copy(in.objects, objects, fs::copy_options::recursive);
   std::ofstream(objects / "rejected.txt", std::ios::app) << "mug/view_00\nmug/view_01\nmug/view_02\n";
   ok(generateArgs(objects, out), dir);
-  const json coco = json::parse(slurp(out / "coco_train.json"));
+  const json coco = json::parse(readAll(out / "coco_train.json"));
   for (const auto& c : coco["categories"]) EXPECT_NE(c["name"], "mug");
   ASSERT_FALSE(coco["annotations"].empty());
 }
