@@ -22,6 +22,8 @@ inline nlohmann::json readJsonFile(const std::string& path) {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, "byte " + std::to_string(e.byte), "not valid JSON");
+  } catch (const nlohmann::json::out_of_range&) {
+    throw InputError(path, "", "not valid JSON (a number too large for any type)");
   }
 }
 

@@ -119,12 +119,20 @@ double trainNet(std::vector<TrainSample> samples, const TrainSettings& cfg, cons
     } catch (const std::exception&) {
       throw InputError(cfg.checkpoint, "", "not a training checkpoint (cannot be read as a libtorch archive)");
     }
-    if (!checkpoint.try_read("epochs_done", epochs_done) || epochs_done.numel() != 1 ||
-        !checkpoint.try_read("model", weights) || !checkpoint.try_read("optimizer", optimizer_state))
-      throw InputError(cfg.checkpoint, "", "not a training checkpoint (no model, optimizer and epochs done)");
-    copyWeights(net::readModel(weights, cfg.checkpoint), cfg.checkpoint);
-    optimizer.load(optimizer_state);
-    start_epoch = static_cast<int>(epochs_done.item<int64_t>());
+    const std::string old_optim = cfg.checkpoint + ".optim", old_epoch = cfg.checkpoint + ".epoch";
+    if (!checkpoint.try_read("epochs_done", epochs_done) && std::filesystem::exists(old_epoch)) {
+      // A checkpoint of the three files earlier versions wrote: a model, its optimizer, the epochs.
+      copyWeights(net::loadModel(cfg.checkpoint), cfg.checkpoint);
+      torch::load(optimizer, old_optim);
+      std::ifstream(old_epoch) >> start_epoch;
+    } else {
+      if (!epochs_done.defined() || epochs_done.numel() != 1 || !checkpoint.try_read("model", weights) ||
+          !checkpoint.try_read("optimizer", optimizer_state))
+        throw InputError(cfg.checkpoint, "", "not a training checkpoint (no model, optimizer and epochs done)");
+      copyWeights(net::readModel(weights, cfg.checkpoint), cfg.checkpoint);
+      optimizer.load(optimizer_state);
+      start_epoch = static_cast<int>(epochs_done.item<int64_t>());
+    }
     if (torch::Tensor loss; checkpoint.try_read("last_epoch_loss", loss) && loss.numel() == 1) resumed_loss = loss.item<double>();
   } else if (!cfg.init.empty()) {
     copyWeights(net::loadModel(cfg.init), cfg.init);

@@ -93,7 +93,10 @@ std::string plainNumber(double v);
 /// A number key within lo..hi, or `fallback` when absent.
 inline double boundedDouble(const Field& f, const std::string& key, double fallback, double lo, double hi) {
   const double v = f.getDouble(key, fallback);
-  if (v < lo || v > hi) f[key].fail("must be in " + plainNumber(lo) + ".." + plainNumber(hi) + ", got " + f[key].node().Scalar());
+  // A default can fall outside bounds that other keys set (a camera's near plane).
+  if (v < lo || v > hi)
+    f[key].fail("must be in " + plainNumber(lo) + ".." + plainNumber(hi) + ", got " +
+                (f.has(key) ? f[key].node().Scalar() : plainNumber(v) + " (the default)"));
   return v;
 }
 
