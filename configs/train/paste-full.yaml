@@ -1,5 +1,6 @@
 # Photos alone: the full-shape model of full.yaml trained on a cut-and-paste dataset of the
-# thesis's size (1000 images of 9 objects) instead of the simulated piles. Make the data:
+# thesis's size (1000 images of 9 objects) instead of the simulated piles, for 4 epochs
+# (docs/paste.md compares it with full.pt). Make the data:
 #   pilepick paste photos --out data/paste-in --views 12 --backgrounds 21
 #   pilepick paste extract --photos data/paste-in/photos --out data/paste-objects
 #   pilepick paste generate --objects data/paste-objects --backgrounds data/paste-in/backgrounds \
