@@ -25,14 +25,14 @@ bool endsWith(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-// Every finished file under `root` with its bytes: a killed writer's temporary (.tmp-PID,
-// .part) is never taken for a finished file, and logs, which say when things ran, are left out.
+// Every finished file under `root` with its bytes: a killed writer's temporary (.tmp-PID)
+// is never taken for a finished file, and logs, which say when things ran, are left out.
 std::map<std::string, std::string> finished(const fs::path& root) {
   std::map<std::string, std::string> files;
   if (!fs::exists(root)) return files;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const std::string name = fs::relative(e.path(), root).string();
-    if (!e.is_regular_file() || name.find(".tmp-") != std::string::npos || endsWith(name, ".part") || endsWith(name, ".log"))
+    if (!e.is_regular_file() || name.find(".tmp-") != std::string::npos || endsWith(name, ".log"))
       continue;
     files[name] = readAll(e.path());
   }

@@ -1,12 +1,12 @@
 #include "center_mask_net.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
+#include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
 
 namespace pilepick::net {
@@ -207,17 +207,9 @@ void writeModel(CenterMaskNet& model, torch::serialize::OutputArchive& archive) 
 }
 
 void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path) {
-  const std::string part = path + ".part";
-  errno = 0;
-  try {
-    archive.save_to(part);
-    std::filesystem::rename(part, path);
-  } catch (const std::exception&) {
-    const std::string why = errno ? std::strerror(errno) : "write failed";
-    std::error_code ignored;
-    std::filesystem::remove(part, ignored);
-    throw InputError(path, "", "cannot write file (" + why + ")");
-  }
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  writeFileAtomically(path, bytes.str());
 }
 
 void saveModel(CenterMaskNet& model, const std::string& path) {

@@ -83,8 +83,8 @@ TORCH_MODULE(CenterMaskNet);
 torch::Tensor inputTensor(const NetShape& shape, const Image<std::uint8_t>* rgb, const Image<float>* depth);
 
 /// Writes / reads model weights with the shape, so that a model file is self-describing.
-/// saveModel writes through a temporary file and a rename: a killed run leaves the old
-/// file or the new one, never half of one.
+/// saveModel writes the whole file at once (writeFileAtomically): a killed run leaves the
+/// old file or the new one, never half of one.
 void saveModel(CenterMaskNet& model, const std::string& path);
 CenterMaskNet loadModel(const std::string& path);
 /// The same inside an archive (a checkpoint holds one beside its optimizer); `path` names
@@ -92,7 +92,7 @@ CenterMaskNet loadModel(const std::string& path);
 void writeModel(CenterMaskNet& model, torch::serialize::OutputArchive& archive);
 CenterMaskNet readModel(torch::serialize::InputArchive& archive, const std::string& path);
 
-/// Writes `archive` to `path` through a temporary sibling and a rename.
+/// Writes `archive` to `path` with writeFileAtomically.
 void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path);
 
 /// Box-aligned sampling grid [N, size, size, 2] in grid_sample's [-1, 1] coordinates.
