@@ -185,15 +185,20 @@ DecidedView perceiveView(const DecideJob& job, const Catalog& catalog) {
   return v;
 }
 
-void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) {
+namespace {
+
+// The judge `job` names on the command line, read before perception's seconds are spent.
+std::optional<BlockingModel> namedJudge(const DecideJob& job) {
+  if (job.blocking_model.empty() || job.blocking_model == "none") return std::nullopt;
+  return loadBlockingModel(job.blocking_model);
+}
+
+void decideWith(DecidedView& v, const DecideJob& job, const Catalog& catalog, std::optional<BlockingModel> judge) {
   const TargetSpec target = targetOf(catalog, job.target);
-  std::string judge_file = job.blocking_model;
-  if (judge_file.empty()) {
+  if (job.blocking_model.empty()) {
     const auto known = job.blocking_models.find(v.segmenter);
-    if (known != job.blocking_models.end()) judge_file = known->second;
+    if (known != job.blocking_models.end() && known->second != "none") judge.emplace(loadBlockingModel(known->second));
   }
-  std::optional<BlockingModel> judge;
-  if (!judge_file.empty() && judge_file != "none") judge.emplace(loadBlockingModel(judge_file));
   const BinGeometry bin_geometry = v.bin ? binGeometry(*v.bin) : BinGeometry{};
   DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
   if (judge) params.blocking.shape_fits = &v.fits;
@@ -207,12 +212,15 @@ void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) {
   if (!v.second_look.empty()) v.decision.evidence.insert(v.decision.evidence.begin(), v.second_look);
 }
 
+}  // namespace
+
+void decideIn(DecidedView& v, const DecideJob& job, const Catalog& catalog) { decideWith(v, job, catalog, namedJudge(job)); }
+
 DecidedView decideView(const DecideJob& job) {
   const Catalog catalog = Catalog::load(job.perceive.catalog);
-  // A judge file named on the command line is checked before perception's seconds are spent.
-  if (!job.blocking_model.empty() && job.blocking_model != "none") (void)loadBlockingModel(job.blocking_model);
+  std::optional<BlockingModel> judge = namedJudge(job);
   DecidedView v = perceiveView(job, catalog);
-  decideIn(v, job, catalog);
+  decideWith(v, job, catalog, std::move(judge));
   return v;
 }
 
