@@ -5,6 +5,16 @@
 
 namespace pilepick {
 
+CameraModel atImageSize(const CameraModel& camera, int width, int height) {
+  CameraModel c = camera;
+  c.fx = c.fy = camera.fx * width / camera.width;
+  c.cx = width / 2.0;
+  c.cy = height / 2.0;
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                          const Eigen::Vector3d& up) {
   Eigen::Vector3d z = target - eye;

@@ -107,13 +107,7 @@ std::vector<std::pair<std::string, Image<std::uint8_t>>> loadBackgrounds(const f
 // The camera the depth map is seen with: the reference camera's field of view, straight
 // down from table_distance, at the images' size.
 CameraModel pasteCamera(const PasteSettings& s) {
-  CameraModel c;
-  const double scale = s.width / 640.0;
-  c.width = s.width;
-  c.height = s.height;
-  c.fx = c.fy = 615 * scale;
-  c.cx = s.width / 2.0;
-  c.cy = s.height / 2.0;
+  CameraModel c = atImageSize(CameraModel{}, s.width, s.height);
   c.pose = lookAt(Eigen::Vector3d(0, 0, s.table_distance), Eigen::Vector3d::Zero());
   return c;
 }

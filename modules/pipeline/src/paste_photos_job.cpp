@@ -35,12 +35,7 @@ Image<std::uint8_t> photoOf(const std::string& class_name, const Catalog& catalo
   o.class_id = catalog.find(class_name)->id;
   o.pose = Eigen::Isometry3d(rng.rotation());
   scene.objects.push_back(o);
-  CameraModel& c = scene.camera;
-  c.width = job.width;
-  c.height = job.height;
-  c.fx = c.fy = 615.0 * job.width / 640;
-  c.cx = job.width / 2.0;
-  c.cy = job.height / 2.0;
+  CameraModel& c = scene.camera = atImageSize(CameraModel{}, job.width, job.height);
   const double tilt = rng.uniform(0, M_PI / 4), turn = rng.uniform(0, 2 * M_PI), distance = rng.uniform(0.35, 0.5);
   const Eigen::Vector3d eye(distance * std::sin(tilt) * std::cos(turn), distance * std::sin(tilt) * std::sin(turn), distance * std::cos(tilt));
   c.pose = lookAt(eye, Eigen::Vector3d::Zero(), Eigen::Vector3d(-std::sin(turn), std::cos(turn), 0));

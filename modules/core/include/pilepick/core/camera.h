@@ -37,6 +37,10 @@ struct CameraModel {
 Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                          const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());
 
+/// \brief `camera` at another image size: the same horizontal field of view, square
+/// pixels, the principal point at the image's centre; pose, range and noise kept.
+CameraModel atImageSize(const CameraModel& camera, int width, int height);
+
 /// \brief The pixel nearest where world point `world` projects, or nullopt when it lies
 /// on or behind the camera's plane. The pixel may fall outside the image.
 std::optional<Eigen::Vector2i> pixelOf(const CameraModel& camera, const Eigen::Vector3d& world);
