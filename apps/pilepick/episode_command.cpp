@@ -24,6 +24,8 @@ void addEpisode(CLI::App& app) {
   cmd->add_option("--segmenter", s.segmenter, "oracle | net")->capture_default_str();
   cmd->add_option("--steps", s.step_limit, "Actions at most")->capture_default_str();
   cmd->add_option("--replans", s.replans, "Decisions taken again in a step when a grasp has no path")->capture_default_str();
+  cmd->add_option("--threads", s.threads, "Threads of a step's shape fits and grasps (0: all cores); the episode does not depend on them")
+      ->capture_default_str();
   cmd->add_option("--model", s.model, "Model file of the net segmenter")->capture_default_str();
   cmd->add_option("--catalog", s.catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder: episode.json, times.json, contact.png, steps/")->required();

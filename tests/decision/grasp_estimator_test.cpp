@@ -54,6 +54,24 @@ TEST(GraspEstimator, TooWideForTheGripperIsRejectedEverywhere) {
       << rejectionSummary(candidates);
 }
 
+TEST(GraspEstimator, AnObjectAlmostAsWideAsTheJawsIsTakenWideOpenWithTheLeastMargin) {
+  const GraspParams params;
+  const double max = GripperModel{}.max_opening;
+  // 75 x 75 mm: width + full margin is 85 mm, past the 80 mm the jaws open; 2.5 mm a side is left.
+  const Segment fits = boxSegment(1, "box", {0, 0}, 0.075, 0.075, 0, 0.05);
+  const auto taken = GraspEstimator().estimate(fits, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(taken);
+  ASSERT_NE(best, nullptr) << rejectionSummary(taken);
+  EXPECT_NEAR(best->width, 0.075, 1e-6);
+  EXPECT_DOUBLE_EQ(best->opening, max);
+  EXPECT_GT(best->width + params.opening_margin, max);
+  // 1 mm less than the least margin: rejected.
+  const double too_wide = max - params.min_opening_margin + 0.001;
+  const Segment wide = boxSegment(1, "box", {0, 0}, too_wide, too_wide, 0, 0.05);
+  const auto none = GraspEstimator().estimate(wide, 0, nullptr);
+  EXPECT_EQ(bestGrasp(none), nullptr) << rejectionSummary(none);
+}
+
 TEST(GraspEstimator, ABiggerGripperTakesWhatTheReferenceOneCannot) {
   const Segment s = boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05);
   GripperModel wide;

@@ -111,10 +111,11 @@ Decision DecisionMaker::decideGrasp(const TargetSpec& target, const Segments& se
            std::to_string(d.instances[1].segment) + ")";
   d.evidence.push_back(why);
 
-  // The learned judge also weighs what stands in the way of each segment's grasps.
+  // The learned judge also weighs what stands in the way of each segment's grasps; a caller
+  // deciding the same frame again passes the ways it already has.
   BlockingParams blocking = params_.blocking;
   GraspWays ways;
-  if (blocking.model && occupancy) {
+  if (blocking.model && occupancy && !blocking.grasp_ways) {
     ways = graspWays(segments, grasps_, *occupancy);
     blocking.grasp_ways = &ways;
   }

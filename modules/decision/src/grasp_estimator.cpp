@@ -179,6 +179,9 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
         c.pose = topDownPose(center, tcp_z, a);
         c.width_margin = std::clamp((gripper_.max_opening - c.opening) / gripper_.max_opening, 0.0, 1.0);
         c.centrality = 1 - std::clamp((center - centroid).norm() / half_length, 0.0, 1.0);
+        // A wide object gets what slack the jaws have left, down to the least margin.
+        if (c.opening > gripper_.max_opening && c.width + params_.min_opening_margin <= gripper_.max_opening)
+          c.opening = gripper_.max_opening;
         if (c.opening > gripper_.max_opening) {
           reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
                  mm(params_.opening_margin) + " margin), max " + mm(gripper_.max_opening));

@@ -1,16 +1,19 @@
 #include "pilepick/decision/grasp_ways.h"
 
+#include "pilepick/core/parallel.h"
 #include "pilepick/decision/grasp_estimator.h"
 
 namespace pilepick {
 
-GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy) {
+GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy,
+                    int threads) {
   const int n = static_cast<int>(segments.size());
   GraspWays w;
   w.candidates.resize(n);
   w.graspable.assign(n, 0);
   w.in_way.assign(n, std::vector<double>(n, 0.0));
-  for (int i = 0; i < n; ++i) {
+  forEachIndex(static_cast<std::size_t>(n), threads, [&](std::size_t k) {
+    const int i = static_cast<int>(k);
     const std::vector<GraspCandidate>& candidates = w.candidates[i] = grasps.estimate(segments[i], i, &occupancy);
     // The judges weigh what the jaws meet: the suction cup finds a way past neighbours that
     // says little of which lies on which.
@@ -24,7 +27,7 @@ GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, cons
     }
     if (jaws > 0)
       for (double& v : w.in_way[i]) v /= static_cast<double>(jaws);
-  }
+  });
   return w;
 }
 

@@ -15,6 +15,7 @@
 #include "pilepick/core/mask.h"
 #include "pilepick/core/mesh_sampling.h"
 #include "pilepick/core/mesh_stacking.h"
+#include "pilepick/core/parallel.h"
 
 namespace pilepick {
 
@@ -411,16 +412,18 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
   return out;
 }
 
-ShapeFits ShapeFitter::fitAll(const Segments& segments, const CameraView& view, const BinGeometry* bin) const {
+ShapeFits ShapeFitter::fitAll(const Segments& segments, const CameraView& view, const BinGeometry* bin, int threads) const {
   ShapeFits out;
+  out.fits.resize(segments.size());
+  out.heights.resize(segments.size());
   std::vector<TriangleMesh> meshes(segments.size());
-  for (std::size_t i = 0; i < segments.size(); ++i) {
+  forEachIndex(segments.size(), threads, [&](std::size_t i) {
     ShapeFit f = fit(segments[i], view, bin);
     if (f.fitted) f.mesh = transformed(models_.at(segments[i].class_id)->mesh, f.pose);
     meshes[i] = f.mesh;
-    out.heights.push_back(shapeHeights(f.mesh));
-    out.fits.push_back(std::move(f));
-  }
+    out.heights[i] = shapeHeights(f.mesh);
+    out.fits[i] = std::move(f);
+  });
   auto stacked = directBlockersAt(meshes, {0.002, 0.01});
   out.blockers = std::move(stacked[0]);
   out.clear_blockers = std::move(stacked[1]);

@@ -49,48 +49,46 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
                                                                          : Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
     }
   const double r = 0.5 * cup.diameter;
-  // One seed per cell of the footprint, the first point met in it: a cup's radius apart
-  // the patches overlap enough to miss no face.
-  std::map<std::pair<long, long>, std::size_t> seeds;
+  // The footprint in cells of half the cup's radius. One seed per cell, the first point met
+  // in it: a cup's radius apart the patches overlap enough to miss no face. The same cells
+  // give each seed the few points its patch and lip can reach instead of all of them.
   const double cell = std::max(0.5 * r, 1e-3);
-  for (std::size_t k = 0; k < pts.size(); ++k)
-    seeds.emplace(std::pair{std::lround(std::floor(pts[k].x() / cell)), std::lround(std::floor(pts[k].y() / cell))}, k);
-
-  // Every point a seed's patch or lip can reach lies within `reach_far` of the seed: the lip's
-  // centre is within r of it, the lip r around that and half the reach deep. A grid of that
-  // cell gives each seed the few points of its 3 x 3 cells instead of all of them.
-  const double reach_far = r + std::hypot(r, 0.5 * cup.reach) + 1e-6;
-  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
-  const auto cellOf = [&](const Eigen::Vector3d& p) {
-    return std::pair{std::lround(std::floor(p.x() / reach_far)), std::lround(std::floor(p.y() / reach_far))};
+  const auto cellOf = [&](double x, double y) {
+    return std::pair{std::lround(std::floor(x / cell)), std::lround(std::floor(y / cell))};
   };
-  for (std::size_t k = 0; k < pts.size(); ++k) grid[cellOf(pts[k])].push_back(k);
-  // The points near `p`, ascending, so every sum and median is taken in the order of all points.
-  const auto around = [&](const Eigen::Vector3d& p) {
-    const auto [cx, cy] = cellOf(p);
+  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
+  for (std::size_t k = 0; k < pts.size(); ++k) grid[cellOf(pts[k].x(), pts[k].y())].push_back(k);
+  // Every point within `radius` of `p` on the footprint (and some more), in no particular
+  // order: what sums over them sorts its share first.
+  const auto within = [&](const Eigen::Vector3d& p, double radius) {
+    radius += 1e-9;  // the cell bounds' own rounding keeps no point at the edge out
+    const auto [x0, y0] = cellOf(p.x() - radius, p.y() - radius);
+    const auto [x1, y1] = cellOf(p.x() + radius, p.y() + radius);
     std::vector<std::size_t> out;
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy)
-        if (const auto it = grid.find({cx + dx, cy + dy}); it != grid.end()) out.insert(out.end(), it->second.begin(), it->second.end());
-    std::sort(out.begin(), out.end());
+    for (long cx = x0; cx <= x1; ++cx)
+      for (long cy = y0; cy <= y1; ++cy)
+        if (const auto it = grid.find({cx, cy}); it != grid.end()) out.insert(out.end(), it->second.begin(), it->second.end());
     return out;
   };
+  // A point the lip can reach lies within hypot(r, reach / 2) of its centre.
+  const double lip_reach = std::hypot(r, 0.5 * cup.reach) * (1 + 1e-9);
 
   const Eigen::Vector2d centroid = s.centroid.allFinite() ? Eigen::Vector2d(s.centroid.head<2>()) : Eigen::Vector2d::Zero();
   double half_length = r;
   for (const auto& p : pts) half_length = std::max(half_length, (p.head<2>() - centroid).norm());
 
   std::vector<GraspCandidate> feasible, rejected;
-  for (const auto& [key, k] : seeds) {
+  for (const auto& [key, in_cell] : grid) {
+    const std::size_t k = in_cell.front();
     GraspCandidate c;
     c.segment = index;
     c.tool = Tool::Suction;
     c.width = cup.diameter;
-    const std::vector<std::size_t> candidates = around(pts[k]);
     std::vector<std::size_t> near;
-    for (const std::size_t q : candidates)
+    for (const std::size_t q : within(pts[k], r))
       if ((pts[q] - pts[k]).norm() <= r) near.push_back(q);
     if (static_cast<int>(near.size()) < params.suction_min_points) continue;  // an edge or a sliver: no patch
+    std::sort(near.begin(), near.end());  // the sums below in the order of all points, whatever the grid
     Eigen::Vector3d mean = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
     for (std::size_t q : near) mean += pts[q], up += facing[q];
     mean /= static_cast<double>(near.size());
@@ -116,7 +114,8 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     const Eigen::Isometry3d local = c.pose.inverse();
     std::vector<std::vector<double>> lip(static_cast<std::size_t>(cup.lip_sectors));
     std::vector<char> inner(static_cast<std::size_t>(cup.lip_sectors), 0);
-    for (const std::size_t q : candidates) {
+    for (const std::size_t q : within(centre, lip_reach)) {
+      if ((pts[q] - centre).norm() > lip_reach) continue;
       const Eigen::Vector3d p = local * pts[q];
       const double d = p.head<2>().norm();
       if (d > r || std::abs(p.z()) > 0.5 * cup.reach) continue;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <thread>
 #include <tuple>
 
 #include "bench_report.h"
@@ -203,11 +204,15 @@ int runBenchJob(const BenchJob& job) {
   }
   readLines(times_file, true);
 
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int workers = job.threads > 0 ? job.threads : cores;
   // One runner per (segmenter, policy): models and judges loaded once.
   std::map<std::pair<std::string, std::string>, std::unique_ptr<EpisodeRunner>> runners;
   for (const std::string& segmenter : cfg.segmenters)
     for (const std::string& policy : cfg.policies) {
       EpisodeSettings s = job.settings;
+      // The cores left to each of the piles run at once go to its steps.
+      s.threads = std::max(1, cores / workers);
       s.segmenter = segmenter;
       s.policy = policy;
       s.step_limit = cfg.step_limit;

@@ -14,6 +14,7 @@
 #include "pilepick/core/random.h"
 #include "pilepick/decision/decision_maker.h"
 #include "pilepick/decision/grasp_estimator.h"
+#include "pilepick/decision/grasp_ways.h"
 #include "pilepick/evaluate/true_shapes.h"
 #include "pilepick/physics/pile_simulator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
@@ -134,6 +135,7 @@ struct EpisodeRunner::Impl {
       throw InputError("--segmenter", "", "\"" + s.segmenter + "\" is not a segmenter of episodes (oracle, net)");
     if (s.step_limit < 1 || s.step_limit > 1000) throw InputError("--steps", "", "must be 1..1000");
     if (s.replans < 0 || s.replans > 20) throw InputError("--replans", "", "must be 0..20");
+    if (s.threads < 0 || s.threads > 256) throw InputError("--threads", "", "must be 0..256");
     job.resolution = s.resolution;
     if (s.segmenter == "net") {
       job.model = s.model;
@@ -143,14 +145,21 @@ struct EpisodeRunner::Impl {
     if (policy == Policy::Pilepick && file != s.blocking_models.end()) judge = loadBlockingModel(file->second);
   }
 
+  // `ways` holds the frame's grasp ways once the judge needed them: deciding again past an
+  // unplannable segment does not estimate every segment's grasps anew.
   Decision decide(const DecidedView& v, const TargetSpec& target, const std::string& target_class, ShapeFits& fits,
-                  const std::vector<int>& unplannable, const std::vector<SweepAction>& futile, Rng& rng) const {
+                  const std::vector<int>& unplannable, const std::vector<SweepAction>& futile, std::optional<GraspWays>& ways,
+                  Rng& rng) const {
     const BinGeometry bin = binGeometry(*v.bin);
     if (policy == Policy::Pilepick || policy == Policy::Thresholds) {
       DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
       params.unplannable = unplannable;
       params.futile_sweeps = futile;
-      if (judge) params.blocking.shape_fits = &fits;
+      if (judge) {
+        params.blocking.shape_fits = &fits;
+        if (!ways) ways = graspWays(v.segments, GraspEstimator(gripper, bin, params.grasp), *v.occupancy, settings.threads);
+        params.blocking.grasp_ways = &*ways;
+      }
       return DecisionMaker(gripper, bin, params).decide(target, v.segments, v.graph, &*v.occupancy);
     }
     Decision d;
@@ -223,7 +232,7 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
     v.occupancy = occupancyOf(p, m.settings.resolution);
     v.gripper = m.gripper;
     const BinGeometry bin = binGeometry(scene.bin);
-    v.fits = m.fitter.fitAll(v.segments, {&v.camera, &v.depth}, &bin);
+    v.fits = m.fitter.fitAll(v.segments, {&v.camera, &v.depth}, &bin, m.settings.threads);
     s.times.perceive = seconds(t);
     s.segments = static_cast<int>(v.segments.size());
     for (const Segment& seg : v.segments) {
@@ -243,9 +252,10 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
     // Decide, plan; when a grasp has no path, decide again without that segment.
     Path path;
     std::optional<PlanningSetup> setup;
+    std::optional<GraspWays> ways;
     for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
-      v.decision = m.decide(v, target, target_class, v.fits, unplannable, futile, rng);
+      v.decision = m.decide(v, target, target_class, v.fits, unplannable, futile, ways, rng);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
       // A sweep with the target in sight is a push of what stands in the way.

@@ -51,7 +51,8 @@ struct BlockingParams {
   /// over an object depends on what each of the two is. A class not listed gives zeros.
   std::map<int, Eigen::Vector3d> class_size;
   /// \brief What stands in the way of each segment's grasps (graspWays of the same
-  /// segments), for the judge; null gives zeros and says so in the features.
+  /// segments), for the judge; null gives zeros and says so in the features, except in
+  /// DecisionMaker::decide, which computes them itself when null.
   const GraspWays* grasp_ways = nullptr;
   /// \brief The class meshes fitted to the same segments (ShapeFitter::fitAll), for the
   /// judge; null gives zeros and says so in the features.

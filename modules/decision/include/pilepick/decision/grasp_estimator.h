@@ -18,6 +18,9 @@ namespace pilepick {
 /// \brief How candidates are made and scored.
 struct GraspParams {
   double opening_margin = 0.010;   ///< added to the measured width: 5 mm of slack per finger
+  /// \brief The least slack per pair of fingers: an object wider than the gripper's opening
+  /// less the full margin, but not less this, is taken with the jaws wide open.
+  double min_opening_margin = 0.004;
   /// \brief Wider openings tried first, beyond width + margin, when the fingers still find
   /// free space there (up to the gripper's limit): what is seen of an object is often
   /// narrower than the object, and a wider approach forgives it.

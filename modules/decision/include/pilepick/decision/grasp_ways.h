@@ -19,7 +19,9 @@ struct GraspWays {
   std::vector<std::vector<double>> in_way;  ///< [i][j]: share of i's jaw candidates that j is in the way of
 };
 
-/// \brief GraspWays of every segment of `segments`, with `grasps` against `occupancy`.
-GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy);
+/// \brief GraspWays of every segment of `segments`, with `grasps` against `occupancy`, the
+/// segments on up to `threads` threads (0: one per core); the result does not depend on them.
+GraspWays graspWays(const Segments& segments, const GraspEstimator& grasps, const OccupancyQuery& occupancy,
+                    int threads = 1);
 
 }  // namespace pilepick

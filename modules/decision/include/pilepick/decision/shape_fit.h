@@ -82,8 +82,9 @@ public:
   /// few points. `bin` may be null (no floor).
   ShapeFit fit(const Segment& segment, const CameraView& view, const BinGeometry* bin) const;
 
-  /// \brief Every segment's fit and the stacking of the fitted shapes.
-  ShapeFits fitAll(const Segments& segments, const CameraView& view, const BinGeometry* bin) const;
+  /// \brief Every segment's fit and the stacking of the fitted shapes, the segments on up to
+  /// `threads` threads (0: one per core); the result does not depend on them.
+  ShapeFits fitAll(const Segments& segments, const CameraView& view, const BinGeometry* bin, int threads = 1) const;
 
   const ShapeFitParams& params() const { return params_; }
 

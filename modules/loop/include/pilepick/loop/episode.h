@@ -40,6 +40,9 @@ struct EpisodeSettings {
   /// \brief Decisions taken again in one step when the planner finds no path for a grasp:
   /// the segment it failed on is left out and the decision goes down its ranking.
   int replans = 3;
+  /// \brief Threads of one step's shape fits and grasp estimates (0: one per core); the
+  /// episode does not depend on them.
+  int threads = 0;
 };
 
 /// \brief Seconds each stage of one step took (not part of an episode's bytes).
