@@ -213,7 +213,9 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       m.world->addRigidBody(held);
       report.attached = true;
     }
-    const bool guarded = b.kind == WaypointKind::Sweep;
+    // A sweep's way down is guarded too: it may come down beside what it pushes onto an
+    // unseen part of the pile.
+    const bool guarded = b.kind == WaypointKind::Sweep || (path.action == ActionKind::Sweep && b.kind == WaypointKind::Approach);
     if (moveTo(b.pose, b.opening, b.time - a.time, guarded) || !guarded) continue;
     // The pile pushed back too hard: the rest of the sweep is left out, and the tool goes
     // straight up to the height of the waypoint after it before going on.
