@@ -97,25 +97,22 @@ TEST(PathExecution, ASweepStopsWhereThePilePushesBackTooHard) {
   EXPECT_LT(stopped.x(), 0.2);
 }
 
-TEST(PathExecution, ASweepThatComesDownOnAnObjectStopsOnTheWayDown) {
-  // The sweep starts right above a lying can: the way down presses the can into the floor.
-  const auto run = [](double limit, ExecutionReport& r) -> Eigen::Vector3d {
-    PileSimulator sim(Bin{}, catalog());
-    sim.add(at("tuna_can", {0.0, 0.0, 0.0175}));
-    sim.settle();
-    GripperModel gripper;
-    gripper.max_push_force = limit;
-    r = sim.execute(sweep(0.0, 0.05, 0.005), gripper, -1);
-    return sim.objects()[0].pose.translation();
-  };
-  ExecutionReport guarded, free;
-  run(1e9, free);
-  EXPECT_FALSE(free.push_stopped);
-  const Eigen::Vector3d stayed = run(60, guarded);
-  EXPECT_TRUE(guarded.push_stopped) << guarded.peak_push_force << " N";
-  EXPECT_GT(guarded.peak_push_force, 60);
-  // Stopped on the can, the tool went up again: it lies where it lay.
-  EXPECT_LT((stayed - Eigen::Vector3d(0.0, 0.0, 0.0175)).norm(), 0.01);
+TEST(PathExecution, ASweepThatComesDownOnAnObjectStopsOnTheWayDownAndGoesOnThere) {
+  // The sweep starts right above a lying can: the way down would press it into the floor.
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("tuna_can", {0.0, 0.0, 0.0175}));
+  sim.settle();
+  GripperModel gripper;
+  gripper.max_push_force = 60;
+  const ExecutionReport r = sim.execute(sweep(0.0, 0.05, 0.005), gripper, -1);
+  EXPECT_TRUE(r.push_stopped) << r.peak_push_force << " N";
+  EXPECT_GT(r.peak_push_force, 60);
+  // Stopped on the can, the tool swept on at that height: the can still lies on the floor,
+  // moved along the line by no more than the line is long.
+  const Eigen::Vector3d p = sim.objects()[0].pose.translation();
+  EXPECT_NEAR(p.z(), 0.0175, 0.005);
+  EXPECT_GE(p.x(), -0.005);
+  EXPECT_LT((p - Eigen::Vector3d(0.0, 0.0, 0.0175)).norm(), 0.06);
 }
 
 TEST(PathExecution, TheGraspedObjectGoesWithTheGripperAndOutOfThePile) {

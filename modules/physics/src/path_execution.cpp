@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -197,6 +198,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     }
     return true;
   };
+  double sweep_floor = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 1; k < w.size(); ++k) {
     const Waypoint &a = w[k - 1], &b = w[k];
     if (b.holding && !held && grasped >= 0) {
@@ -214,9 +216,19 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       report.attached = true;
     }
     // A sweep's way down is guarded too: it may come down beside what it pushes onto an
-    // unseen part of the pile.
-    const bool guarded = b.kind == WaypointKind::Sweep || (path.action == ActionKind::Sweep && b.kind == WaypointKind::Approach);
-    if (moveTo(b.pose, b.opening, b.time - a.time, guarded) || !guarded) continue;
+    // unseen part of the pile. Stopped there, the sweep goes on at the height of the contact.
+    const bool descent = path.action == ActionKind::Sweep && b.kind == WaypointKind::Approach;
+    const bool guarded = b.kind == WaypointKind::Sweep || descent;
+    Eigen::Isometry3d to = b.pose;
+    if (b.kind == WaypointKind::Sweep) to.translation().z() = std::max(to.translation().z(), sweep_floor);
+    if (moveTo(to, b.opening, b.time - a.time, guarded) || !guarded) continue;
+    if (descent) {
+      sweep_floor = at.translation().z();
+      report.push_stopped = true;
+      forces.clear();
+      force_sum = 0;
+      continue;
+    }
     // The pile pushed back too hard: the rest of the sweep is left out, and the tool goes
     // straight up to the height of the waypoint after it before going on.
     report.push_stopped = true;
