@@ -11,6 +11,13 @@ function(pilepick_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "PILEPICK_DATA_DIR=${PROJECT_SOURCE_DIR}" LABELS ${name})
 endfunction()
 
+# A test program that runs the pilepick executable, built before it.
+function(pilepick_cli_test name)
+  pilepick_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE PILEPICK_EXE="$<TARGET_FILE:pilepick>")
+  add_dependencies(${name} pilepick)
+endfunction()
+
 # PILEPICK_TEST_SUITES, when set (the asan preset sets it), names the only test programs
 # built and run, without their _test: the sanitizer subset, named in that one place.
 set(PILEPICK_TEST_SUITES "" CACHE STRING "Test programs to build, without _test (empty: all)")

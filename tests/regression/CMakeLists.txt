@@ -2,7 +2,5 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # perceive on the committed frames of datasets/regression/, compared with their golden
 # segments.json and occlusion.json within tolerances.
-pilepick_test(regression_test perceive_regression_test.cpp)
+pilepick_cli_test(regression_test perceive_regression_test.cpp)
 target_link_libraries(regression_test PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(regression_test PRIVATE PILEPICK_EXE="$<TARGET_FILE:pilepick>")
-add_dependencies(regression_test pilepick)

@@ -103,11 +103,15 @@ std::string writeBopScene(const std::filesystem::path& dir, const std::string& r
   return json{{"images", images}, {"annotations", annotations}}.dump();
 }
 
-void writeBopModels(const std::filesystem::path& root, const CameraModel& c, const Catalog& catalog,
-                    const std::vector<std::string>& class_names) {
+void writeBopCamera(const std::filesystem::path& root, const CameraModel& c) {
   writeFileAtomically(root / "camera.json", json{{"cx", c.cx}, {"cy", c.cy}, {"fx", c.fx}, {"fy", c.fy},
                                                  {"width", c.width}, {"height", c.height},
                                                  {"depth_scale", kBopDepthScale}}.dump(1) + "\n");
+}
+
+void writeBopModels(const std::filesystem::path& root, const CameraModel& c, const Catalog& catalog,
+                    const std::vector<std::string>& class_names) {
+  writeBopCamera(root, c);
   json info = json::object();
   std::vector<std::string> names = class_names;
   std::sort(names.begin(), names.end());

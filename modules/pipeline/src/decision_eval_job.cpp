@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -405,9 +406,13 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       // pick has no grasp, would hide the miss it scores as "no grasp".
       pile_params.push_when_stuck = false;
       ShapeFits fits;
+      // The grasp ways the judge weighs are the ones the pairs record: estimated once.
+      std::optional<GraspWays> ways;
       if (pile_params.blocking.model || records.pairs) {
         fits = fitter.fitAll(p.fusion.segments, {&p.camera, &p.fusion.depth}, &bin);
         pile_params.blocking.shape_fits = &fits;
+        ways = graspWays(p.fusion.segments, GraspEstimator(gripper, bin, pile_params.grasp), occupancy);
+        if (pile_params.blocking.model) pile_params.blocking.grasp_ways = &*ways;
       }
       const DecisionMaker maker(gripper, bin, pile_params);
       const Decision d = maker.decide(target, p.fusion.segments, p.fusion.graph, &occupancy);
@@ -423,11 +428,8 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
       }
       if (records.piles) out.lines.push_back(pileLine(i, segmenter, pile, p, object_of, d, score));
       if (records.pairs) {
-        // The same grasp ways the decision-maker weighed.
-        const GraspEstimator grasps(gripper, bin, params[r].grasp);
-        const GraspWays ways = graspWays(p.fusion.segments, grasps, occupancy);
         BlockingParams blocking = pile_params.blocking;
-        blocking.grasp_ways = &ways;
+        blocking.grasp_ways = &*ways;
         pairRows(i, segmenter, pile, p, object_of, blocking, out.pairs);
       }
       out.tallies.push_back(score.tally);

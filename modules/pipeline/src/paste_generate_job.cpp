@@ -187,10 +187,7 @@ PasteGenerateReport runPasteGenerate(const PasteGenerateJob& job, const Catalog&
         return writeBopScene(folder, rel, i, {view}, i);
       },
       [&](const std::vector<std::string>& fragments) {
-        writeFileAtomically(fs::path(job.out) / "camera.json",
-                            nlohmann::json({{"cx", camera.cx}, {"cy", camera.cy}, {"fx", camera.fx}, {"fy", camera.fy},
-                                            {"width", camera.width}, {"height", camera.height},
-                                            {"depth_scale", kBopDepthScale}}).dump(1) + "\n");
+        writeBopCamera(job.out, camera);
         writeFileAtomically(fs::path(job.out) / ("coco_" + job.split + ".json"),
                             mergeCocoAmodal(fragments, catalog, classes, "pilepick paste generate"));
       });

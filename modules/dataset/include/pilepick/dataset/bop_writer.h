@@ -31,7 +31,10 @@ struct AnnotatedView {
 std::string writeBopScene(const std::filesystem::path& scene_dir, const std::string& relative_dir,
                           int scene_id, const std::vector<AnnotatedView>& views, long first_image_id);
 
-/// \brief camera.json (nominal intrinsics), models/models_info.json and models/obj_XXXXXX.ply
+/// \brief camera.json: the dataset's nominal intrinsics and depth scale.
+void writeBopCamera(const std::filesystem::path& root, const CameraModel& camera);
+
+/// \brief camera.json (writeBopCamera), models/models_info.json and models/obj_XXXXXX.ply
 /// (millimetres) for the classes in `class_names`.
 void writeBopModels(const std::filesystem::path& root, const CameraModel& camera, const Catalog& catalog,
                     const std::vector<std::string>& class_names);
