@@ -75,15 +75,30 @@ TEST(MotionPlanner, AGraspInFreeSpaceIsStraightFromHomeToTheDropOff) {
   for (std::size_t k = 1; k < p.waypoints.size(); ++k) EXPECT_GT(p.waypoints[k].time, p.waypoints[k - 1].time);
 }
 
-TEST(MotionPlanner, APreGraspUnderALidHasNoPathAndSaysWhy) {
+TEST(MotionPlanner, ALidOverTheTargetHasNoPathAndSaysWhy) {
   Query f;
   const int box = f.world.object({-0.015, -0.03, 0}, {0.015, 0.03, 0.06});
   f.world.object({-0.08, -0.08, 0.075}, {0.08, 0.08, 0.085}, "lid");  // covers the column
   const Path p = f.plan(graspOf(f.world, box));
   EXPECT_FALSE(p.found);
-  EXPECT_EQ(p.reason.rfind("no collision-free pre-grasp: the gripper there meets", 0), 0u) << p.reason;
+  // A pre-grasp above the lid is free; the way down from it is not.
+  EXPECT_EQ(p.reason.rfind("the approach column is blocked: the fingers meet", 0), 0u) << p.reason;
   EXPECT_NE(p.reason.find("segment 1 lid"), std::string::npos) << p.reason;
   EXPECT_TRUE(p.waypoints.empty());
+}
+
+TEST(MotionPlanner, APreGraspBesideATallNeighbourBacksOffAlongTheToolAxis) {
+  Query f;
+  const int box = f.world.object({-0.015, -0.03, 0}, {0.015, 0.03, 0.06});
+  // Beside the palm, 4 mm from it, up to just above where the palm is at the nearest
+  // pre-grasp: inside the free motions' padding there, outside the approach's.
+  f.world.object({0.044, -0.05, 0}, {0.09, 0.05, 0.142}, "tower");
+  const Path p = f.plan(graspOf(f.world, box));
+  ASSERT_TRUE(p.found) << p.reason;
+  ASSERT_EQ(kinds(p), (std::vector<WaypointKind>{WaypointKind::Start, WaypointKind::Free, WaypointKind::Approach,
+                                                 WaypointKind::Lift, WaypointKind::Transfer}));
+  EXPECT_NEAR(p.waypoints[1].pose.translation().z(), 0.04 + 2 * f.gripper.approach_clearance, 1e-9);
+  EXPECT_EQ(p.stats.validator_rejections, 0);
 }
 
 TEST(MotionPlanner, ABarOverTheTargetBlocksTheApproachColumn) {
@@ -133,9 +148,11 @@ TEST(MotionPlanner, TheTargetsOwnVoxelsBlockOnlyUntilTheApproach) {
   EXPECT_FALSE(q.found);
   EXPECT_NE(q.reason.find("segment 1 cap"), std::string::npos) << q.reason;
 
-  // Before the approach they count: a pre-grasp inside the target is refused.
+  // Before the approach they count: a pre-grasp inside the target is refused, and so is one
+  // farther back whose way down meets the target.
   Query deep;
   const int t3 = deep.world.object({-0.015, -0.03, 0}, {0.015, 0.03, 0.12}, "tall");
+  deep.world.solids.push_back({{-0.035, -0.035, 0.10}, {0.035, 0.035, 0.12}, t3});  // a wide head of its own
   const Path r = deep.plan(graspOf(deep.world, t3, 0.09));
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.reason.rfind("no collision-free pre-grasp", 0), 0u) << r.reason;

@@ -274,9 +274,14 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       s.waypoints = static_cast<int>(path.waypoints.size());
       if (path.found) break;
       ++record.planning_failures;
-      if (action.kind != ActionKind::Grasp || attempt == m.settings.replans) break;
+      // Out of grasps to try, a policy that pushes decides once more with none left: the
+      // push of what is stuck changes the pile where another look at it would not.
+      const bool pushes = m.policy == Policy::Pilepick || m.policy == Policy::Thresholds;
+      if (action.kind != ActionKind::Grasp || attempt == m.settings.replans + (pushes ? 1 : 0)) break;
       s.unplanned.push_back(stepSummary(s));
       unplannable.push_back(s.segment);
+      if (attempt == m.settings.replans)
+        for (int k = 0; k < static_cast<int>(v.segments.size()); ++k) unplannable.push_back(k);
     }
     const Action& action = v.decision.action;
     if (each_step) each_step(s, StepPictures{v, path, m.planner});

@@ -204,6 +204,10 @@ void timeWaypoints(Path& path, const PlannerSettings& s) {
   }
 }
 
+// How many pre-grasps a grasp tries, each this much farther back along the tool axis (m).
+constexpr int kPreGraspTries = 4;
+constexpr double kPreGraspStep = 0.05;
+
 std::uint32_t seedOf(std::uint32_t base, int attempt, int motion) {
   return base * 2654435761u + static_cast<std::uint32_t>(attempt) * 97u + static_cast<std::uint32_t>(motion);
 }
@@ -320,17 +324,30 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
         t.reason = "no path from home: the gripper at home meets " + joined(attempt.contacts(*home, Obstacles::All, settings_.padding));
         break;  // the same for every candidate
       }
-      const Eigen::Isometry3d pre = c.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
-      const std::optional<Configuration> q_pre = robot_.configurationFor(pre);
-      if (!q_pre) {
-        t.reason = "no collision-free pre-grasp: it lies outside the robot's workspace";
-        continue;
+      // The pre-grasp backs off along the tool axis until the free-motion rule holds there:
+      // a tall neighbour's side or shadow often comes within the padding right behind the
+      // grasp, where the contact rule of the straight approach still lets the hand pass. The
+      // stretch back to the nearest pre-grasp keeps out of the target's own voxels too.
+      const Eigen::Isometry3d nearest = c.pose * Eigen::Translation3d(0, 0, -gripper_.approach_clearance);
+      std::optional<Configuration> q_pre;
+      for (int k = 1; k <= kPreGraspTries && !q_pre; ++k) {
+        const double behind = gripper_.approach_clearance + (k - 1) * kPreGraspStep;
+        const std::optional<Configuration> q = robot_.configurationFor(c.pose * Eigen::Translation3d(0, 0, -behind));
+        if (!q) {
+          if (k == 1) t.reason = "no collision-free pre-grasp: it lies outside the robot's workspace";
+          break;
+        }
+        if (!attempt.clear(*q, Obstacles::All, settings_.padding)) {
+          if (k == 1)
+            t.reason = "no collision-free pre-grasp: the gripper there meets " +
+                       joined(attempt.contacts(*q, Obstacles::All, settings_.padding));
+          continue;
+        }
+        std::optional<Configuration> stopped;
+        if (k == 1 || attempt.straight(*q, nearest, Obstacles::All, settings_.contact_padding, stopped)) q_pre = q;
       }
-      if (!attempt.clear(*q_pre, Obstacles::All, settings_.padding)) {
-        t.reason = "no collision-free pre-grasp: the gripper there meets " +
-                   joined(attempt.contacts(*q_pre, Obstacles::All, settings_.padding));
-        continue;
-      }
+      if (!q_pre) continue;
+      t.reason.clear();
       std::optional<Configuration> blocked;
       const std::optional<Configuration> q_grasp =
           attempt.straight(*q_pre, c.pose, Obstacles::AllButTarget, settings_.contact_padding, blocked);
