@@ -254,6 +254,22 @@ TEST(DecisionMaker, UnplannableSegmentsAreLeftForTheNext) {
   EXPECT_TRUE(has(none.action.reason, "no path")) << none.action.reason;
 }
 
+TEST(DecisionMaker, OutOfGraspsToTryAStuckTargetIsPushed) {
+  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03)};
+  const OcclusionGraph graph{1, {}};
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  DecisionParams params;
+  ASSERT_EQ(DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ).action.kind, ActionKind::Grasp);
+  params.out_of_grasps = true;
+  const Decision d = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  ASSERT_EQ(d.action.kind, ActionKind::Sweep) << d.action.reason;
+  EXPECT_TRUE(has(d.action.reason, "push segment 0")) << d.action.reason;
+  // Its grasps were never planned: they are not said to have no path.
+  EXPECT_TRUE(has(d.action.reason, "not tried")) << d.action.reason;
+  EXPECT_FALSE(has(d.action.reason, "no path")) << d.action.reason;
+}
+
 TEST(DecisionMaker, ClassMatchesByNameWhenIdIsZero) {
   Segments segs{boxSegment(0, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03)};
   const Decision d = DecisionMaker().decide({0, "sponge", {}}, segs, OcclusionGraph{1, {}}, nullptr);

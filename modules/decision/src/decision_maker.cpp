@@ -44,20 +44,23 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
 }
 
 bool DecisionMaker::unplannable(int segment) const {
-  return std::find(params_.unplannable.begin(), params_.unplannable.end(), segment) != params_.unplannable.end();
+  return params_.out_of_grasps ||
+         std::find(params_.unplannable.begin(), params_.unplannable.end(), segment) != params_.unplannable.end();
 }
 
 std::vector<GraspCandidate> DecisionMaker::candidatesOf(const Segments& segments, int segment,
                                                         const OccupancyQuery* occupancy, const GraspWays* ways) const {
   std::vector<GraspCandidate> candidates =
       ways ? ways->candidates[static_cast<std::size_t>(segment)] : grasps_.estimate(segments[static_cast<std::size_t>(segment)], segment, occupancy);
-  if (unplannable(segment))
-    for (GraspCandidate& c : candidates)
-      if (c.feasible) {
-        c.feasible = false;
-        c.score = 0;
-        c.rejection = "no path: the planner found none to it in this frame";
-      }
+  if (!unplannable(segment)) return candidates;
+  const bool planned = std::find(params_.unplannable.begin(), params_.unplannable.end(), segment) != params_.unplannable.end();
+  for (GraspCandidate& c : candidates)
+    if (c.feasible) {
+      c.feasible = false;
+      c.score = 0;
+      c.rejection = planned ? "no path: the planner found none to it in this frame"
+                            : "not tried: the step has tried as many grasps as it may";
+    }
   return candidates;
 }
 

@@ -148,12 +148,13 @@ struct EpisodeRunner::Impl {
   // `ways` holds the frame's grasp ways once the judge needed them: deciding again past an
   // unplannable segment does not estimate every segment's grasps anew.
   Decision decide(const DecidedView& v, const TargetSpec& target, const std::string& target_class, ShapeFits& fits,
-                  const std::vector<int>& unplannable, const std::vector<SweepAction>& futile, std::optional<GraspWays>& ways,
-                  Rng& rng) const {
+                  const std::vector<int>& unplannable, bool out_of_grasps, const std::vector<SweepAction>& futile,
+                  std::optional<GraspWays>& ways, Rng& rng) const {
     const BinGeometry bin = binGeometry(*v.bin);
     if (policy == Policy::Pilepick || policy == Policy::Thresholds) {
       DecisionParams params = decisionParams(catalog, judge ? &*judge : nullptr);
       params.unplannable = unplannable;
+      params.out_of_grasps = out_of_grasps;
       params.futile_sweeps = futile;
       if (judge) {
         params.blocking.shape_fits = &fits;
@@ -253,9 +254,10 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
     Path path;
     std::optional<PlanningSetup> setup;
     std::optional<GraspWays> ways;
+    bool out_of_grasps = false;  // set once the step has tried as many grasps as it may
     for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
-      v.decision = m.decide(v, target, target_class, v.fits, unplannable, futile, ways, rng);
+      v.decision = m.decide(v, target, target_class, v.fits, unplannable, out_of_grasps, futile, ways, rng);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
       // A sweep with the target in sight is a push of what stands in the way.
@@ -277,11 +279,10 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       // Out of grasps to try, a policy that pushes decides once more with none left: the
       // push of what is stuck changes the pile where another look at it would not.
       const bool pushes = m.policy == Policy::Pilepick || m.policy == Policy::Thresholds;
-      if (action.kind != ActionKind::Grasp || attempt == m.settings.replans + (pushes ? 1 : 0)) break;
+      if (action.kind != ActionKind::Grasp || out_of_grasps || (attempt == m.settings.replans && !pushes)) break;
       s.unplanned.push_back(stepSummary(s));
       unplannable.push_back(s.segment);
-      if (attempt == m.settings.replans)
-        for (int k = 0; k < static_cast<int>(v.segments.size()); ++k) unplannable.push_back(k);
+      out_of_grasps = attempt == m.settings.replans;
     }
     const Action& action = v.decision.action;
     if (each_step) each_step(s, StepPictures{v, path, m.planner});

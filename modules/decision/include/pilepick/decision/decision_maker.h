@@ -47,6 +47,9 @@ struct DecisionParams {
   /// \brief Segments the motion planner found no path to in this frame: their grasps are
   /// not tried again, and the decision goes on down its ranking.
   std::vector<int> unplannable;
+  /// \brief The step has tried as many grasps as it may: every segment is passed over like an
+  /// unplannable one, so a stuck target is pushed (push_when_stuck).
+  bool out_of_grasps = false;
   /// \brief When the target is seen but neither it nor what blocks it can be grasped, push
   /// the object the decision wanted to take (SweepEstimator::push), so the next look finds
   /// the pile changed instead of the same dead end.
