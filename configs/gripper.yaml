@@ -12,6 +12,7 @@ palm:
   height: 0.030             # along the approach
 approach_clearance: 0.050   # free space needed behind the palm for the straight approach
 max_push_force: 60.0        # N: a sweep stops where the pile pushes back harder (a guarded move)
+drag_force: 15.0            # N: a drag presses the closed fingertips on an object's top this hard
 suction:                    # a suction cup in front of the closed jaws, for what they cannot span
   diameter: 0.030           # lip diameter; 0 for a hand without one
   reach: 0.020              # lip in front of the closed fingertips

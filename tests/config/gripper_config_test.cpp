@@ -28,6 +28,8 @@ TEST(GripperConfig, ShippedFileHoldsTheReferenceGripper) {
   EXPECT_DOUBLE_EQ(g.palm_depth, 0.030);
   EXPECT_DOUBLE_EQ(g.palm_height, 0.030);
   EXPECT_DOUBLE_EQ(g.approach_clearance, 0.050);
+  EXPECT_DOUBLE_EQ(g.max_push_force, 60.0);
+  EXPECT_DOUBLE_EQ(g.drag_force, 15.0);
   EXPECT_TRUE(g.suction.present());
   EXPECT_DOUBLE_EQ(g.suction.diameter, 0.030);
   EXPECT_DOUBLE_EQ(g.suction.reach, 0.020);
@@ -61,6 +63,9 @@ TEST(GripperConfig, BadValuesAreInputErrors) {
   EXPECT_EQ(errorOf("palm: {height: -1}\n"), "g.yaml: palm.height: must be > 0 and <= 1 (metres), got -1");
   EXPECT_EQ(errorOf("approach_clearance: -0.01\n"),
             "g.yaml: approach_clearance: must be >= 0 and <= 1 (metres), got -0.01");
+  EXPECT_EQ(errorOf("drag_force: 0\n"), "g.yaml: drag_force: must be > 0 and <= max_push_force (newtons), got 0");
+  EXPECT_EQ(errorOf("max_push_force: 20\ndrag_force: 25\n"),
+            "g.yaml: drag_force: must be > 0 and <= max_push_force (newtons), got 25");
   EXPECT_EQ(errorOf("max_opening: wide\n"), "g.yaml: max_opening: expected a number, got 'wide'");
   EXPECT_EQ(errorOf("max_opening: .nan\n"), "g.yaml: max_opening: not a finite number");
   EXPECT_EQ(errorOf("suction: {diameter: 30}\n"), "g.yaml: suction.diameter: must be >= 0 and <= 1 (metres), got 30");

@@ -270,6 +270,27 @@ TEST(DecisionMaker, OutOfGraspsToTryAStuckTargetIsPushed) {
   EXPECT_FALSE(has(d.action.reason, "no path")) << d.action.reason;
 }
 
+TEST(DecisionMaker, AStuckTargetAgainstAWallIsDraggedOffItInsteadOfPushed) {
+  // The sponge lies 2 mm from the +y wall; out of grasps, it is dragged off the wall by its top.
+  Segments segs{boxSegment(kSponge, "sponge", {0.0, 0.15 - 0.002 - 0.035}, 0.11, 0.07, 0, 0.04)};
+  const OcclusionGraph graph{1, {}};
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  DecisionParams params;
+  params.out_of_grasps = true;
+  const Decision d = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  ASSERT_EQ(d.action.kind, ActionKind::Sweep) << d.action.reason;
+  EXPECT_TRUE(d.action.sweep.drag);
+  EXPECT_TRUE(has(d.action.reason, "drag segment 0")) << d.action.reason;
+  EXPECT_LT(d.action.sweep.direction.y(), -0.99);
+  // Once that drag moved nothing, the target is pushed.
+  params.futile_sweeps = {d.action.sweep};
+  const Decision again = DecisionMaker({}, {}, params).decide(sponge(), segs, graph, &occ);
+  ASSERT_EQ(again.action.kind, ActionKind::Sweep) << again.action.reason;
+  EXPECT_FALSE(again.action.sweep.drag);
+  EXPECT_TRUE(has(again.action.reason, "push segment 0")) << again.action.reason;
+}
+
 TEST(DecisionMaker, ClassMatchesByNameWhenIdIsZero) {
   Segments segs{boxSegment(0, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03)};
   const Decision d = DecisionMaker().decide({0, "sponge", {}}, segs, OcclusionGraph{1, {}}, nullptr);

@@ -100,3 +100,50 @@ TEST(SweepEstimator, ALineThatMovedNothingIsNotRepeated) {
   // When every line has failed, one is repeated rather than none made.
   EXPECT_TRUE(sweeps.push(0, segs, nullptr, futile).found);
 }
+
+TEST(SweepEstimator, AnObjectAgainstAWallIsDraggedOffItByItsTop) {
+  // A can lying along the +y wall, 1 mm from it: its top at 0.066 m.
+  Segments segs{boxSegment(1, "soda_can", {0.0, 0.15 - 0.001 - 0.033}, 0.122, 0.066, 0, 0.066)};
+  const SweepEstimate e = SweepEstimator().drag(0, segs);
+  ASSERT_TRUE(e.found) << e.evidence.back();
+  EXPECT_TRUE(e.sweep.drag);
+  EXPECT_NEAR(e.sweep.direction.y(), -1.0, 1e-9);
+  // The fingertips come down on the top, a little wallward of its centre, just below it.
+  EXPECT_NEAR(e.sweep.start.y(), 0.116 + SweepParams{}.drag_over, 1e-9);
+  EXPECT_NEAR(e.sweep.height, 0.066 - SweepParams{}.drag_press, 1e-9);
+  EXPECT_NEAR((e.sweep.end - e.sweep.start).norm(), SweepParams{}.drag_length, 1e-9);
+  // The closed gripper, 30 mm deep along the line, stays off the wall.
+  EXPECT_LE(e.sweep.start.y() + 0.5 * GripperModel{}.palm_depth, 0.15);
+  EXPECT_NE(e.evidence.back().find("+y wall 0.001 m away"), std::string::npos) << e.evidence.back();
+}
+
+TEST(SweepEstimator, OutOfACornerADragGoesOffTheWallItsTopAllows) {
+  // An upright box in the -x/+y corner, its 21 x 61 mm top 2 mm and 1 mm from the walls:
+  // the closed gripper cannot go diagonally (its palm would reach a wall), so it drags the
+  // box off the -x wall, along the +y one.
+  Segments segs{boxSegment(1, "mint_box", {-0.2 + 0.002 + 0.0105, 0.15 - 0.001 - 0.0305}, 0.021, 0.061, 0, 0.095)};
+  const SweepEstimate e = SweepEstimator().drag(0, segs);
+  ASSERT_TRUE(e.found) << e.evidence.back();
+  EXPECT_GT(std::abs(e.sweep.direction.x()), 0.99) << e.evidence.back();
+  EXPECT_GT(e.sweep.direction.x(), 0);
+  // Pulled in from the wall, the start still lies over the top.
+  EXPECT_GE(e.sweep.start.x() - 0.5 * GripperModel{}.palm_depth, -0.2);
+  EXPECT_LE(std::abs(e.sweep.start.y() - (0.15 - 0.001 - 0.0305)), GripperModel{}.finger_thickness + SweepParams{}.drag_over);
+}
+
+TEST(SweepEstimator, NoDragAwayFromTheWallsOrTwiceTheSame) {
+  const SweepEstimator sweeps;
+  Segments middle{boxSegment(1, "soda_can", {0.0, 0.0}, 0.122, 0.066, 0, 0.066)};
+  const SweepEstimate none = sweeps.drag(0, middle);
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.evidence.back().find("no wall within"), std::string::npos) << none.evidence.back();
+  Segments wall{boxSegment(1, "soda_can", {0.0, 0.116}, 0.122, 0.066, 0, 0.066)};
+  const SweepEstimate first = sweeps.drag(0, wall);
+  ASSERT_TRUE(first.found);
+  EXPECT_FALSE(sweeps.drag(0, wall, {first.sweep}).found);
+  // A push that moved nothing from the same place is another action: it does not count.
+  SweepAction push = first.sweep;
+  push.drag = false;
+  EXPECT_TRUE(sweeps.drag(0, wall, {push}).found);
+  EXPECT_THROW(sweeps.drag(1, wall), std::invalid_argument);
+}

@@ -60,6 +60,63 @@ Path sweep(double x0, double x1, double z) {
   return p;
 }
 
+// A drag: the closed fingertips come down on (x, y0) to z, move along y to y1, go up.
+Path drag(double x, double y0, double y1, double z) {
+  Path p;
+  p.found = true;
+  p.action = ActionKind::Sweep;
+  p.drag = true;
+  const double length = std::abs(y1 - y0);
+  p.waypoints = {wp(WaypointKind::Start, 0, {x, y0, 0.25}, 0.0, false),
+                 wp(WaypointKind::Approach, 4.0, {x, y0, z}, 0.0, false),
+                 wp(WaypointKind::Sweep, 4.0 + length / 0.05, {x, y1, z}, 0.0, false),
+                 wp(WaypointKind::Lift, 8.0 + length / 0.05, {x, y1, 0.25}, 0.0, false)};
+  return p;
+}
+
+TEST(PathExecution, ADragRollsACanOffTheWallItLiesAgainst) {
+  // A soda can lying along the +y wall, 1 mm from it: no finger fits on the wall side.
+  const double r = 0.033;
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("soda_can", {0.0, 0.15 - r - 0.001, r}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))));
+  sim.settle();
+  const double y0 = sim.objects()[0].pose.translation().y();
+  // The fingertips come down 1 cm wallward of its top and move 4 cm off the wall.
+  const ExecutionReport report = sim.execute(drag(0.0, y0 + 0.01, y0 - 0.03, 2 * r - 0.005), GripperModel{}, -1);
+  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
+  EXPECT_LT(report.peak_push_force, GripperModel{}.max_push_force);
+  const Eigen::Vector3d dragged = sim.objects()[0].pose.translation();
+  EXPECT_LT(dragged.y(), y0 - 0.02) << "a finger's room and more between the can and the wall";
+  EXPECT_NEAR(dragged.z(), r, 0.003) << "still lying on the floor";
+}
+
+TEST(PathExecution, ADragSlidesAnUprightBoxAlongTheFloor) {
+  // An upright mint box (its 95 mm along z) against the +y wall, dragged 8 cm by its top.
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("mint_box", {0.0, 0.15 - 0.0305 - 0.001, 0.0475}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))));
+  sim.settle();
+  const Eigen::Vector3d p0 = sim.objects()[0].pose.translation();
+  const ExecutionReport report = sim.execute(drag(0.0, p0.y() + 0.01, p0.y() - 0.07, 0.095 - 0.005), GripperModel{}, -1);
+  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
+  const Eigen::Vector3d p1 = sim.objects()[0].pose.translation();
+  EXPECT_LT(p1.y(), p0.y() - 0.02);
+  EXPECT_NEAR(p1.z(), p0.z(), 0.005) << "still upright";
+}
+
+TEST(PathExecution, ADragSlidesAFlatBoxOffTheWall) {
+  // A mint box lying flat, 1 mm from the +y wall, dragged 4 cm by its top: it slides about
+  // half as far as the fingertips go, which leaves a finger's room between it and the wall.
+  PileSimulator sim(Bin{}, catalog());
+  sim.add(at("mint_box", {0.0, 0.15 - 0.0305 - 0.001, 0.0105}));
+  sim.settle();
+  const Eigen::Vector3d p0 = sim.objects()[0].pose.translation();
+  const ExecutionReport report = sim.execute(drag(0.0, p0.y() + 0.01, p0.y() - 0.03, 0.021 - 0.005), GripperModel{}, -1);
+  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
+  const Eigen::Vector3d p1 = sim.objects()[0].pose.translation();
+  EXPECT_LT(p1.y(), p0.y() - 0.015);
+  EXPECT_NEAR(p1.z(), p0.z(), 0.003) << "still lying flat";
+}
+
 TEST(PathExecution, ASweepPushesWhatItMeets) {
   PileSimulator sim(Bin{}, catalog());
   sim.add(at("tuna_can", {-0.02, 0.0, 0.0175}));

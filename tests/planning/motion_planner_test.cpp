@@ -1,6 +1,5 @@
 #include "pilepick/planning/motion_planner.h"
 
-#include <chrono>
 
 #include <gtest/gtest.h>
 
@@ -192,18 +191,17 @@ TEST(MotionPlanner, TheHeldObjectIsCarriedAroundWhatStandsInTheWay) {
   EXPECT_GT(highest, 0.40 + 0.08);
 }
 
-TEST(MotionPlanner, AnUnreachableDropOffEndsAtTheTimeLimit) {
+TEST(MotionPlanner, AnUnreachableDropOffGivesUpAtTheTimeLimitAndSaysSo) {
+  // How long that takes is the planning benchmark's business; here only that it gives up
+  // on the time limit, naming it, after the sampling planner tried.
   Query f;
   const int box = f.world.object({-0.015, -0.03, 0}, {0.015, 0.03, 0.06});
   f.scene.fixtures = withPost(kWorkspaceMax.z() + 0.1);
-  f.settings.time_limit = 0.5;
-  const auto t0 = std::chrono::steady_clock::now();
+  f.settings.time_limit = 0.25;
   const Path p = f.plan(graspOf(f.world, box));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(p.found);
-  EXPECT_EQ(p.reason.rfind("no path from the lift to the drop-off: the time limit was reached", 0), 0u) << p.reason;
-  EXPECT_GE(seconds, 0.9 * f.settings.time_limit);
-  EXPECT_LE(seconds, 1.1 * f.settings.time_limit);
+  EXPECT_EQ(p.reason.rfind("no path from the lift to the drop-off: the time limit was reached (0.25 s)", 0), 0u) << p.reason;
+  EXPECT_GT(p.stats.collision_checks, 0);
 }
 
 // A tower between home and the target, on the far side of the camera's axis from the

@@ -19,7 +19,8 @@ double length(const yaml::Field& f, const std::string& key, double fallback, boo
 
 GripperModel loadGripperConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force", "suction"});
+  root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force", "drag_force",
+                       "suction"});
   GripperModel g;
   g.max_opening = length(root, "max_opening", g.max_opening);
   if (root.has("finger")) {
@@ -40,6 +41,9 @@ GripperModel loadGripperConfig(const std::string& path) {
   g.max_push_force = root.getDouble("max_push_force", g.max_push_force);
   if (!(g.max_push_force > 0) || g.max_push_force > 1000)
     root["max_push_force"].fail("must be > 0 and <= 1000 (newtons), got " + root["max_push_force"].node().Scalar());
+  g.drag_force = root.getDouble("drag_force", g.drag_force);
+  if (!(g.drag_force > 0) || g.drag_force > g.max_push_force)
+    root["drag_force"].fail("must be > 0 and <= max_push_force (newtons), got " + root["drag_force"].node().Scalar());
   if (root.has("suction")) {
     const yaml::Field c = root["suction"];
     c.requireMapWith({"diameter", "reach", "flatness", "max_tilt_deg", "lip_sectors"});

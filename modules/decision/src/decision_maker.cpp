@@ -34,12 +34,17 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   if (d.action.kind != ActionKind::None || !params_.push_when_stuck || d.instances.empty()) return d;
   const int stuck = d.next_object >= 0 ? d.next_object : d.target;
   if (stuck < 0) return d;
-  const SweepEstimate push = sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
-  d.evidence.insert(d.evidence.end(), push.evidence.begin(), push.evidence.end());
+  // Against a wall no finger fits beside it and a push only slides it along the wall: it is
+  // dragged off the wall by its top instead.
+  const SweepEstimate drag = sweeps_.drag(stuck, segments, params_.futile_sweeps);
+  d.evidence.insert(d.evidence.end(), drag.evidence.begin(), drag.evidence.end());
+  const SweepEstimate push = drag.found ? drag : sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
+  if (!drag.found) d.evidence.insert(d.evidence.end(), push.evidence.begin(), push.evidence.end());
   if (!push.found) return d;
   d.action.kind = ActionKind::Sweep;
   d.action.sweep = push.sweep;
-  d.action.reason = "stuck (" + d.action.reason + "): push " + text::segment(segments, stuck) + " to change the pile";
+  d.action.reason = "stuck (" + d.action.reason + "): " + (drag.found ? "drag " : "push ") + text::segment(segments, stuck) +
+                    (drag.found ? " off the wall" : " to change the pile");
   return d;
 }
 

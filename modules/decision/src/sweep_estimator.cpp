@@ -237,5 +237,107 @@ SweepEstimate SweepEstimator::push(int segment, const Segments& segments, const 
   return est;
 }
 
+SweepEstimate SweepEstimator::drag(int segment, const Segments& segments, const std::vector<SweepAction>& futile) const {
+  if (segment < 0 || segment >= static_cast<int>(segments.size()))
+    throw std::invalid_argument("drag: segment " + std::to_string(segment) + " of " + std::to_string(segments.size()));
+  SweepEstimate est;
+  const Segment& s = segments[static_cast<std::size_t>(segment)];
+  const OrientedBox& box = footprint::valid(s.full_box) ? s.full_box : s.box;
+  const std::string name = text::segment(segments, segment);
+  // How close its footprint comes to each wall, and the way off the close ones.
+  const Eigen::Vector2d half = 0.5 * bin_.inner_size;
+  Eigen::Vector2d lo = half, hi = -half;
+  for (const Eigen::Vector2d& v : footprint::ofBox(box)) {
+    const Eigen::Vector2d p = bin_.toBin(Eigen::Vector3d(v.x(), v.y(), box.center.z())).head<2>();
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // The walls within the gap, closest first, each with the way off it.
+  std::vector<std::tuple<double, Eigen::Vector2d, std::string>> close;
+  const auto wall = [&](double gap, const Eigen::Vector2d& inward, const char* which) {
+    if (gap <= params_.drag_wall_gap)
+      close.emplace_back(gap, inward, std::string(which) + " wall " + text::num("%.3f", std::max(gap, 0.0)) + " m away");
+  };
+  wall(lo.x() + half.x(), {1, 0}, "-x");
+  wall(half.x() - hi.x(), {-1, 0}, "+x");
+  wall(lo.y() + half.y(), {0, 1}, "-y");
+  wall(half.y() - hi.y(), {0, -1}, "+y");
+  if (close.empty()) {
+    est.evidence.push_back("no drag of " + name + ": no wall within " + text::num("%.3f", params_.drag_wall_gap) + " m");
+    return est;
+  }
+  std::stable_sort(close.begin(), close.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+  std::string walls;
+  for (const auto& c : close) walls += (walls.empty() ? "" : " and ") + std::get<2>(c);
+  // Off every close wall at once (out of a corner diagonally), else off the closest wall alone.
+  std::vector<Eigen::Vector2d> ways;
+  if (close.size() > 1) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const auto& c : close) sum += std::get<1>(c);
+    if (sum.norm() > 1e-9) ways.push_back(sum.normalized());
+  }
+  for (const auto& c : close) ways.push_back(std::get<1>(c));
+  const Eigen::Vector3d top_bin = bin_.toBin(Eigen::Vector3d(box.center.x(), box.center.y(), topHeight(s)));
+  const Eigen::Vector2d top = top_bin.head<2>();
+  // The closed gripper, jaws along the line, kept 3 mm inside the walls.
+  constexpr double kWallClearance = 0.003;
+  bool found = false;
+  Eigen::Vector2d start, end, dir;
+  std::string why;
+  for (const Eigen::Vector2d& way : ways) {
+    const Eigen::Vector2d reach(0.5 * (gripper_.palm_depth * std::abs(way.x()) + gripper_.palm_width * std::abs(way.y())),
+                                0.5 * (gripper_.palm_depth * std::abs(way.y()) + gripper_.palm_width * std::abs(way.x())));
+    const Eigen::Vector2d room = half - reach - Eigen::Vector2d::Constant(kWallClearance);
+    if (room.minCoeff() <= 0) {
+      why = "the bin is too small for the closed gripper";
+      continue;
+    }
+    start = (top - way * params_.drag_over).cwiseMax(-room).cwiseMin(room);
+    end = (start + way * params_.drag_length).cwiseMax(-room).cwiseMin(room);
+    // The fingertips must come down on the top, not beside it.
+    const Eigen::Vector2d off = top - start;
+    const Eigen::Vector2d across(-way.y(), way.x());
+    if (std::abs(off.dot(way)) > 0.5 * gripper_.finger_width + params_.drag_over ||
+        std::abs(off.dot(across)) > gripper_.finger_thickness + params_.drag_over) {
+      why = "the closed gripper cannot reach its top without meeting a wall";
+      continue;
+    }
+    if ((end - start).norm() < 0.5 * params_.drag_length) {
+      why = "no room to drag it";
+      continue;
+    }
+    dir = way;
+    found = true;
+    break;
+  }
+  if (!found) {
+    est.evidence.push_back("no drag of " + name + " (" + walls + "): " + why);
+    return est;
+  }
+  const double height = std::max(top_bin.z() - params_.drag_press, params_.min_height);
+  SweepAction& d = est.sweep;
+  d.drag = true;
+  d.height = height;
+  d.start = bin_.toWorld(Eigen::Vector3d(start.x(), start.y(), height));
+  d.end = bin_.toWorld(Eigen::Vector3d(end.x(), end.y(), height));
+  d.direction = bin_.pose.linear() * Eigen::Vector3d(dir.x(), dir.y(), 0);
+  for (const SweepAction& f : futile)
+    if (f.drag && (f.start - d.start).head<2>().norm() < 0.02 && f.direction.dot(d.direction) > 0.9) {
+      est.evidence.push_back("no drag of " + name + ": the same drag moved nothing before");
+      return est;
+    }
+  HidingPlace place;
+  place.segment = segment;
+  place.probability = 1;
+  place.center = box.center;
+  place.evidence = name + ": dragged";
+  est.places.push_back(place);
+  est.focus = bin_.toWorld(top_bin);
+  est.margin = kWallClearance;
+  est.found = true;
+  est.evidence.push_back("drag " + name + " (" + walls + ") from " + xy(d.start) + " to " + xy(d.end) + ", fingertips pressing its top at " +
+                         text::num("%.3f", top_bin.z()) + " m");
+  return est;
+}
 
 }  // namespace pilepick

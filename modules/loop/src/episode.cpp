@@ -262,7 +262,7 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       const Action& action = v.decision.action;
       // A sweep with the target in sight is a push of what stands in the way.
       const bool push = action.kind == ActionKind::Sweep && !v.decision.instances.empty();
-      s.action = push ? "push" : toString(action.kind);
+      s.action = action.kind == ActionKind::Sweep && action.sweep.drag ? "drag" : push ? "push" : toString(action.kind);
       s.decision = headline(v.decision, v.segments);
       s.segment = action.kind == ActionKind::Grasp ? action.grasp.segment : -1;
       s.segment_class = s.segment >= 0 ? v.segments[static_cast<std::size_t>(s.segment)].class_name : "";
@@ -370,7 +370,7 @@ std::string stepSummary(const EpisodeStep& s) {
   if (!s.planned) return line + "no plan: " + s.plan_reason;
   if (!s.removed.empty()) return line + "took " + s.removed;
   if (s.action == "grasp") return line + (s.holds_on_true_shape ? "lifted nothing" : "slipped on the true shape");
-  return line + (s.action == "push" ? "pushed" : "swept");
+  return line + (s.action == "push" ? "pushed" : s.action == "drag" ? "dragged" : "swept");
 }
 
 namespace {

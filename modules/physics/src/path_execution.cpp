@@ -2,6 +2,7 @@
 // grasped object attached to the tool, released at the drop-off.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <memory>
@@ -89,6 +90,67 @@ double pushForce(btDiscreteDynamicsWorld& world, const std::vector<std::unique_p
   return impulse / dt;
 }
 
+// How a motion is guarded: not at all, a push stopped by the whole force, a drag's way down
+// stopped on the top it presses, a drag's line held at its press force and stopped sideways.
+enum class Guard { None, Push, DragDown, DragLine };
+
+// A drag's fingertips: the lowest this much of the closed fingers (m), as a body of this
+// mass (kg) that the arm's force control presses down.
+constexpr double kPadHeight = 0.01;
+constexpr double kPadMass = 2.0;
+
+// The closed fingertips of a drag as a dynamic body without gravity or rotation: the arm
+// presses it down with drag_force and sets its horizontal velocity every step, so it
+// presses with that force and no more, which a kinematic body pressed into a top does not.
+struct DragPad {
+  btBoxShape shape;
+  btDefaultMotionState motion;
+  btRigidBody body;
+
+  DragPad(const GripperModel& g, const Eigen::Isometry3d& tcp, double friction)
+      : shape(btVector3(g.finger_thickness, 0.5 * g.finger_width, 0.5 * kPadHeight)),
+        motion(bt(padPose(tcp))),
+        body(btRigidBody::btRigidBodyConstructionInfo(kPadMass, &motion, &shape, inertia(shape))) {
+    shape.setMargin(kMargin);
+    body.setFriction(friction);
+    body.setFlags(body.getFlags() | BT_DISABLE_WORLD_GRAVITY);
+    body.setAngularFactor(0);
+    body.setActivationState(DISABLE_DEACTIVATION);
+  }
+  // The pad's centre lies kPadHeight / 2 behind the fingertips, along the tool axis.
+  static Eigen::Isometry3d padPose(const Eigen::Isometry3d& tcp) {
+    Eigen::Isometry3d pose = tcp;
+    pose.translation() -= tcp.linear().col(2) * (0.5 * kPadHeight);
+    return pose;
+  }
+  Eigen::Isometry3d tcp() const {
+    const Eigen::Isometry3d pose = eig(body.getWorldTransform());
+    Eigen::Isometry3d t = pose;
+    t.translation() += pose.linear().col(2) * (0.5 * kPadHeight);
+    return t;
+  }
+  static btVector3 inertia(btBoxShape& shape) {
+    btVector3 i;
+    shape.calculateLocalInertia(kPadMass, i);
+    return i;
+  }
+};
+
+// The horizontal force (N) on the pad over the last step, from anything but the gripper.
+double sidewaysForce(btDiscreteDynamicsWorld& world, const btRigidBody& pad, double dt) {
+  double f = 0;
+  btDispatcher& dispatcher = *world.getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold& contact = *dispatcher.getManifoldByIndexInternal(i);
+    if (contact.getBody0() != &pad && contact.getBody1() != &pad) continue;
+    for (int k = 0; k < contact.getNumContacts(); ++k) {
+      const btManifoldPoint& point = contact.getContactPoint(k);
+      f += point.getAppliedImpulse() * std::hypot(point.m_normalWorldOnB.x(), point.m_normalWorldOnB.y()) / dt;
+    }
+  }
+  return f;
+}
+
 }  // namespace
 
 ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gripper, int grasped) {
@@ -153,7 +215,20 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
   const std::size_t window = static_cast<std::size_t>(std::max(1.0, std::ceil(kForceWindow / dt)));
   std::deque<double> forces;
   double force_sum = 0;
-  const auto moveTo = [&](const Eigen::Isometry3d& to, double to_opening, double seconds, bool guarded) {
+  // The last step's force averaged over the window; the peak of the averages is reported.
+  const auto averaged = [&](double force) {
+    forces.push_back(force);
+    force_sum += force;
+    if (forces.size() > window) {
+      force_sum -= forces.front();
+      forces.pop_front();
+    }
+    const double mean = force_sum / static_cast<double>(window);
+    report.peak_push_force = std::max(report.peak_push_force, mean);
+    return mean;
+  };
+  const auto moveTo = [&](const Eigen::Isometry3d& to, double to_opening, double seconds, Guard guard) {
+    const bool guarded = guard != Guard::None;
     const Eigen::Isometry3d from = at;
     const double from_opening = at_opening;
     const int steps = std::max(1, static_cast<int>(std::ceil(seconds / dt)));
@@ -185,18 +260,42 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
       at = tcp;
       at_opening = opening;
       if (guarded) {
-        forces.push_back(pushForce(*m.world, parts, dt));
-        force_sum += forces.back();
-        if (forces.size() > window) {
-          force_sum -= forces.front();
-          forces.pop_front();
-        }
-        const double force = force_sum / static_cast<double>(window);
-        report.peak_push_force = std::max(report.peak_push_force, force);
-        if (force > gripper.max_push_force) return false;
+        if (averaged(pushForce(*m.world, parts, dt)) > (guard == Guard::DragDown ? gripper.drag_force : gripper.max_push_force))
+          return false;
       }
     }
     return true;
+  };
+  // A drag's line: the pad at the fingertips carries the press, the rest of the gripper
+  // follows it a pad's height higher; the line stops where the pile resists it sideways.
+  const auto dragAlong = [&](const Eigen::Isometry3d& to, double seconds) {
+    DragPad pad(gripper, at, m.config.friction);
+    m.world->addRigidBody(&pad.body);
+    for (auto& part : parts) pad.body.setIgnoreCollisionCheck(&part->body, true);
+    const int steps = std::max(1, static_cast<int>(std::ceil(seconds / dt)));
+    const Eigen::Vector3d velocity = (to.translation() - at.translation()) / (steps * dt);
+    const Eigen::Matrix3d rotation = at.linear();
+    bool stopped = false;
+    for (int i = 1; i <= steps && !stopped; ++i) {
+      const double sink = std::clamp(static_cast<double>(pad.body.getLinearVelocity().z()), -kRetreatSpeed, kRetreatSpeed);
+      pad.body.setLinearVelocity(btVector3(velocity.x(), velocity.y(), sink));
+      pad.body.applyCentralForce(btVector3(0, 0, -gripper.drag_force));
+      Eigen::Isometry3d above = pad.tcp();
+      above.linear() = rotation;
+      above.translation() -= rotation.col(2) * kPadHeight;
+      const std::vector<OrientedBox> boxes = gripper.boxes(above, 0, tool);
+      for (std::size_t p = 0; p < parts.size(); ++p) parts[p]->moveTo(boxes[p]);
+      m.stepOnce();
+      report.simulated_time += dt;
+      stopped = averaged(sidewaysForce(*m.world, pad.body, dt) + pushForce(*m.world, parts, dt)) > gripper.max_push_force;
+    }
+    // The tool goes on from where its kinematic parts are, not down onto the pressed top.
+    at = pad.tcp();
+    at.linear() = rotation;
+    at.translation() -= rotation.col(2) * kPadHeight;
+    at_opening = 0;
+    m.world->removeRigidBody(&pad.body);
+    return !stopped;
   };
   double sweep_floor = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 1; k < w.size(); ++k) {
@@ -217,14 +316,18 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     }
     // A sweep's way down is guarded too: it may come down beside what it pushes onto an
     // unseen part of the pile. Stopped there, the sweep goes on at the height of the contact.
+    // A drag comes down until it presses the top, then holds that press along its line.
     const bool descent = path.action == ActionKind::Sweep && b.kind == WaypointKind::Approach;
-    const bool guarded = b.kind == WaypointKind::Sweep || descent;
+    const Guard guard = b.kind == WaypointKind::Sweep ? (path.drag ? Guard::DragLine : Guard::Push)
+                        : descent                   ? (path.drag ? Guard::DragDown : Guard::Push)
+                                                    : Guard::None;
     Eigen::Isometry3d to = b.pose;
     if (b.kind == WaypointKind::Sweep) to.translation().z() = std::max(to.translation().z(), sweep_floor);
-    if (moveTo(to, b.opening, b.time - a.time, guarded) || !guarded) continue;
+    const bool done = guard == Guard::DragLine ? dragAlong(to, b.time - a.time) : moveTo(to, b.opening, b.time - a.time, guard);
+    if (done || guard == Guard::None) continue;
     if (descent) {
       sweep_floor = at.translation().z();
-      report.push_stopped = true;
+      report.push_stopped = !path.drag;  // a drag is meant to stop on the top it presses
       forces.clear();
       force_sum = 0;
       continue;
@@ -237,7 +340,7 @@ ExecutionReport PileSimulator::execute(const Path& path, const GripperModel& gri
     Eigen::Isometry3d up = at;
     up.translation().z() = std::max(at.translation().z(), w[k + 1].pose.translation().z());
     const double rise = up.translation().z() - at.translation().z();
-    moveTo(up, at_opening, rise / kRetreatSpeed + dt, false);
+    moveTo(up, at_opening, rise / kRetreatSpeed + dt, Guard::None);
   }
   for (auto& part : parts) m.world->removeRigidBody(&part->body);
   if (held) {

@@ -89,7 +89,8 @@ std::string headline(const Decision& d, const Segments& segments) {
   }
   if (a.kind == ActionKind::Sweep && !d.instances.empty()) {
     const int pushed = d.next_object >= 0 ? d.next_object : d.target;
-    return "next: push " + name(segments, pushed) + " (no grasp where it lies)";
+    return (a.sweep.drag ? "next: drag " + name(segments, pushed) + " off the wall" : "next: push " + name(segments, pushed)) +
+           " (no grasp where it lies)";
   }
   if (a.kind == ActionKind::Sweep) return "next: sweep (no " + d.target_class_name + " in sight)";
   if (d.next_object >= 0) return "take " + name(segments, d.next_object) + " next, but no grasp: " + a.reason;
@@ -121,7 +122,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
                        {"tool", toString(a.grasp.tool)}, {"pose", poseJson(a.grasp.pose)}, {"opening", number(a.grasp.opening)}, {"candidates", candidates}};
   } else if (a.kind == ActionKind::Sweep) {
     action["sweep"] = {{"start", vec(a.sweep.start)}, {"end", vec(a.sweep.end)}, {"height", number(a.sweep.height)},
-                       {"direction", vec(a.sweep.direction)}};
+                       {"direction", vec(a.sweep.direction)}, {"drag", a.sweep.drag}};
   }
   json order = json::array(), picks = json::array();
   for (const int s : d.order) order.push_back({{"segment", s}, {"class", segments.at(s).class_name}});

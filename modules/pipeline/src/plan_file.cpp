@@ -76,6 +76,7 @@ PlanFile readPlanFile(const std::string& file) {
       throw InputError(file, "tool", "\"" + tool + "\" is not a tool (jaws, suction)");
     p.tool = tool == toString(Tool::Suction) ? Tool::Suction : Tool::Jaws;
   }
+  if (j.contains("drag")) p.drag = flag(r, j, "drag", "");
   if (j.contains("class") && j["class"].is_string()) out.class_name = j["class"].get<std::string>();
   if (j.contains("reason") && j["reason"].is_string()) p.reason = j["reason"].get<std::string>();
   const json& waypoints = arrayAt(r, j, "waypoints", "");

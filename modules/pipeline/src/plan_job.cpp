@@ -90,6 +90,7 @@ std::string encodePlanJson(const Path& path, const DecidedView& view, const Plan
   j["action"] = toString(path.action);
   j["segment"] = path.segment;
   if (path.action == ActionKind::Grasp) j["tool"] = toString(path.tool);
+  if (path.action == ActionKind::Sweep) j["drag"] = path.drag;
   if (path.segment >= 0 && path.segment < static_cast<int>(view.segments.size()))
     j["class"] = view.segments[path.segment].class_name;
   j["reason"] = path.reason;

@@ -234,6 +234,7 @@ Path MotionPlanner::plan(const Action& action, const PlanningScene& scene) const
   const auto t0 = std::chrono::steady_clock::now();
   Path path;
   path.action = action.kind;
+  path.drag = action.kind == ActionKind::Sweep && action.sweep.drag;
   path.stats.planner = settings_.planner;
   if (action.kind == ActionKind::None) {
     path.reason = "nothing to plan: " + (action.reason.empty() ? std::string("no action") : action.reason);

@@ -53,12 +53,15 @@ struct GraspAction {
   Tool tool = Tool::Jaws;                                  ///< best candidate's tool
 };
 
-/// \brief Push through the pile with the closed gripper along a straight line.
+/// \brief Push through the pile with the closed gripper along a straight line, or, as a
+/// drag, press the closed fingertips on an object's top and move it along the line: the way
+/// to take an object off a wall no finger fits beside.
 struct SweepAction {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();      ///< fingertips at the start (world)
   Eigen::Vector3d end = Eigen::Vector3d::Zero();        ///< fingertips at the end (world)
   double height = 0;                                    ///< fingertips above the bin floor (m)
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX(); ///< unit, start to end (world)
+  bool drag = false;                                    ///< pressing on an object's top
 };
 
 /// \brief The next action: `grasp` is valid when kind == Grasp, `sweep` when kind == Sweep.

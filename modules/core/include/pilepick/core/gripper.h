@@ -44,6 +44,9 @@ struct GripperModel {
   /// \brief A sweep is a guarded move: it stops where the pile pushes back harder than this
   /// (N), as a force-limited arm does, instead of crushing objects into the wall.
   double max_push_force = 60.0;
+  /// \brief A drag presses the closed fingertips on an object's top with this force (N),
+  /// held by the arm's force control while it moves along the line.
+  double drag_force = 15.0;
   SuctionCup suction;                ///< the second tool; absent when its diameter is 0
 
   /// \brief A box of the hand, named for messages.

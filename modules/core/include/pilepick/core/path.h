@@ -63,6 +63,7 @@ struct Path {
   ActionKind action = ActionKind::None;
   int segment = -1;          ///< the grasped segment (grasp only)
   Tool tool = Tool::Jaws;    ///< what holds it (grasp only); a sweep pushes with the closed jaws
+  bool drag = false;         ///< a sweep pressing on an object's top (SweepAction::drag)
   std::string reason;        ///< "kind: details" when not found
   std::vector<std::string> notes;  ///< what people should know of a found path (a sweep cut short)
   std::vector<Waypoint> waypoints;

@@ -50,8 +50,9 @@ struct DecisionParams {
   /// \brief The step has tried as many grasps as it may: every segment is passed over like an
   /// unplannable one, so a stuck target is pushed (push_when_stuck).
   bool out_of_grasps = false;
-  /// \brief When the target is seen but neither it nor what blocks it can be grasped, push
-  /// the object the decision wanted to take (SweepEstimator::push), so the next look finds
+  /// \brief When the target is seen but neither it nor what blocks it can be grasped, drag
+  /// the object the decision wanted to take off the wall it lies against
+  /// (SweepEstimator::drag), or else push it (SweepEstimator::push), so the next look finds
   /// the pile changed instead of the same dead end.
   bool push_when_stuck = true;
   /// \brief Sweeps and pushes carried out before on this pile that moved nothing: a line

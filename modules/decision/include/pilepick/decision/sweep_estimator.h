@@ -40,6 +40,14 @@ struct SweepParams {
   double min_length = 0.05;          ///< shorter lines are a last resort
   double sweep_past = 0.06;          ///< a sweep ends this far past the covering segment's far side
   double push_length = 0.08;         ///< a push ends this far past the pushed segment's centre
+  /// \brief A stuck segment whose footprint comes this close to a wall is dragged off it:
+  /// no finger fits between.
+  double drag_wall_gap = 0.02;
+  double drag_length = 0.04;  ///< a drag's line, from its start on the top
+  /// \brief A drag starts this far wallward of the top's centre, so a round object rolling
+  /// away under the fingertips stays under them to the line's end.
+  double drag_over = 0.01;
+  double drag_press = 0.005;  ///< the line this far below the seen top: the guarded way down meets it
 };
 
 /// \brief The result: hiding places, the sweep line, and why.
@@ -85,6 +93,13 @@ public:
   /// std::invalid_argument when `segment` is not one of `segments`.
   SweepEstimate push(int segment, const Segments& segments, const OccupancyQuery* occupancy,
                      const std::vector<SweepAction>& futile = {}) const;
+  /// \brief A drag of one seen object against a wall (SweepAction::drag): the closed
+  /// fingertips come down on its top, drag_over wallward of the top's centre, and move it
+  /// drag_length straight away from the walls within drag_wall_gap of its footprint (two in
+  /// a corner: diagonally). Not found when no wall is that close, when the tool cannot reach
+  /// the top without meeting a wall, or when the line repeats one of `futile`. Throws
+  /// std::invalid_argument when `segment` is not one of `segments`.
+  SweepEstimate drag(int segment, const Segments& segments, const std::vector<SweepAction>& futile = {}) const;
   /// \brief Distance the line keeps from the inner walls: wall_margin + half the tool's footprint.
   double wallMargin() const;
 

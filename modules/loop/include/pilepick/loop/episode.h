@@ -95,7 +95,7 @@ struct EpisodeRecord {
   bool success = false;      ///< the target is out of the bin
   std::string end;           ///< "target out", "step limit", "no plan twice", "nothing to do twice"
   int actions = 0;           ///< steps whose path was carried out
-  int sweeps = 0;            ///< sweeps and pushes
+  int sweeps = 0;            ///< sweeps, pushes and drags
   int wrong_picks = 0;
   int disturbed = 0;         ///< objects moved > 1 cm without being picked, summed over steps
   int fell_out = 0;          ///< objects that left the bin without being picked
