@@ -38,11 +38,11 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   // dragged off the wall by its top instead.
   const SweepEstimate drag = sweeps_.drag(stuck, segments, params_.futile_sweeps);
   d.evidence.insert(d.evidence.end(), drag.evidence.begin(), drag.evidence.end());
-  const SweepEstimate push = drag.found ? drag : sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
-  if (!drag.found) d.evidence.insert(d.evidence.end(), push.evidence.begin(), push.evidence.end());
-  if (!push.found) return d;
+  const SweepEstimate move = drag.found ? drag : sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
+  if (!drag.found) d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
+  if (!move.found) return d;
   d.action.kind = ActionKind::Sweep;
-  d.action.sweep = push.sweep;
+  d.action.sweep = move.sweep;
   d.action.reason = "stuck (" + d.action.reason + "): " + (drag.found ? "drag " : "push ") + text::segment(segments, stuck) +
                     (drag.found ? " off the wall" : " to change the pile");
   return d;

@@ -260,7 +260,8 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
       v.decision = m.decide(v, target, target_class, v.fits, unplannable, out_of_grasps, futile, ways, rng);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
-      // A sweep with the target in sight is a push of what stands in the way.
+      // A sweep with the target in sight is a push of what stands in the way, or a drag of it
+      // off a wall.
       const bool push = action.kind == ActionKind::Sweep && !v.decision.instances.empty();
       s.action = action.kind == ActionKind::Sweep && action.sweep.drag ? "drag" : push ? "push" : toString(action.kind);
       s.decision = headline(v.decision, v.segments);
