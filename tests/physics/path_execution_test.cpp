@@ -74,47 +74,51 @@ Path drag(double x, double y0, double y1, double z) {
   return p;
 }
 
-TEST(PathExecution, ADragRollsACanOffTheWallItLiesAgainst) {
-  // A soda can lying along the +y wall, 1 mm from it: no finger fits on the wall side.
-  const double r = 0.033;
+// One object laid 1 mm from the +y wall, settled, then dragged off it along -y: the
+// fingertips come down 1 cm wallward of its centre, 5 mm below its `top`, and go `length`.
+struct Dragged {
+  Eigen::Vector3d before, after;
+  ExecutionReport report;
+};
+Dragged dragOffTheWall(const std::string& name, double half_width, double centre_height, double top, double length,
+                       const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity()) {
   PileSimulator sim(Bin{}, catalog());
-  sim.add(at("soda_can", {0.0, 0.15 - r - 0.001, r}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))));
+  sim.add(at(name, {0.0, 0.15 - half_width - 0.001, centre_height}, q));
   sim.settle();
-  const double y0 = sim.objects()[0].pose.translation().y();
-  // The fingertips come down 1 cm wallward of its top and move 4 cm off the wall.
-  const ExecutionReport report = sim.execute(drag(0.0, y0 + 0.01, y0 - 0.03, 2 * r - 0.005), GripperModel{}, -1);
-  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
-  EXPECT_LT(report.peak_push_force, GripperModel{}.max_push_force);
-  const Eigen::Vector3d dragged = sim.objects()[0].pose.translation();
-  EXPECT_LT(dragged.y(), y0 - 0.02) << "a finger's room and more between the can and the wall";
-  EXPECT_NEAR(dragged.z(), r, 0.003) << "still lying on the floor";
+  Dragged d;
+  d.before = sim.objects()[0].pose.translation();
+  d.report = sim.execute(drag(0.0, d.before.y() + 0.01, d.before.y() + 0.01 - length, top - 0.005), GripperModel{}, -1);
+  d.after = sim.objects()[0].pose.translation();
+  return d;
+}
+
+const Eigen::Quaterniond kOnItsSide(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+
+TEST(PathExecution, ADragRollsACanOffTheWallItLiesAgainst) {
+  // A soda can lying along the +y wall: no finger fits on the wall side.
+  const double r = 0.033;
+  const Dragged d = dragOffTheWall("soda_can", r, r, 2 * r, 0.04, kOnItsSide);
+  EXPECT_FALSE(d.report.push_stopped) << d.report.peak_push_force << " N";
+  EXPECT_LT(d.report.peak_push_force, GripperModel{}.max_push_force);
+  EXPECT_LT(d.after.y(), d.before.y() - 0.02) << "a finger's room and more between the can and the wall";
+  EXPECT_NEAR(d.after.z(), r, 0.003) << "still lying on the floor";
 }
 
 TEST(PathExecution, ADragSlidesAnUprightBoxAlongTheFloor) {
   // An upright mint box (its 95 mm along z) against the +y wall, dragged 8 cm by its top.
-  PileSimulator sim(Bin{}, catalog());
-  sim.add(at("mint_box", {0.0, 0.15 - 0.0305 - 0.001, 0.0475}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()))));
-  sim.settle();
-  const Eigen::Vector3d p0 = sim.objects()[0].pose.translation();
-  const ExecutionReport report = sim.execute(drag(0.0, p0.y() + 0.01, p0.y() - 0.07, 0.095 - 0.005), GripperModel{}, -1);
-  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
-  const Eigen::Vector3d p1 = sim.objects()[0].pose.translation();
-  EXPECT_LT(p1.y(), p0.y() - 0.02);
-  EXPECT_NEAR(p1.z(), p0.z(), 0.005) << "still upright";
+  const Dragged d = dragOffTheWall("mint_box", 0.0305, 0.0475, 0.095, 0.08, kOnItsSide);
+  EXPECT_FALSE(d.report.push_stopped) << d.report.peak_push_force << " N";
+  EXPECT_LT(d.after.y(), d.before.y() - 0.02);
+  EXPECT_NEAR(d.after.z(), d.before.z(), 0.005) << "still upright";
 }
 
 TEST(PathExecution, ADragSlidesAFlatBoxOffTheWall) {
-  // A mint box lying flat, 1 mm from the +y wall, dragged 4 cm by its top: it slides about
-  // half as far as the fingertips go, which leaves a finger's room between it and the wall.
-  PileSimulator sim(Bin{}, catalog());
-  sim.add(at("mint_box", {0.0, 0.15 - 0.0305 - 0.001, 0.0105}));
-  sim.settle();
-  const Eigen::Vector3d p0 = sim.objects()[0].pose.translation();
-  const ExecutionReport report = sim.execute(drag(0.0, p0.y() + 0.01, p0.y() - 0.03, 0.021 - 0.005), GripperModel{}, -1);
-  EXPECT_FALSE(report.push_stopped) << report.peak_push_force << " N";
-  const Eigen::Vector3d p1 = sim.objects()[0].pose.translation();
-  EXPECT_LT(p1.y(), p0.y() - 0.015);
-  EXPECT_NEAR(p1.z(), p0.z(), 0.003) << "still lying flat";
+  // A mint box lying flat, dragged 4 cm by its top: it slides about half as far as the
+  // fingertips go, which leaves a finger's room between it and the wall.
+  const Dragged d = dragOffTheWall("mint_box", 0.0305, 0.0105, 0.021, 0.04);
+  EXPECT_FALSE(d.report.push_stopped) << d.report.peak_push_force << " N";
+  EXPECT_LT(d.after.y(), d.before.y() - 0.015);
+  EXPECT_NEAR(d.after.z(), d.before.z(), 0.003) << "still lying flat";
 }
 
 TEST(PathExecution, ASweepPushesWhatItMeets) {

@@ -36,15 +36,18 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   if (stuck < 0) return d;
   // Against a wall no finger fits beside it and a push only slides it along the wall: it is
   // dragged off the wall by its top instead.
-  const SweepEstimate drag = sweeps_.drag(stuck, segments, params_.futile_sweeps);
-  d.evidence.insert(d.evidence.end(), drag.evidence.begin(), drag.evidence.end());
-  const SweepEstimate move = drag.found ? drag : sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
-  if (!drag.found) d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
+  SweepEstimate move = sweeps_.drag(stuck, segments, params_.futile_sweeps);
+  d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
+  if (!move.found) {
+    move = sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
+    d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
+  }
   if (!move.found) return d;
   d.action.kind = ActionKind::Sweep;
   d.action.sweep = move.sweep;
-  d.action.reason = "stuck (" + d.action.reason + "): " + (drag.found ? "drag " : "push ") + text::segment(segments, stuck) +
-                    (drag.found ? " off the wall" : " to change the pile");
+  d.action.reason = "stuck (" + d.action.reason + "): " +
+                    (move.sweep.drag ? "drag " + text::segment(segments, stuck) + " off the wall"
+                                     : "push " + text::segment(segments, stuck) + " to change the pile");
   return d;
 }
 

@@ -15,6 +15,12 @@ namespace {
 
 std::string xy(const Eigen::Vector3d& p) { return "(" + text::num("%.3f", p.x()) + ", " + text::num("%.3f", p.y()) + ")"; }
 
+// Whether a line from `start` heading `direction` repeats `before`: a start within 2 cm,
+// about the same heading.
+bool repeats(const Eigen::Vector3d& start, const Eigen::Vector3d& direction, const SweepAction& before) {
+  return (before.start - start).head<2>().norm() < 0.02 && before.direction.dot(direction) > 0.9;
+}
+
 // A hiding place with what the line needs: the target's height there and the footprint.
 struct Place {
   HidingPlace place;
@@ -143,7 +149,7 @@ void chooseLine(SweepEstimate& est, const std::vector<Place>& places, double hei
     const Eigen::Vector3d start_world = bin.toWorld(Eigen::Vector3d(l.start.x(), l.start.y(), height));
     const Eigen::Vector3d dir_world = bin.pose.linear() * Eigen::Vector3d(l.dir.x(), l.dir.y(), 0);
     for (const SweepAction& f : futile)
-      if ((f.start - start_world).head<2>().norm() < 0.02 && f.direction.dot(dir_world) > 0.9) l.fresh = false;
+      if (repeats(start_world, dir_world, f)) l.fresh = false;
     est.evidence.push_back(std::string("sweep ") + names[k] + ": " + text::num("%.3f", l.length) + " m, crosses p=" +
                            text::num("%.2f", l.crossed) + (l.start_beside ? "" : ", starts on the covering segment") +
                            (l.start_free ? "" : ", start occupied") + (l.fresh ? "" : ", moved nothing before"));
@@ -322,16 +328,10 @@ SweepEstimate SweepEstimator::drag(int segment, const Segments& segments, const 
   d.end = bin_.toWorld(Eigen::Vector3d(end.x(), end.y(), height));
   d.direction = bin_.pose.linear() * Eigen::Vector3d(dir.x(), dir.y(), 0);
   for (const SweepAction& f : futile)
-    if (f.drag && (f.start - d.start).head<2>().norm() < 0.02 && f.direction.dot(d.direction) > 0.9) {
+    if (f.drag && repeats(d.start, d.direction, f)) {
       est.evidence.push_back("no drag of " + name + ": the same drag moved nothing before");
       return est;
     }
-  HidingPlace place;
-  place.segment = segment;
-  place.probability = 1;
-  place.center = box.center;
-  place.evidence = name + ": dragged";
-  est.places.push_back(place);
   est.focus = bin_.toWorld(top_bin);
   est.margin = kWallClearance;
   est.found = true;
