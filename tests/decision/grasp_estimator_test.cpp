@@ -303,6 +303,24 @@ TEST(GraspEstimator, TheSuctionCupTakesAFaceTooWideForTheJaws) {
   EXPECT_EQ(bestGrasp(jaws_only), nullptr);
 }
 
+TEST(GraspEstimator, AStrayPointFarOffLeavesTheCupsCandidatesAsTheyWere) {
+  const Segment s = boxSegment(1, "box", {0, 0}, 0.13, 0.10, 0, 0.05);
+  Segment stray = s;
+  stray.points.push_back(Eigen::Vector3f(4000.f, -3000.f, 0.05f));  // millions of cells away
+  stray.normals.push_back(Eigen::Vector3f::UnitZ());
+  const auto suction = [](const std::vector<GraspCandidate>& all) {
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& c : all)
+      if (c.tool == Tool::Suction && c.feasible) out.push_back(c.pose.translation());
+    return out;
+  };
+  const auto clean = suction(GraspEstimator(withCup()).estimate(s, 0, nullptr));
+  const auto with_stray = suction(GraspEstimator(withCup()).estimate(stray, 0, nullptr));
+  ASSERT_FALSE(clean.empty());
+  ASSERT_EQ(with_stray.size(), clean.size());
+  for (std::size_t k = 0; k < clean.size(); ++k) EXPECT_LT((with_stray[k] - clean[k]).norm(), 1e-9);
+}
+
 TEST(GraspEstimator, TheJawsComeFirstWhereBothCanTakeIt) {
   const Segment s = boxSegment(1, "box", {0, 0}, 0.10, 0.04, 0, 0.03);
   const auto candidates = GraspEstimator(withCup()).estimate(s, 0, nullptr);

@@ -125,8 +125,25 @@ struct PlaneRows {
   void add(const Vector3d& m, const Vector3d& dir, double r, double w) {
     Eigen::Matrix<double, 6, 1> j;
     j << (m - centre).cross(dir), dir;
-    a += w * j * j.transpose();
+    // The lower triangle only: LDLT reads no more.
+    for (int c = 0; c < 6; ++c)
+      for (int k = c; k < 6; ++k) a(k, c) += j(c) * (w * j(k));
     b -= w * r * j;
+    ++rows;
+  }
+  // add(m, Vector3d::Unit(axis), r, w), whose row has three nonzeros.
+  void addAxis(const Vector3d& m, int axis, double r, double w) {
+    const Vector3d p = m - centre;
+    const int i = (axis + 1) % 3, k = (axis + 2) % 3;  // p × e_axis = p_k e_i - p_i e_k
+    const int lo = std::min(i, k), hi = std::max(i, k);
+    double jj[3] = {0, 0, 0};
+    jj[i] = p[k];
+    jj[k] = -p[i];
+    const int at[3] = {lo, hi, 3 + axis};
+    const double v[3] = {jj[lo], jj[hi], 1.0};
+    for (int c = 0; c < 3; ++c)
+      for (int n = c; n < 3; ++n) a(at[n], at[c]) += v[c] * (w * v[n]);
+    for (int n = 0; n < 3; ++n) b(at[n]) -= w * r * v[n];
     ++rows;
   }
   Eigen::Isometry3d motion() const {
@@ -289,7 +306,7 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
         if ((m - s).norm() < reach) {
           rows.add(m, n, along, 1.0);
           // A little point-to-point keeps the shape from sliding along its own faces.
-          for (int a = 0; a < 3; ++a) rows.add(m, Vector3d::Unit(a), (m - s)[a], kSlide);
+          for (int a = 0; a < 3; ++a) rows.addAxis(m, a, (m - s)[a], kSlide);
         }
       }
       sum += d * d;

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <tuple>
+#include <utility>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -29,10 +30,82 @@ Eigen::Isometry3d approachPose(const Eigen::Vector3d& at, const Eigen::Vector3d&
   return pose;
 }
 
-double median(std::vector<double> v) {
+// Reorders `v`.
+double median(std::vector<double>& v) {
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
   return v[v.size() / 2];
 }
+
+// Points binned by their (x, y) into square cells, each cell's points in ascending order.
+// The occupied cells only, sorted by x then y: a far outlier costs no memory.
+class FootprintGrid {
+public:
+  FootprintGrid(const std::vector<Eigen::Vector3d>& pts, double cell) : cell_(cell) {
+    std::vector<std::tuple<long, long, std::size_t>> keyed(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) keyed[k] = {cellOf(pts[k].x()), cellOf(pts[k].y()), k};
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t i = 0; i < keyed.size(); ++i) {
+      const auto& [x, y, k] = keyed[i];
+      if (cells_.empty() || cells_.back().x != x || cells_.back().y != y) cells_.push_back({x, y, i, i});
+      ++cells_.back().end;
+      points_.push_back(k);
+    }
+  }
+  /// The first point of every occupied cell, cells by x then y.
+  std::vector<std::size_t> seeds() const {
+    std::vector<std::size_t> out;
+    for (const Cell& c : cells_) out.push_back(points_[c.begin]);
+    return out;
+  }
+  /// Calls `f` with every point within `radius` of `p` on the footprint, and some more.
+  template <typename F>
+  void forEachNear(const Eigen::Vector3d& p, double radius, F&& f) const {
+    radius += 1e-9;  // the cell bounds' own rounding keeps no point at the edge out
+    const long xa = cellOf(p.x() - radius), xb = cellOf(p.x() + radius);
+    const long ya = cellOf(p.y() - radius), yb = cellOf(p.y() + radius);
+    for (long x = xa; x <= xb; ++x) {
+      auto c = std::lower_bound(cells_.begin(), cells_.end(), std::pair{x, ya},
+                                [](const Cell& a, const std::pair<long, long>& b) { return std::pair{a.x, a.y} < b; });
+      for (; c != cells_.end() && c->x == x && c->y <= yb; ++c)
+        for (std::size_t i = c->begin; i < c->end; ++i) f(points_[i]);
+    }
+  }
+
+private:
+  struct Cell {
+    long x, y;
+    std::size_t begin, end;  // its points in points_
+  };
+  long cellOf(double v) const { return std::lround(std::floor(v / cell_)); }
+  double cell_;
+  std::vector<Cell> cells_;
+  std::vector<std::size_t> points_;  // point indices, cell by cell
+};
+
+// A candidate turned down before its hand was checked, and the figure that says why: the
+// words are written only for the few that are reported.
+struct Rejected {
+  enum Kind { Steep, Unsealed, Uneven, Blocked };
+  GraspCandidate candidate;
+  Kind kind;
+  double value;  // the tilt (rad), the sectors off the surface, or how far the surface leaves the lip (m)
+
+  std::string why(const SuctionCup& cup) const {
+    switch (kind) {
+      case Steep:
+        return "too steep for suction: the face turns " + text::num("%.0f", value * 360 / kTwoPi) + " deg from up, max " +
+               text::num("%.0f", cup.max_tilt * 360 / kTwoPi);
+      case Unsealed:
+        return "no seal: " + std::to_string(static_cast<int>(value)) + " of " + std::to_string(cup.lip_sectors) +
+               " sectors of the cup are not over the object's seen surface";
+      case Uneven:
+        return "no seal: the surface leaves the lip by " + text::num("%.1f mm", 1000 * value) + ", " +
+               text::num("%.1f mm", 1000 * cup.flatness) + " allowed (curved or an edge)";
+      case Blocked: break;
+    }
+    return candidate.rejection;
+  }
+};
 
 }  // namespace
 
@@ -48,28 +121,12 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
       facing.push_back(k < s.normals.size() && s.normals[k].allFinite() ? Eigen::Vector3d(s.normals[k].cast<double>())
                                                                          : Eigen::Vector3d(Eigen::Vector3d::UnitZ()));
     }
+  if (pts.empty()) return {};
   const double r = 0.5 * cup.diameter;
   // The footprint in cells of half the cup's radius. One seed per cell, the first point met
   // in it: a cup's radius apart the patches overlap enough to miss no face. The same cells
   // give each seed the few points its patch and lip can reach instead of all of them.
-  const double cell = std::max(0.5 * r, 1e-3);
-  const auto cellOf = [&](double x, double y) {
-    return std::pair{std::lround(std::floor(x / cell)), std::lround(std::floor(y / cell))};
-  };
-  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
-  for (std::size_t k = 0; k < pts.size(); ++k) grid[cellOf(pts[k].x(), pts[k].y())].push_back(k);
-  // Every point within `radius` of `p` on the footprint (and some more), in no particular
-  // order: what sums over them sorts its share first.
-  const auto within = [&](const Eigen::Vector3d& p, double radius) {
-    radius += 1e-9;  // the cell bounds' own rounding keeps no point at the edge out
-    const auto [x0, y0] = cellOf(p.x() - radius, p.y() - radius);
-    const auto [x1, y1] = cellOf(p.x() + radius, p.y() + radius);
-    std::vector<std::size_t> out;
-    for (long cx = x0; cx <= x1; ++cx)
-      for (long cy = y0; cy <= y1; ++cy)
-        if (const auto it = grid.find({cx, cy}); it != grid.end()) out.insert(out.end(), it->second.begin(), it->second.end());
-    return out;
-  };
+  const FootprintGrid grid(pts, std::max(0.5 * r, 1e-3));
   // A point the lip can reach lies within hypot(r, reach / 2) of its centre.
   const double lip_reach = std::hypot(r, 0.5 * cup.reach) * (1 + 1e-9);
 
@@ -77,56 +134,59 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
   double half_length = r;
   for (const auto& p : pts) half_length = std::max(half_length, (p.head<2>() - centroid).norm());
 
-  std::vector<GraspCandidate> feasible, rejected;
-  for (const auto& [key, in_cell] : grid) {
-    const std::size_t k = in_cell.front();
+  std::vector<GraspCandidate> feasible;
+  std::vector<Rejected> rejected;
+  std::vector<std::vector<double>> lip(static_cast<std::size_t>(cup.lip_sectors));
+  std::vector<char> inner(lip.size());
+  std::vector<double> medians;
+  for (const std::size_t k : grid.seeds()) {
     GraspCandidate c;
     c.segment = index;
     c.tool = Tool::Suction;
     c.width = cup.diameter;
-    std::vector<std::size_t> near;
-    for (const std::size_t q : within(pts[k], r))
-      if ((pts[q] - pts[k]).norm() <= r) near.push_back(q);
-    if (static_cast<int>(near.size()) < params.suction_min_points) continue;  // an edge or a sliver: no patch
-    std::sort(near.begin(), near.end());  // the sums below in the order of all points, whatever the grid
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
-    for (std::size_t q : near) mean += pts[q], up += facing[q];
-    mean /= static_cast<double>(near.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (std::size_t q : near) cov += (pts[q] - mean) * (pts[q] - mean).transpose();
+    // The patch's plane in one pass, about the seed: within a cup's radius the offsets are
+    // small, so the sums of their products lose nothing.
+    int count = 0;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d products = Eigen::Matrix3d::Zero();
+    grid.forEachNear(pts[k], r, [&](std::size_t q) {
+      const Eigen::Vector3d d = pts[q] - pts[k];
+      if (d.norm() > r) return;
+      ++count;
+      sum += d;
+      products += d * d.transpose();
+      up += facing[q];
+    });
+    if (count < params.suction_min_points) continue;  // an edge or a sliver: no patch
+    const Eigen::Vector3d offset = sum / count;
+    const Eigen::Matrix3d cov = products - count * offset * offset.transpose();
     Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
     if (n.dot(up) < 0) n = -n;  // out of the object, towards the camera
-    const Eigen::Vector3d centre = pts[k] - (pts[k] - mean).dot(n) * n;
+    const Eigen::Vector3d centre = pts[k] + offset.dot(n) * n;
     c.pose = approachPose(centre, -n);
-    auto reject = [&](const std::string& why) {
-      c.rejection = why;
-      rejected.push_back(c);
-    };
     const double tilt = std::acos(std::clamp(n.z(), -1.0, 1.0));
     if (tilt > cup.max_tilt) {
-      reject("too steep for suction: the face turns " + text::num("%.0f", tilt * 360 / kTwoPi) + " deg from up, max " +
-             text::num("%.0f", cup.max_tilt * 360 / kTwoPi));
+      rejected.push_back({c, Rejected::Steep, tilt});
       continue;
     }
     // The seal as the true-shape check judges it, on sector medians since the seen points
     // are noisy: every sector of the lip within `flatness` of the first it touches, and the
     // whole cup over seen surface of this object.
     const Eigen::Isometry3d local = c.pose.inverse();
-    std::vector<std::vector<double>> lip(static_cast<std::size_t>(cup.lip_sectors));
-    std::vector<char> inner(static_cast<std::size_t>(cup.lip_sectors), 0);
-    for (const std::size_t q : within(centre, lip_reach)) {
-      if ((pts[q] - centre).norm() > lip_reach) continue;
+    for (auto& l : lip) l.clear();
+    std::fill(inner.begin(), inner.end(), 0);
+    grid.forEachNear(centre, lip_reach, [&](std::size_t q) {
+      if ((pts[q] - centre).norm() > lip_reach) return;
       const Eigen::Vector3d p = local * pts[q];
       const double d = p.head<2>().norm();
-      if (d > r || std::abs(p.z()) > 0.5 * cup.reach) continue;
+      if (d > r || d < 0.3 * r || std::abs(p.z()) > 0.5 * cup.reach) return;
       const double a = std::atan2(p.y(), p.x()) + 0.5 * kTwoPi;
       const std::size_t sector = std::min(static_cast<std::size_t>(a / kTwoPi * cup.lip_sectors), lip.size() - 1);
       if (d >= 0.8 * r) lip[sector].push_back(p.z());
-      else if (d >= 0.3 * r) inner[sector] = 1;
-    }
+      else inner[sector] = 1;
+    });
     int unseen = 0;
-    double contact = 0, worst = -1e9;
-    std::vector<double> medians;
+    medians.clear();
     for (std::size_t j = 0; j < lip.size(); ++j) {
       if (lip[j].empty() || !inner[j]) {
         ++unseen;
@@ -135,15 +195,14 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
       medians.push_back(median(lip[j]));
     }
     if (unseen > 0) {
-      reject("no seal: " + std::to_string(unseen) + " of " + std::to_string(cup.lip_sectors) +
-             " sectors of the cup are not over the object's seen surface");
+      rejected.push_back({c, Rejected::Unsealed, static_cast<double>(unseen)});
       continue;
     }
-    contact = *std::min_element(medians.begin(), medians.end());
+    const double contact = *std::min_element(medians.begin(), medians.end());
+    double worst = -1e9;
     for (double m : medians) worst = std::max(worst, m - contact);
     if (worst > cup.flatness) {
-      reject("no seal: the surface leaves the lip by " + text::num("%.1f mm", 1000 * worst) + ", " +
-             text::num("%.1f mm", 1000 * cup.flatness) + " allowed (curved or an edge)");
+      rejected.push_back({c, Rejected::Uneven, worst});
       continue;
     }
     c.pose = c.pose * Eigen::Translation3d(0, 0, contact);
@@ -170,7 +229,8 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     if (!collision.empty()) {
       std::sort(c.colliders.begin(), c.colliders.end());
       c.colliders.erase(std::unique(c.colliders.begin(), c.colliders.end()), c.colliders.end());
-      reject(collision);
+      c.rejection = collision;
+      rejected.push_back({c, Rejected::Blocked, 0});
       continue;
     }
     OrientedBox room = gripper.cupBox(c.pose);
@@ -196,9 +256,13 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
   }
   // A few of the rejected, those nearest the middle, say why the rest failed; all of them
   // would drown the jaws' reasons.
-  const auto off = [&](const GraspCandidate& c) { return (c.pose.translation().head<2>() - centroid).norm(); };
-  std::stable_sort(rejected.begin(), rejected.end(), [&](const GraspCandidate& a, const GraspCandidate& b) { return off(a) < off(b); });
-  for (std::size_t k = 0; k < rejected.size() && k < static_cast<std::size_t>(params.suction_max); ++k) out.push_back(rejected[k]);
+  const auto off = [&](const Rejected& x) { return (x.candidate.pose.translation().head<2>() - centroid).norm(); };
+  std::stable_sort(rejected.begin(), rejected.end(), [&](const Rejected& a, const Rejected& b) { return off(a) < off(b); });
+  for (std::size_t k = 0; k < rejected.size() && k < static_cast<std::size_t>(params.suction_max); ++k) {
+    GraspCandidate& c = rejected[k].candidate;
+    if (rejected[k].kind != Rejected::Blocked) c.rejection = rejected[k].why(cup);
+    out.push_back(std::move(c));
+  }
   return out;
 }
 
