@@ -29,6 +29,14 @@ target_include_directories(fusion_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(fusion_bench PRIVATE pilepick::fusion pilepick::decision pilepick::sensor pilepick::scene benchmark::benchmark ${PCL_LIBRARIES})
 target_compile_definitions(fusion_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# PCL for the reference only (its normal estimation at the cup's radius).
+find_package(PCL 1.10 REQUIRED COMPONENTS common features kdtree search)
+add_executable(decision_bench decision_bench.cpp)
+target_include_directories(decision_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(decision_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(decision_bench PRIVATE pilepick::pipeline benchmark::benchmark ${PCL_LIBRARIES})
+target_compile_definitions(decision_bench PRIVATE PILEPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(planning_bench planning_bench.cpp)
 target_include_directories(planning_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(planning_bench PRIVATE pilepick::pipeline benchmark::benchmark)

@@ -128,7 +128,7 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
   // give each seed the few points its patch and lip can reach instead of all of them.
   const FootprintGrid grid(pts, std::max(0.5 * r, 1e-3));
   // A point the lip can reach lies within hypot(r, reach / 2) of its centre.
-  const double lip_reach = std::hypot(r, 0.5 * cup.reach) * (1 + 1e-9);
+  const double lip_reach = std::hypot(r, 0.5 * cup.reach) * (1 + 1e-9), lip_reach2 = lip_reach * lip_reach;
 
   const Eigen::Vector2d centroid = s.centroid.allFinite() ? Eigen::Vector2d(s.centroid.head<2>()) : Eigen::Vector2d::Zero();
   double half_length = r;
@@ -176,7 +176,7 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
     for (auto& l : lip) l.clear();
     std::fill(inner.begin(), inner.end(), 0);
     grid.forEachNear(centre, lip_reach, [&](std::size_t q) {
-      if ((pts[q] - centre).norm() > lip_reach) return;
+      if ((pts[q] - centre).squaredNorm() > lip_reach2) return;
       const Eigen::Vector3d p = local * pts[q];
       const double d = p.head<2>().norm();
       if (d > r || d < 0.3 * r || std::abs(p.z()) > 0.5 * cup.reach) return;
