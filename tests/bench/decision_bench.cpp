@@ -5,6 +5,9 @@
 // of the patch a cup's radius around each point: pcl::NormalEstimation (k-d tree, radius
 // 15 mm) over the same segments' points.
 //   build/release/tests/bench/decision_bench
+#include <optional>
+#include <vector>
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_types.h>
 
@@ -46,15 +49,16 @@ const Input& input() {
 
 void graspsOf(benchmark::State& state, const GripperModel& gripper) {
   const Input& in = input();
+  const Segments& segments = in.perception.fusion.segments;
   const GraspEstimator estimator(gripper, in.bin);
-  std::size_t candidates = 0;
   for (auto _ : state) {
-    const GraspWays ways = graspWays(in.perception.fusion.segments, estimator, *in.occupancy, 1);
+    const GraspWays ways = graspWays(segments, estimator, *in.occupancy, 1);
     benchmark::DoNotOptimize(ways);
   }
-  for (const Segment& s : in.perception.fusion.segments)
-    candidates += estimator.estimate(s, 0, &*in.occupancy).size();
-  state.counters["segments"] = static_cast<double>(in.perception.fusion.segments.size());
+  std::size_t candidates = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    candidates += estimator.estimate(segments[i], static_cast<int>(i), &*in.occupancy).size();
+  state.counters["segments"] = static_cast<double>(segments.size());
   state.counters["candidates"] = static_cast<double>(candidates);
 }
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
 #include <utility>
-#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -82,8 +82,8 @@ private:
   std::vector<std::size_t> points_;  // point indices, cell by cell
 };
 
-// A candidate turned down before its hand was checked, and the figure that says why: the
-// words are written only for the few that are reported.
+// A candidate turned down, and what says why: the words are written only for the few that
+// are reported (a blocked one's are its own).
 struct Rejected {
   enum Kind { Steep, Unsealed, Uneven, Blocked };
   GraspCandidate candidate;
@@ -259,9 +259,8 @@ std::vector<GraspCandidate> suctionCandidates(const Segment& s, int index, const
   const auto off = [&](const Rejected& x) { return (x.candidate.pose.translation().head<2>() - centroid).norm(); };
   std::stable_sort(rejected.begin(), rejected.end(), [&](const Rejected& a, const Rejected& b) { return off(a) < off(b); });
   for (std::size_t k = 0; k < rejected.size() && k < static_cast<std::size_t>(params.suction_max); ++k) {
-    GraspCandidate& c = rejected[k].candidate;
-    if (rejected[k].kind != Rejected::Blocked) c.rejection = rejected[k].why(cup);
-    out.push_back(std::move(c));
+    rejected[k].candidate.rejection = rejected[k].why(cup);
+    out.push_back(std::move(rejected[k].candidate));
   }
   return out;
 }
