@@ -291,6 +291,35 @@ TEST(DecisionMaker, AStuckTargetAgainstAWallIsDraggedOffItInsteadOfPushed) {
   EXPECT_TRUE(has(again.action.reason, "push segment 0")) << again.action.reason;
 }
 
+TEST(DecisionMaker, AStuckTargetsNeighbourInTheFingersWayIsTakenBeforeAnyPush) {
+  // A flat mint box between two standing toothpaste boxes that touch its long sides: every
+  // finger that would close across it comes down on one of them. They stand free and high.
+  constexpr int kToothpaste = 10;
+  const double gap = 0.0305 + 0.019 + 0.001;
+  Segments segs{boxSegment(kMint, "mint_box", {0.0, 0.0}, 0.095, 0.061, 0, 0.021),
+                boxSegment(kToothpaste, "toothpaste_box", {0.0, gap}, 0.045, 0.038, 0, 0.19),
+                boxSegment(kToothpaste, "toothpaste_box", {0.0, -gap}, 0.045, 0.038, 0, 0.19)};
+  const TargetSpec mint{kMint, "mint_box", Eigen::Vector3d(0.095, 0.061, 0.021)};
+  const OcclusionGraph graph{3, {}};
+  BoxOccupancy occ;
+  occ.addSegments(segs);
+  const Decision d = DecisionMaker().decide(mint, segs, graph, &occ);
+  ASSERT_EQ(d.action.kind, ActionKind::Grasp) << d.action.reason;
+  EXPECT_NE(d.action.grasp.segment, 0);
+  EXPECT_EQ(d.next_object, d.action.grasp.segment);
+  EXPECT_TRUE(has(d.action.reason, "stands in the way of")) << d.action.reason;
+  EXPECT_TRUE(has(d.action.reason, "finger blocked")) << d.action.reason;
+  // Without it, the stuck target is pushed as before.
+  DecisionParams params;
+  params.clear_the_way_when_stuck = false;
+  const Decision pushed = DecisionMaker({}, {}, params).decide(mint, segs, graph, &occ);
+  EXPECT_EQ(pushed.action.kind, ActionKind::Sweep) << pushed.action.reason;
+  // Out of grasps to try, nothing is grasped: the neighbours' grasps are not planned either.
+  params.clear_the_way_when_stuck = true;
+  params.out_of_grasps = true;
+  EXPECT_NE(DecisionMaker({}, {}, params).decide(mint, segs, graph, &occ).action.kind, ActionKind::Grasp);
+}
+
 TEST(DecisionMaker, ClassMatchesByNameWhenIdIsZero) {
   Segments segs{boxSegment(0, "sponge", {0.0, 0.0}, 0.10, 0.04, 0, 0.03)};
   const Decision d = DecisionMaker().decide({0, "sponge", {}}, segs, OcclusionGraph{1, {}}, nullptr);

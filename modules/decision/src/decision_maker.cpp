@@ -38,6 +38,7 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
   // dragged off the wall by its top instead.
   SweepEstimate move = sweeps_.drag(stuck, segments, params_.futile_sweeps);
   d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
+  if (!move.found && params_.clear_the_way_when_stuck && clearTheWay(d, stuck, segments, occupancy)) return d;
   if (!move.found) {
     move = sweeps_.push(stuck, segments, occupancy, params_.futile_sweeps);
     d.evidence.insert(d.evidence.end(), move.evidence.begin(), move.evidence.end());
@@ -49,6 +50,39 @@ Decision DecisionMaker::decide(const TargetSpec& target, const Segments& segment
                     (move.sweep.drag ? "drag " + text::segment(segments, stuck) + " off the wall"
                                      : "push " + text::segment(segments, stuck) + " to change the pile");
   return d;
+}
+
+bool DecisionMaker::clearTheWay(Decision& d, int stuck, const Segments& segments, const OccupancyQuery* occupancy) const {
+  if (!occupancy) return false;
+  const GraspWays* ways = params_.blocking.grasp_ways;
+  // What stands in the way of the stuck object's fingers, most often in the way first.
+  std::vector<std::pair<int, int>> in_way;  // (segment, candidates it blocks)
+  for (const GraspCandidate& c : candidatesOf(segments, stuck, occupancy, ways))
+    for (const int j : c.colliders) {
+      if (j == stuck || j < 0 || j >= static_cast<int>(segments.size())) continue;
+      auto at = std::find_if(in_way.begin(), in_way.end(), [&](const auto& e) { return e.first == j; });
+      if (at == in_way.end()) in_way.push_back({j, 1});
+      else ++at->second;
+    }
+  std::stable_sort(in_way.begin(), in_way.end(), [&](const auto& a, const auto& b) {
+    if (a.second != b.second) return a.second > b.second;
+    return topHeight(segments[static_cast<std::size_t>(a.first)]) > topHeight(segments[static_cast<std::size_t>(b.first)]);
+  });
+  for (const auto& [j, count] : in_way) {
+    auto candidates = candidatesOf(segments, j, occupancy, ways);
+    const GraspCandidate* best = bestGrasp(candidates);
+    if (!best) continue;
+    d.next_object = j;
+    d.action.kind = ActionKind::Grasp;
+    d.action.grasp = {j, best->pose, best->opening, {}, best->tool};
+    d.action.reason = "stuck (" + d.action.reason + "): " + text::segment(segments, j) + " stands in the way of " +
+                      std::to_string(count) + " of " + text::segment(segments, stuck) +
+                      "'s grasps: take it out of the way; grasp score " + text::num("%.2f", best->score) +
+                      (best->tool == Tool::Suction ? " by suction" : "");
+    d.action.grasp.candidates = std::move(candidates);
+    return true;
+  }
+  return false;
 }
 
 bool DecisionMaker::unplannable(int segment) const {

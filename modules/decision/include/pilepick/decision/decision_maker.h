@@ -55,6 +55,10 @@ struct DecisionParams {
   /// (SweepEstimator::drag), or else push it (SweepEstimator::push), so the next look finds
   /// the pile changed instead of the same dead end.
   bool push_when_stuck = true;
+  /// \brief Before a drag or push of what is stuck: grasp the neighbour that stands most
+  /// often in the way of its fingers, palm or cup, when that one has a grasp. Taking it out
+  /// makes room for the fingers, where a push against the pile often moves nothing.
+  bool clear_the_way_when_stuck = true;
   /// \brief Sweeps and pushes carried out before on this pile that moved nothing: a line
   /// that would repeat one is taken only when no other is left.
   std::vector<SweepAction> futile_sweeps;
@@ -94,6 +98,9 @@ private:
   // The decision without the push fallback.
   Decision decideGrasp(const TargetSpec& target, const Segments& segments, const OcclusionGraph& graph,
                        const OccupancyQuery* occupancy) const;
+  // A stuck segment's fingers meet a neighbour that has a grasp: the action grasps it
+  // (clear_the_way_when_stuck). False, and `d` unchanged, when none has.
+  bool clearTheWay(Decision& d, int stuck, const Segments& segments, const OccupancyQuery* occupancy) const;
   // Whether the planner found no path to the segment (params().unplannable).
   bool unplannable(int segment) const;
   // The segment's grasp candidates, none feasible when the planner found no path to it.
