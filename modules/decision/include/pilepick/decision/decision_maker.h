@@ -55,9 +55,10 @@ struct DecisionParams {
   /// (SweepEstimator::drag), or else push it (SweepEstimator::push), so the next look finds
   /// the pile changed instead of the same dead end.
   bool push_when_stuck = true;
-  /// \brief Before a drag or push of what is stuck: grasp the neighbour that stands most
-  /// often in the way of its fingers, palm or cup, when that one has a grasp. Taking it out
-  /// makes room for the fingers, where a push against the pile often moves nothing.
+  /// \brief Instead of pushing what is stuck (a drag off a wall still comes first): grasp the
+  /// neighbour that stands in the way of most of its fingers', palm's or cup's candidates,
+  /// when that one has a grasp. Taking it out makes room for the fingers, where a push
+  /// against the pile often moves nothing.
   bool clear_the_way_when_stuck = true;
   /// \brief Sweeps and pushes carried out before on this pile that moved nothing: a line
   /// that would repeat one is taken only when no other is left.
