@@ -11,6 +11,7 @@ palm:
   depth: 0.030              # along the jaws
   height: 0.030             # along the approach
 approach_clearance: 0.050   # free space needed behind the palm for the straight approach
+jaws_max_tilt_deg: 40       # steepest lean of the jaws from straight down, where no top-down grasp is free; 0: top-down only
 max_push_force: 60.0        # N: a sweep stops where the pile pushes back harder (a guarded move)
 drag_force: 15.0            # N: a drag presses the closed fingertips on an object's top this hard
 suction:                    # a suction cup in front of the closed jaws, for what they cannot span

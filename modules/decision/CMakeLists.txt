@@ -11,6 +11,7 @@ pilepick_module(decision
   src/footprint.cpp
   src/grasp_estimator.cpp
   src/grasp_ways.cpp
+  src/jaw_checks.cpp
   src/likely_picks.cpp
   src/pick_features.cpp
   src/picking_order.cpp
@@ -18,5 +19,6 @@ pilepick_module(decision
   src/shape_heights.cpp
   src/suction_grasps.cpp
   src/sweep_estimator.cpp
+  src/tilted_grasps.cpp
 )
 target_link_libraries(pilepick_decision PUBLIC pilepick::core)

@@ -30,6 +30,7 @@ TEST(GripperConfig, ShippedFileHoldsTheReferenceGripper) {
   EXPECT_DOUBLE_EQ(g.approach_clearance, 0.050);
   EXPECT_DOUBLE_EQ(g.max_push_force, 60.0);
   EXPECT_DOUBLE_EQ(g.drag_force, 15.0);
+  EXPECT_NEAR(g.jaws_max_tilt, 40 * M_PI / 180, 1e-12);
   EXPECT_TRUE(g.suction.present());
   EXPECT_DOUBLE_EQ(g.suction.diameter, 0.030);
   EXPECT_DOUBLE_EQ(g.suction.reach, 0.020);
@@ -49,8 +50,10 @@ TEST(GripperConfig, AHandWithoutASuctionBlockHasNoCup) {
 
 TEST(GripperConfig, ValuesAreRead) {
   TempDir dir;
-  const GripperModel g = loadGripperConfig(dir.write("g.yaml", "max_opening: 0.1\nfinger: {length: 0.06}\napproach_clearance: 0\n"));
+  const GripperModel g =
+      loadGripperConfig(dir.write("g.yaml", "max_opening: 0.1\nfinger: {length: 0.06}\napproach_clearance: 0\njaws_max_tilt_deg: 0\n"));
   EXPECT_DOUBLE_EQ(g.max_opening, 0.1);
+  EXPECT_DOUBLE_EQ(g.jaws_max_tilt, 0.0);
   EXPECT_DOUBLE_EQ(g.finger_length, 0.06);
   EXPECT_DOUBLE_EQ(g.finger_width, 0.020);  // kept
   EXPECT_DOUBLE_EQ(g.approach_clearance, 0.0);
@@ -71,6 +74,8 @@ TEST(GripperConfig, BadValuesAreInputErrors) {
   EXPECT_EQ(errorOf("suction: {diameter: 30}\n"), "g.yaml: suction.diameter: must be >= 0 and <= 1 (metres), got 30");
   EXPECT_EQ(errorOf("suction: {max_tilt_deg: 120}\n"),
             "g.yaml: suction.max_tilt_deg: must be 0..90 (degrees from straight down), got 120");
+  EXPECT_EQ(errorOf("jaws_max_tilt_deg: 75\n"),
+            "g.yaml: jaws_max_tilt_deg: must be 0..60 (degrees from straight down), got 75");
   EXPECT_EQ(errorOf("suction: {lip_sectors: 2}\n"), "g.yaml: suction.lip_sectors: must be 3..64, got 2");
   EXPECT_EQ(errorOf("suction: {flat: 0.001}\n"), "g.yaml: suction.flat: unknown key");
 }

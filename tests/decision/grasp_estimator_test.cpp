@@ -4,7 +4,9 @@
 #include <algorithm>
 
 #include "pile_builder.h"
+#include "pilepick/core/grasp_check.h"
 #include "pilepick/decision/grasp_estimator.h"
+#include "pilepick/scene/shapes.h"
 
 using namespace pilepick;
 using namespace pilepick::testing;
@@ -372,4 +374,42 @@ TEST(GraspEstimator, ANeighbourOverTheFaceBlocksTheCupThere) {
   EXPECT_EQ(best->tool, Tool::Suction);
   // The cup and the hand behind it stay clear of the post.
   for (const OrientedBox& box : withCup().boxes(best->pose, 0, Tool::Suction)) EXPECT_FALSE(occ.blocked(box, 0));
+}
+
+TEST(GraspEstimator, ACanAgainstTheWallIsTakenLeaningAwayFromIt) {
+  // A 66 mm can lying along x, 2 mm from the +y wall: across it the outer finger is in the
+  // wall, along it the can is too long. Leaned away from the wall, the finger on the wall's
+  // side comes in high over the can's shoulder.
+  const double r = 0.033, wall_y = 0.15;
+  Segment s = lyingCylinder(r, 0.12);
+  const Eigen::Vector3d shift(0, wall_y - r - 0.002, 0);
+  for (auto& p : s.points) p += shift.cast<float>();
+  s.centroid += shift;
+  s.top += shift;
+  s.full_box.center = shift + Eigen::Vector3d(0, 0, r);
+  s.full_box.size = {0.12, 2 * r, 2 * r};
+
+  GripperModel upright;
+  upright.jaws_max_tilt = 0;
+  const auto top_down = GraspEstimator(upright).estimate(s, 0, nullptr);
+  EXPECT_EQ(bestGrasp(top_down), nullptr);
+  EXPECT_NE(rejectionSummary(top_down).find("bin collision"), std::string::npos) << rejectionSummary(top_down);
+
+  const GripperModel gripper;
+  const auto candidates = GraspEstimator(gripper).estimate(s, 0, nullptr);
+  const GraspCandidate* best = bestGrasp(candidates);
+  ASSERT_NE(best, nullptr) << rejectionSummary(candidates);
+  EXPECT_EQ(best->tool, Tool::Jaws);
+  const Eigen::Vector3d approach = best->pose.linear().col(2);
+  EXPECT_LT(-approach.z(), std::cos(0.3)) << "not leaned";
+  EXPECT_LT(gripper.palmBox(best->pose).center.y(), best->pose.translation().y() - 0.02) << "the palm leans towards the wall";
+
+  // It holds on the true can, clear of the wall and the floor.
+  const Eigen::Isometry3d lying = Eigen::Translation3d(shift + Eigen::Vector3d(0, 0, r)) *
+                                  Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
+  const TriangleMesh can = transformed(shapes::cylinder(r, 0.12, 48), lying);
+  const TriangleMesh wall = transformed(shapes::box(0.40, 0.01, 0.15), Eigen::Isometry3d(Eigen::Translation3d(0, wall_y + 0.005, 0.075)));
+  const TriangleMesh floor = transformed(shapes::box(0.40, 0.30, 0.01), Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.005)));
+  const GraspCheck check = checkGrasp(*best, gripper, 0, {can}, {wall, floor});
+  EXPECT_TRUE(check.valid()) << check.reason;
 }

@@ -20,7 +20,7 @@ double length(const yaml::Field& f, const std::string& key, double fallback, boo
 GripperModel loadGripperConfig(const std::string& path) {
   const yaml::Field root = yaml::Field::load(path);
   root.requireMapWith({"max_opening", "finger", "palm", "approach_clearance", "max_push_force", "drag_force",
-                       "suction"});
+                       "jaws_max_tilt_deg", "suction"});
   GripperModel g;
   g.max_opening = length(root, "max_opening", g.max_opening);
   if (root.has("finger")) {
@@ -44,6 +44,10 @@ GripperModel loadGripperConfig(const std::string& path) {
   g.drag_force = root.getDouble("drag_force", g.drag_force);
   if (!(g.drag_force > 0) || g.drag_force > g.max_push_force)
     root["drag_force"].fail("must be > 0 and <= max_push_force (newtons), got " + root["drag_force"].node().Scalar());
+  const double lean = root.getDouble("jaws_max_tilt_deg", g.jaws_max_tilt * 180 / 3.14159265358979323846);
+  if (!(lean >= 0 && lean <= 60))
+    root["jaws_max_tilt_deg"].fail("must be 0..60 (degrees from straight down), got " + root["jaws_max_tilt_deg"].node().Scalar());
+  g.jaws_max_tilt = lean * 3.14159265358979323846 / 180;
   if (root.has("suction")) {
     const yaml::Field c = root["suction"];
     c.requireMapWith({"diameter", "reach", "flatness", "max_tilt_deg", "lip_sectors"});

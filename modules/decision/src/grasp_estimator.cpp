@@ -1,7 +1,6 @@
 #include "pilepick/decision/grasp_estimator.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -9,7 +8,9 @@
 #include <Eigen/Eigenvalues>
 
 #include "footprint.h"
+#include "jaw_checks.h"
 #include "suction_grasps.h"
+#include "tilted_grasps.h"
 #include "text.h"
 
 namespace pilepick {
@@ -27,12 +28,6 @@ Eigen::Isometry3d topDownPose(const Eigen::Vector2d& center, double z, const Eig
   pose.linear() = r;
   pose.translation() = Eigen::Vector3d(center.x(), center.y(), z);
   return pose;
-}
-
-OrientedBox grown(OrientedBox b, double by) {
-  b.size.x() += 2 * by;
-  b.size.y() += 2 * by;
-  return b;
 }
 
 }  // namespace
@@ -188,64 +183,20 @@ std::vector<GraspCandidate> GraspEstimator::estimate(const Segment& s, int index
           continue;
         }
 
-        struct Part {
-          const char* kind;
-          const char* what;
-          OrientedBox box;
-        };
-        auto partsAt = [&](double opening) -> std::array<Part, 4> {
-          return {{{"finger blocked", "the finger on the +x side of the closing axis", gripper_.fingerBox(c.pose, opening, +1)},
-                   {"finger blocked", "the finger on the -x side of the closing axis", gripper_.fingerBox(c.pose, opening, -1)},
-                   {"palm blocked", "the palm", gripper_.palmBox(c.pose)},
-                   {"approach blocked", "the approach column above the palm", gripper_.approachBox(c.pose, opening)}}};
-        };
-        auto collisionOf = [&](const std::array<Part, 4>& parts) -> std::string {
-          for (const Part& part : parts) {
-            const std::string wall = bin_.collision(part.box);
-            if (!wall.empty()) return std::string("bin collision: ") + part.what + " " + wall;
-            if (occupancy && occupancy->blocked(part.box, index))
-              return std::string(part.kind) + ": " + part.what + " overlaps occupied or unknown space";
-          }
-          return "";
-        };
-        // The widest free opening of those tried; the narrowest needed one says why none is.
-        const double needed = c.opening;
-        for (const double extra : params_.extra_openings) {
-          const double wider = std::min(gripper_.max_opening, needed + extra);
-          if (wider > needed && collisionOf(partsAt(wider)).empty()) {
-            c.opening = wider;
-            break;
-          }
-        }
-        const std::array<Part, 4> parts = partsAt(c.opening);
-        const std::string collision = c.opening > needed ? std::string() : collisionOf(parts);
+        const std::string collision = checkJaws(c, index, occupancy, gripper_, bin_, params_);
         if (!collision.empty()) {
-          // Who is in the way, so the decision can take them out of it.
-          if (occupancy)
-            for (const Part& part : parts)
-              for (const int k : occupancy->occupants(part.box, index)) c.colliders.push_back(k);
-          std::sort(c.colliders.begin(), c.colliders.end());
-          c.colliders.erase(std::unique(c.colliders.begin(), c.colliders.end()), c.colliders.end());
           reject(collision);
           continue;
         }
-
-        // Room around the fingers: how many growths of both finger boxes stay free.
-        int free_steps = 0;
-        for (const double g : params_.clearance_steps) {
-          const bool free = !occupancy || (!occupancy->blocked(grown(parts[0].box, g), index) &&
-                                           !occupancy->blocked(grown(parts[1].box, g), index));
-          if (!free) break;  // a larger growth contains the smaller one
-          ++free_steps;
-        }
-        c.clearance = params_.clearance_steps.empty() ? 1.0 : double(free_steps) / params_.clearance_steps.size();
-
         c.score = graspScore(c, params_);
         c.feasible = true;
         out.push_back(c);
       }
     }
   }
+  const bool jaws_free = std::any_of(out.begin(), out.end(), [](const GraspCandidate& c) { return c.feasible; });
+  if (!jaws_free && !use_full)
+    for (GraspCandidate& c : tiltedCandidates(s, index, out, support, occupancy, gripper_, bin_, params_)) out.push_back(std::move(c));
   for (GraspCandidate& c : suctionCandidates(s, index, occupancy, gripper_, bin_, params_)) out.push_back(std::move(c));
   std::stable_sort(out.begin(), out.end(), [](const GraspCandidate& x, const GraspCandidate& y) {
     if (x.feasible != y.feasible) return x.feasible;

@@ -1,5 +1,6 @@
 #include "pilepick/pipeline/decide_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -115,7 +116,8 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
   if (a.kind == ActionKind::Grasp) {
     for (const auto& c : a.grasp.candidates)
       candidates.push_back({{"tool", toString(c.tool)}, {"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
-                            {"depth", number(c.depth)}, {"angle", number(c.angle)}, {"score", number(c.score)},
+                            {"depth", number(c.depth)}, {"angle", number(c.angle)},
+                            {"tilt", number(std::acos(std::clamp(-c.pose.linear()(2, 2), -1.0, 1.0)))}, {"score", number(c.score)},
                             {"feasible", c.feasible}, {"rejection", c.rejection},
                             {"on_fitted_shapes", c.on_fitted_shapes}});
     action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},

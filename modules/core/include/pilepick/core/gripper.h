@@ -41,6 +41,9 @@ struct GripperModel {
   double palm_depth = 0.030;         ///< palm size along the jaws (TCP y)
   double palm_height = 0.030;        ///< palm size along the approach (TCP z)
   double approach_clearance = 0.050; ///< free space needed behind the palm for the straight approach
+  /// \brief Steepest lean of the jaws' approach from straight down (rad), tried where no
+  /// top-down grasp is free; 0: top-down only.
+  double jaws_max_tilt = 0.70;
   /// \brief A sweep is a guarded move: it stops where the pile pushes back harder than this
   /// (N), as a force-limited arm does, instead of crushing objects into the wall.
   double max_push_force = 60.0;

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// \brief Grasps for one segment from its visible points: top-down parallel-jaw grasps that
-/// close across the narrow side of the points' footprint, near the top, and, when the hand
-/// has a suction cup, the cup along the normal of every face patch flat enough to seal.
+/// close across the narrow side of the points' footprint, near the top; the same leaned to a
+/// side when none of them is free; and, when the hand has a suction cup, the cup along the
+/// normal of every face patch flat enough to seal.
 /// Every finger, the palm, the cup and the approach column are checked against the occupancy.
 #include <string>
 #include <vector>
@@ -45,6 +46,14 @@ struct GraspParams {
   double w_alignment = 0.30;       ///< weight of the alignment term
   double w_clearance = 0.20;       ///< weight of the clearance term
   double w_centrality = 0.25;      ///< weight of the centroid-closeness term
+  /// \brief Leans tried, each way about the finger-width axis and about the closing axis, as
+  /// shares of the gripper's `jaws_max_tilt`, when no top-down grasp of the jaws is free.
+  std::vector<double> tilts = {0.5, 1.0};
+  int tilted_max = 6;              ///< tilted candidates kept per segment (and as many rejected)
+  /// \brief A leaned finger's seen contact must face it within this angle (rad), or the jaws
+  /// slip off: the friction cone of a finger pad on a box's or can's surface.
+  double tilted_contact_cone = 0.52;
+  double tilted_contact_band = 0.003;  ///< seen points this near a finger's side of the width are its contact (m)
   int suction_min_points = 20;     ///< seen points within a cup's radius needed to try a patch
   int suction_max = 6;             ///< suction candidates kept per segment (and as many rejected)
 };
@@ -59,6 +68,11 @@ struct GraspParams {
 /// collision, or an occupied-or-unknown finger, palm or approach column (the object's own
 /// voxels ignored). Feasible ones are scored by width margin, alignment, clearance and
 /// centrality, each 0..1.
+///
+/// When no top-down jaw grasp is free and the segment is not mostly hidden (its seen points
+/// then say how wide it is across a leaned axis), the ones that met the bin or the pile are
+/// leaned by `tilts` and checked again (tiltedCandidates): a can against a wall is taken with
+/// the palm leaning away from it, the finger on the wall's side coming in high.
 ///
 /// With a suction cup (GripperModel::suction), suction candidates follow (suctionCandidates):
 /// feasible jaws first, then feasible suction, then the rejected of both, so the cup takes

@@ -1,0 +1,170 @@
+#include "tilted_grasps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "jaw_checks.h"
+#include "pilepick/decision/grasp_estimator.h"
+#include "text.h"
+
+namespace pilepick {
+namespace {
+
+bool collided(const GraspCandidate& c) {
+  for (const char* kind : {"bin collision", "finger blocked", "palm blocked", "approach blocked"})
+    if (c.rejection.rfind(kind, 0) == 0) return true;
+  return false;
+}
+
+std::string deg(double rad) { return text::num("%.0f deg", rad * 180 / 3.14159265358979323846); }
+std::string mm(double metres) { return text::num("%.1f mm", 1000 * metres); }
+
+}  // namespace
+
+std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
+                                             const std::vector<GraspCandidate>& top_down, double support,
+                                             const OccupancyQuery* occupancy, const GripperModel& gripper,
+                                             const BinGeometry& bin, const GraspParams& params) {
+  std::vector<Eigen::Vector3d> points, normals;
+  const bool has_normals = segment.normals.size() == segment.points.size();
+  for (std::size_t k = 0; k < segment.points.size(); ++k)
+    if (segment.points[k].allFinite()) {
+      points.push_back(segment.points[k].cast<double>());
+      normals.push_back(has_normals && segment.normals[k].allFinite() ? Eigen::Vector3d(segment.normals[k].cast<double>())
+                                                                       : Eigen::Vector3d::Zero());
+    }
+  const double min_contact_cos = std::cos(params.tilted_contact_cone);
+  std::vector<GraspCandidate> feasible, rejected;
+  const double reach = std::min(params.grasp_depth, gripper.finger_length - params.palm_gap);
+  for (const GraspCandidate& base : top_down) {
+    if (base.tool != Tool::Jaws || !collided(base)) continue;
+    for (const double share : params.tilts)
+      for (const int axis : {1, 0})
+        for (const double sign : {1.0, -1.0}) {
+          const double tilt = share * gripper.jaws_max_tilt;
+          if (!(tilt > 0)) continue;
+          GraspCandidate c = base;
+          c.rejection.clear();
+          c.colliders.clear();
+          const Eigen::Vector3d about = axis == 1 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+          const Eigen::Isometry3d leaned = base.pose * Eigen::AngleAxisd(sign * tilt, about);
+          const Eigen::Isometry3d local = leaned.inverse();
+          auto reject = [&](const std::string& why) {
+            c.rejection = why + " (tilted " + deg(tilt) + ")";
+            c.score = 0;
+            c.feasible = false;
+            if (static_cast<int>(rejected.size()) < params.tilted_max) rejected.push_back(c);
+          };
+          // The first point the hand meets along the leaned approach: the fingertips go as
+          // deep past it as a top-down grasp's, and the palm stays clear of it.
+          const double palm_half = 0.5 * std::max(gripper.finger_width, gripper.palm_depth);
+          double first = std::numeric_limits<double>::infinity();
+          for (const Eigen::Vector3d& p : points) {
+            const Eigen::Vector3d q = local * p;
+            if (std::abs(q.y()) <= palm_half) first = std::min(first, q.z());
+          }
+          if (!std::isfinite(first)) {
+            reject("too few points: none under the hand");
+            continue;
+          }
+          const double tip = first + reach;
+          // The width across the leaned closing axis, of the object as solid below what is
+          // seen of it down to its support: seen from above, its flanks and what lies under
+          // an overhang are not seen, and a leaned finger reaches down beside them.
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          int between = 0;
+          std::vector<std::size_t> seen_between;  // points whose seen surface is itself between the jaws
+          const double half_width = 0.5 * gripper.finger_width;
+          for (std::size_t k = 0; k < points.size(); ++k) {
+            const Eigen::Vector3d& p = points[k];
+            const Eigen::Vector3d top = local * p;
+            const Eigen::Vector3d down = local * Eigen::Vector3d(p.x(), p.y(), support) - top;
+            double t0 = 0, t1 = 1;  // the part of the column inside the slab, above the tips
+            auto keep = [&](double at0, double slope, double bound) {  // at0 + slope t <= bound
+              if (std::abs(slope) < 1e-12) {
+                if (at0 > bound) t1 = -1;
+              } else if (slope > 0) {
+                t1 = std::min(t1, (bound - at0) / slope);
+              } else {
+                t0 = std::max(t0, (bound - at0) / slope);
+              }
+            };
+            keep(top.y(), down.y(), half_width);
+            keep(-top.y(), -down.y(), half_width);
+            keep(top.z(), down.z(), tip);
+            if (t0 > t1) continue;
+            for (const double t : {t0, t1}) {
+              const double x = top.x() + t * down.x();
+              lo = std::min(lo, x);
+              hi = std::max(hi, x);
+            }
+            ++between;
+            if (t0 == 0) seen_between.push_back(k);
+          }
+          c.pose = leaned * Eigen::Translation3d(0.5 * (lo + hi), 0, tip);
+          if (between < params.min_strip_points) {
+            reject("too few points: " + std::to_string(between) + " between the jaws, " +
+                   std::to_string(params.min_strip_points) + " needed to measure the width");
+            continue;
+          }
+          // The jaws hold where they press on faces turned towards them; where what is seen
+          // at a contact faces away (the edge of a box, taken across its corner) they slip.
+          std::string slips;
+          for (const int side : {-1, +1}) {
+            const double extreme = side > 0 ? hi : lo;
+            double facing = 0;
+            int n = 0;
+            for (const std::size_t k : seen_between) {
+              const Eigen::Vector3d q = local * points[k];
+              if (std::abs(q.x() - extreme) > params.tilted_contact_band) continue;
+              facing += side * (leaned.linear().col(0).dot(normals[k]));
+              ++n;
+            }
+            if (n > 0 && facing / n < min_contact_cos)
+              slips = std::string("the surface at the ") + (side > 0 ? "+" : "-") + "x finger faces " +
+                      deg(std::acos(std::clamp(facing / n, -1.0, 1.0))) + " away from the closing axis, " +
+                      deg(params.tilted_contact_cone) + " at most";
+          }
+          if (!slips.empty()) {
+            reject("would slip: " + slips);
+            continue;
+          }
+          if (c.pose.translation().z() < support + params.floor_gap) {
+            reject("too flat: between the fingertips the grasp would reach " +
+                   mm(support + params.floor_gap - c.pose.translation().z()) + " below the object's support");
+            continue;
+          }
+          c.depth = reach;
+          c.width = hi - lo;
+          c.opening = c.width + params.opening_margin;
+          if (c.opening > gripper.max_opening && c.width + params.min_opening_margin <= gripper.max_opening)
+            c.opening = gripper.max_opening;
+          if (c.opening > gripper.max_opening) {
+            reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
+                   mm(params.opening_margin) + " margin), max " + mm(gripper.max_opening));
+            continue;
+          }
+          c.width_margin = std::clamp((gripper.max_opening - c.opening) / gripper.max_opening, 0.0, 1.0);
+          c.alignment = base.alignment * std::cos(tilt);
+          const std::string collision = checkJaws(c, index, occupancy, gripper, bin, params);
+          if (!collision.empty()) {
+            reject(collision);
+            continue;
+          }
+          c.score = graspScore(c, params);
+          c.feasible = true;
+          feasible.push_back(c);
+        }
+  }
+  std::stable_sort(feasible.begin(), feasible.end(),
+                   [](const GraspCandidate& x, const GraspCandidate& y) { return x.score > y.score; });
+  if (static_cast<int>(feasible.size()) > params.tilted_max) feasible.resize(static_cast<std::size_t>(params.tilted_max));
+  feasible.insert(feasible.end(), rejected.begin(), rejected.end());
+  return feasible;
+}
+
+}  // namespace pilepick
