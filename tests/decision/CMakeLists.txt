@@ -4,6 +4,7 @@ pilepick_test(decision_test
   decision_maker_test.cpp
   fitted_grasps_test.cpp
   grasp_estimator_test.cpp
+  part_grasps_test.cpp
   shape_fit_test.cpp
   shape_heights_test.cpp
   sweep_estimator_test.cpp
