@@ -78,6 +78,7 @@ std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
           double lo = std::numeric_limits<double>::infinity(), hi = -lo;
           int between = 0;
           std::vector<std::size_t> seen_between;  // points whose seen surface is itself between the jaws
+          std::vector<double> flank_x;            // where a column's unseen part meets the jaws' bounds
           const double half_width = 0.5 * gripper.finger_width;
           for (std::size_t k = 0; k < points.size(); ++k) {
             const Eigen::Vector3d& p = points[k];
@@ -104,6 +105,12 @@ std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
             }
             ++between;
             if (t0 == 0) seen_between.push_back(k);
+            // A flank: an unseen side at least this long between the jaws, not the sliver the
+            // fingertips' plane cuts off a top.
+            constexpr double kFlankMin = 0.005;
+            if ((t1 - t0) * down.norm() >= kFlankMin)
+              for (const double t : {t0, t1})
+                if (t > 0) flank_x.push_back(top.x() + t * down.x());
           }
           c.pose = leaned * Eigen::Translation3d(0.5 * (lo + hi), 0, tip);
           if (between < params.min_strip_points) {
@@ -111,8 +118,20 @@ std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
                    std::to_string(params.min_strip_points) + " needed to measure the width");
             continue;
           }
+          c.depth = reach;
+          c.width = hi - lo;
+          c.opening = c.width + params.opening_margin;
+          if (c.opening > gripper.max_opening && c.width + params.min_opening_margin <= gripper.max_opening)
+            c.opening = gripper.max_opening;
+          if (c.opening > gripper.max_opening) {
+            reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
+                   mm(params.opening_margin) + " margin), max " + mm(gripper.max_opening));
+            continue;
+          }
           // The jaws hold where they press on faces turned towards them; where what is seen
-          // at a contact faces away (the edge of a box, taken across its corner) they slip.
+          // at a contact faces away (a box's top, taken across its corner) they slip, unless
+          // a flank below it takes the pad within the friction cone (a standing can's rim).
+          const bool flank_holds = std::abs(leaned.linear()(2, 0)) <= std::sin(params.tilted_contact_cone);
           std::string slips;
           for (const int side : {-1, +1}) {
             const double extreme = side > 0 ? hi : lo;
@@ -124,7 +143,10 @@ std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
               facing += side * (leaned.linear().col(0).dot(normals[k]));
               ++n;
             }
-            if (n > 0 && facing / n < min_contact_cos)
+            const bool on_flank = flank_holds && std::any_of(flank_x.begin(), flank_x.end(), [&](double x) {
+              return std::abs(x - extreme) <= params.tilted_contact_band;
+            });
+            if (n > 0 && facing / n < min_contact_cos && !on_flank)
               slips = std::string("the surface at the ") + (side > 0 ? "+" : "-") + "x finger faces " +
                       deg(std::acos(std::clamp(facing / n, -1.0, 1.0))) + " away from the closing axis, " +
                       deg(params.tilted_contact_cone) + " at most";
@@ -136,16 +158,6 @@ std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
           if (c.pose.translation().z() < support + params.floor_gap) {
             reject("too flat: between the fingertips the grasp would reach " +
                    mm(support + params.floor_gap - c.pose.translation().z()) + " below the object's support");
-            continue;
-          }
-          c.depth = reach;
-          c.width = hi - lo;
-          c.opening = c.width + params.opening_margin;
-          if (c.opening > gripper.max_opening && c.width + params.min_opening_margin <= gripper.max_opening)
-            c.opening = gripper.max_opening;
-          if (c.opening > gripper.max_opening) {
-            reject("too wide for the gripper: needs a " + mm(c.opening) + " opening (width " + mm(c.width) + " + " +
-                   mm(params.opening_margin) + " margin), max " + mm(gripper.max_opening));
             continue;
           }
           c.width_margin = std::clamp((gripper.max_opening - c.opening) / gripper.max_opening, 0.0, 1.0);
