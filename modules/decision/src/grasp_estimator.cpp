@@ -10,8 +10,8 @@
 #include "footprint.h"
 #include "jaw_checks.h"
 #include "suction_grasps.h"
-#include "tilted_grasps.h"
 #include "text.h"
+#include "tilted_grasps.h"
 
 namespace pilepick {
 namespace {
