@@ -13,6 +13,9 @@
 namespace pilepick {
 namespace {
 
+// A jaw grasp whose approach is within about 2.5 degrees of straight down is top-down.
+constexpr double kLevelCos = 0.999;
+
 bool ofClass(const TargetSpec& t, const Segment& s) {
   return t.class_id > 0 ? s.class_id == t.class_id : !t.class_name.empty() && s.class_name == t.class_name;
 }
@@ -280,7 +283,11 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     if (blocking.shape_fits) preferGraspsThatHoldOnFittedShapes(candidates, c.segment, *blocking.shape_fits, grasps_.gripper());
     const GraspCandidate* best = bestGrasp(candidates);
     bool on_shape = false;
-    if (!best && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
+    // A leaned grasp that misses the fitted shape gives way to a grasp planned on that shape:
+    // the jaws lean only where the seen points leave no top-down grasp.
+    const bool leaned_misses = best && best->tool == Tool::Jaws && -best->pose.linear()(2, 2) < kLevelCos &&
+                               !best->on_fitted_shapes.empty() && best->on_fitted_shapes != "holds";
+    if ((!best || leaned_misses) && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
                                                                params_.fitted_grasp_max_residual, occupancy);
       if (bestGrasp(shaped)) {
