@@ -291,8 +291,10 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
                                                                params_.fitted_grasp_max_residual, occupancy);
       if (bestGrasp(shaped)) {
-        d.evidence.push_back(text::segment(segments, c.segment) + " has no grasp on its seen points (" +
-                             rejectionSummary(candidates) + "); planned on its fitted shape");
+        d.evidence.push_back(text::segment(segments, c.segment) +
+                             (leaned_misses ? " has its best grasp leaned, and it misses its fitted shape (" + best->on_fitted_shapes
+                                            : " has no grasp on its seen points (" + rejectionSummary(candidates)) +
+                             "); planned on its fitted shape");
         candidates = std::move(shaped);
         best = bestGrasp(candidates);
         on_shape = true;
