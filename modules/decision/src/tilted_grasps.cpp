@@ -87,11 +87,11 @@ Span spanBetweenJaws(const Leaning& l, const Eigen::Isometry3d& local, double ti
 // The jaws hold where they press on faces turned towards them; where what is seen at a
 // contact faces away (a box's top, taken across its corner) they slip, unless a flank below
 // it takes the pad within the friction cone (a standing can's rim). Empty: both contacts hold.
-std::string slipOf(const Leaning& l, const Eigen::Isometry3d& leaned, const Span& span) {
+std::string slipOf(const Leaning& l, const Eigen::Isometry3d& hand, const Span& span) {
   const GraspParams& params = *l.params;
-  const Eigen::Isometry3d local = leaned.inverse();
+  const Eigen::Isometry3d local = hand.inverse();
   const double min_contact_cos = std::cos(params.tilted_contact_cone);
-  const bool flank_holds = std::abs(leaned.linear()(2, 0)) <= std::sin(params.tilted_contact_cone);
+  const bool flank_holds = std::abs(hand.linear()(2, 0)) <= std::sin(params.tilted_contact_cone);
   std::string slips;
   for (const int side : {-1, +1}) {
     const double extreme = side > 0 ? span.hi : span.lo;
@@ -100,7 +100,7 @@ std::string slipOf(const Leaning& l, const Eigen::Isometry3d& leaned, const Span
     for (const std::size_t k : span.seen_between) {
       const Eigen::Vector3d q = local * l.points[k];
       if (std::abs(q.x() - extreme) > params.tilted_contact_band) continue;
-      facing += side * (leaned.linear().col(0).dot(l.normals[k]));
+      facing += side * (hand.linear().col(0).dot(l.normals[k]));
       ++n;
     }
     const bool on_flank = flank_holds && std::any_of(span.flank_x.begin(), span.flank_x.end(), [&](double x) {
@@ -165,6 +165,7 @@ GraspCandidate leaned(const Leaning& l, const GraspCandidate& base, double tilt,
   c.feasible = true;
   return c;
 }
+
 }  // namespace
 
 std::vector<GraspCandidate> tiltedCandidates(const Segment& segment, int index,
