@@ -1,6 +1,7 @@
 #include "pilepick/decision/decision_maker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "pilepick/decision/blocking_model.h"
@@ -14,7 +15,7 @@ namespace pilepick {
 namespace {
 
 // A jaw grasp whose approach is within about 2.5 degrees of straight down is top-down.
-constexpr double kLevelCos = 0.999;
+const double kLevelTilt = std::acos(0.999);
 
 bool ofClass(const TargetSpec& t, const Segment& s) {
   return t.class_id > 0 ? s.class_id == t.class_id : !t.class_name.empty() && s.class_name == t.class_name;
@@ -285,7 +286,7 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     bool on_shape = false;
     // A leaned grasp that misses the fitted shape gives way to a grasp planned on that shape:
     // the jaws lean only where the seen points leave no top-down grasp.
-    const bool leaned_misses = best && best->tool == Tool::Jaws && -best->pose.linear()(2, 2) < kLevelCos &&
+    const bool leaned_misses = best && best->tool == Tool::Jaws && leanFromDown(*best) > kLevelTilt &&
                                !best->on_fitted_shapes.empty() && best->on_fitted_shapes != "holds";
     if ((!best || leaned_misses) && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,

@@ -221,6 +221,8 @@ const GraspCandidate* bestGrasp(const std::vector<GraspCandidate>& candidates) {
   return nullptr;
 }
 
+double leanFromDown(const GraspCandidate& c) { return std::acos(std::clamp(-c.pose.linear()(2, 2), -1.0, 1.0)); }
+
 std::string rejectionSummary(const std::vector<GraspCandidate>& candidates) {
   std::map<std::string, int> kinds;
   const GraspCandidate* first = nullptr;

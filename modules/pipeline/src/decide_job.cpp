@@ -10,6 +10,7 @@
 #include "pilepick/config/gripper_config.h"
 #include "pilepick/core/atomic_file.h"
 #include "pilepick/core/error.h"
+#include "pilepick/decision/grasp_estimator.h"
 #include "pilepick/pipeline/blocking_model_file.h"
 #include "pilepick/pipeline/perception_reader.h"
 #include "pilepick/viz/decision_overlay.h"
@@ -117,7 +118,7 @@ std::string encodeDecisionJson(const Decision& d, const Segments& segments) {
     for (const auto& c : a.grasp.candidates)
       candidates.push_back({{"tool", toString(c.tool)}, {"pose", poseJson(c.pose)}, {"opening", number(c.opening)}, {"width", number(c.width)},
                             {"depth", number(c.depth)}, {"angle", number(c.angle)},
-                            {"tilt", number(std::acos(std::clamp(-c.pose.linear()(2, 2), -1.0, 1.0)))}, {"score", number(c.score)},
+                            {"tilt", number(leanFromDown(c))}, {"score", number(c.score)},
                             {"feasible", c.feasible}, {"rejection", c.rejection},
                             {"on_fitted_shapes", c.on_fitted_shapes}});
     action["grasp"] = {{"segment", a.grasp.segment}, {"class", segments.at(a.grasp.segment).class_name},

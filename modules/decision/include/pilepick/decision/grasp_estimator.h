@@ -112,4 +112,8 @@ const GraspCandidate* bestGrasp(std::vector<GraspCandidate>&&) = delete;
 /// candidate's details, e.g. "24 candidates rejected: too wide for the gripper (24); first: ...".
 std::string rejectionSummary(const std::vector<GraspCandidate>& candidates);
 
+/// \brief How far a grasp's approach (its tool z) leans from straight down, radians: 0 for a
+/// top-down grasp.
+double leanFromDown(const GraspCandidate& c);
+
 }  // namespace pilepick
