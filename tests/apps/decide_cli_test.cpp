@@ -584,7 +584,8 @@ TEST(EvalDecisionsCli, AThresholdOutOfRangeIsRejectedWithOneLine) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
   for (const std::string key :
-       {"mask_threshold: 1.5", "seen_threshold: 0", "wanted_score: -0.1", "second_look_below: 1.5", "mask_reach_px: 51"}) {
+       {"mask_threshold: 1.5", "seen_threshold: 0", "wanted_score: -0.1", "second_look_below: 1.5", "on_target_score: 1.5",
+        "mask_reach_px: 51"}) {
     const std::string config = dir.write("bad.yaml", "name: bad\npiles: 1\nsegmenters: [net]\n" + key + "\n");
     const CliResult r = runPilepick("eval-decisions --config " + config + " --out " + out.string(), dir);
     EXPECT_EQ(r.exit_code, 2) << key;

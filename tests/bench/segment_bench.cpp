@@ -2,9 +2,11 @@
 // whole segment() call (resize, network, decoding, mask pasting) with one view, with the
 // left-right mirror image averaged in (the default) and with all four mirror views, with the
 // two views of the model perception runs (a seen head that sees the pixels), beside
-// one forward pass alone, measured in the same run; and a second look for a wanted class,
-// by running the network again or by decoding its pass again.
+// one forward pass alone, measured in the same run; a second look for a wanted class, by
+// running the network again or by decoding its pass again; and the look on a found target.
 //   build/release/tests/bench/segment_bench
+#include <algorithm>
+
 #include <benchmark/benchmark.h>
 
 #include "center_mask_net.h"
@@ -76,6 +78,25 @@ void secondLookDecodeAgain(benchmark::State& state) {
   }
 }
 
+// The model perception runs, with the bowl found: its pass decoded as segment() does, then
+// every class down to 0.1 inside the bowl's box, for what lies on it (the look on the target).
+void lookOnTarget(benchmark::State& state) {
+  NetSegmenter net(kSeenModel);
+  net.segment({&frame().rgb, &frame().depth, 0});  // warm-up
+  std::size_t fainter = 0;
+  for (auto _ : state) {
+    const auto pass = net.forward({&frame().rgb, &frame().depth, 0});
+    const Instances decoded = net.decode(*pass, 0);
+    const auto target = std::find_if(decoded.begin(), decoded.end(), [](const Instance& i) { return i.class_id == bowl(); });
+    if (target == decoded.end()) {
+      state.SkipWithError("no bowl found");
+      return;
+    }
+    fainter = net.fainter(*pass, decoded, 0.1f, target->box).size();
+  }
+  state.counters["instances"] = static_cast<double>(fainter);
+}
+
 }  // namespace
 
 BENCHMARK(forwardOnly)->Name("segment/network_forward")->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -85,6 +106,7 @@ BENCHMARK_CAPTURE(segmentFrame, seen, 2, kSeenModel)->Name("segment/segment_640x
 BENCHMARK_CAPTURE(segmentFrame, four, 4)->Name("segment/segment_640x480_four_views")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(secondLookRunAgain)->Name("segment/second_look_network_again")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(secondLookDecodeAgain)->Name("segment/second_look_decoded_again")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(lookOnTarget)->Name("segment/seen_head_with_pixels_and_a_look_on_the_target")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

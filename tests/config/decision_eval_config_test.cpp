@@ -26,7 +26,7 @@ TEST(DecisionEvalConfig, ValuesAreRead) {
   const DecisionEvalConfig c = loadDecisionEvalConfig(
       dir.write("e.yaml",
                 "name: x\npiles: 7\nfirst_pile: 3\nobjects: 5\nclasses: [cup, bowl]\nseed: 9\nsegmenters: [net, oracle]\n"
-                "score: 0.25\nwanted_score: 0.1\nblocking_models: {net: judge.json}\n"),
+                "score: 0.25\nwanted_score: 0.1\non_target_score: 0.15\nblocking_models: {net: judge.json}\n"),
       kClasses, kSegmenters);
   EXPECT_EQ(c.name, "x");
   EXPECT_EQ(c.piles, 7);
@@ -39,6 +39,8 @@ TEST(DecisionEvalConfig, ValuesAreRead) {
   EXPECT_DOUBLE_EQ(*c.score_threshold, 0.25);
   ASSERT_TRUE(c.wanted_score);
   EXPECT_DOUBLE_EQ(*c.wanted_score, 0.1);
+  ASSERT_TRUE(c.on_target_score);
+  EXPECT_DOUBLE_EQ(*c.on_target_score, 0.15);
   EXPECT_EQ(c.blocking_models.at("net"), "judge.json");
 }
 
@@ -55,6 +57,7 @@ TEST(DecisionEvalConfig, AbsentKeysTakeEveryClassTheOracleAndPerceptionsSettings
   EXPECT_FALSE(c.seen_threshold);
   EXPECT_FALSE(c.wanted_score);
   EXPECT_FALSE(c.second_look_below);
+  EXPECT_FALSE(c.on_target_score);
   EXPECT_TRUE(c.blocking_models.empty());
   EXPECT_FALSE(c.noise.enabled);
   EXPECT_EQ(c.gripper, "configs/gripper.yaml");

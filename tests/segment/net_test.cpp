@@ -364,3 +364,43 @@ TEST(Net, DecodingOnePassAgainGivesWhatASecondRunGives) {
   }
   EXPECT_GE(more, 1);
 }
+
+// The look on a target decodes the pass once more for the faint detections inside a region
+// alone: what decoding every class down to that score adds there, the same classes and
+// scores in the same order, and masks only for those.
+TEST(Net, FaintDetectionsInARegionAreWhatALowerThresholdAddsThere) {
+  const Frame& f = demoFrame();
+  const NetDecode d = wantedFarBelow();
+  NetSegmenter net(fixtureModel(), d);
+  NetDecode low = d;
+  low.score_threshold = 0.2f;
+  const Instances all = NetSegmenter(fixtureModel(), low).segment({&f.rgb, &f.depth, 0});
+  const auto pass = net.forward({&f.rgb, &f.depth, 0});
+  const Instances decoded = net.decode(*pass, 0);
+  ASSERT_FALSE(decoded.empty());
+
+  const PixelBox image{0, 0, f.rgb.width, f.rgb.height};
+  const Instances faint = net.fainter(*pass, decoded, 0.2f, image);
+  Instances added;
+  for (const Instance& i : all)
+    if (i.score < d.score_threshold) added.push_back(i);
+  ASSERT_GE(added.size(), 1u) << "the demo scene should have faint detections";
+  ASSERT_EQ(faint.size(), added.size());
+  for (std::size_t k = 0; k < faint.size(); ++k) {
+    EXPECT_EQ(faint[k].class_id, added[k].class_id);
+    EXPECT_EQ(faint[k].score, added[k].score);
+    EXPECT_GT(maskIou(faint[k].full, added[k].full), 0.99);
+  }
+
+  // Inside one object's box: some of them, each meeting the box; an empty region: none.
+  const PixelBox box = decoded.front().box;
+  const Instances near = net.fainter(*pass, decoded, 0.2f, box);
+  EXPECT_LE(near.size(), faint.size());
+  for (const Instance& i : near) {
+    EXPECT_LT(i.box.x, box.x + box.width);
+    EXPECT_GT(i.box.x + i.box.width, box.x);
+    EXPECT_LT(i.box.y, box.y + box.height);
+    EXPECT_GT(i.box.y + i.box.height, box.y);
+  }
+  EXPECT_TRUE(net.fainter(*pass, decoded, 0.2f, PixelBox{0, 0, 0, 0}).empty());
+}

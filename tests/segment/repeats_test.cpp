@@ -53,3 +53,25 @@ TEST(WantedFirst, TheWantedClassBeatsOnlyTheUnsureOthersToTheirPixels) {
   EXPECT_FLOAT_EQ(wanted[1].score, 0.15f);
   EXPECT_EQ(withoutRepeats(wantedFirst(in, 3, 0.2f), 0.7f)[1].class_id, 2);  // 0.25 is sure enough at 0.2
 }
+
+TEST(FaintOnTarget, KeepsOnlyNewFaintDetectionsLyingOnTheTarget) {
+  // The target, a 30 px bowl, and a neighbour beside it, both kept.
+  const Instances kept = {square(10, 10, 30, 1, 0.9f), square(42, 10, 20, 2, 0.6f)};
+  const Instances fainter = {
+      square(10, 10, 30, 1, 0.9f),   // the target itself: scores too high to be new
+      square(20, 20, 12, 3, 0.16f),  // a cup in the bowl: wholly on it
+      square(12, 12, 26, 4, 0.12f),  // the bowl's outline seen again under another class (IoU 0.75)
+      square(32, 20, 12, 5, 0.11f),  // two thirds on the bowl
+      square(2, 50, 8, 6, 0.10f),    // faint, but nowhere near the target
+  };
+  const Instances on = faintOnTarget(kept, kept[0], fainter, 0.2f, 0.8f, 0.5f);
+  ASSERT_EQ(on.size(), 1u);
+  EXPECT_EQ(on[0].class_id, 3);
+  EXPECT_FLOAT_EQ(on[0].score, 0.16f);
+  // Two thirds inside is enough at 0.5; the bowl's echo stays out, whatever the share inside.
+  const Instances looser = faintOnTarget(kept, kept[0], fainter, 0.2f, 0.5f, 0.5f);
+  ASSERT_EQ(looser.size(), 2u);
+  EXPECT_EQ(looser[1].class_id, 5);
+  // Nothing scores below 0.1: nothing is new.
+  EXPECT_TRUE(faintOnTarget(kept, kept[0], fainter, 0.1f, 0.5f, 0.5f).empty());
+}

@@ -12,7 +12,7 @@ namespace pilepick {
 DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::vector<std::string>& known_classes,
                                           const std::vector<std::string>& segmenters) {
   const yaml::Field root = yaml::Field::load(path);
-  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "blocking_models", "gripper", "noise", "arrangements"});
+  root.requireMapWith({"name", "piles", "first_pile", "objects", "classes", "seed", "hidden_target_share", "camera_max_tilt_deg", "segmenters", "model", "score", "mask_threshold", "seen_threshold", "mask_reach_px", "wanted_score", "second_look_below", "on_target_score", "blocking_models", "gripper", "noise", "arrangements"});
   DecisionEvalConfig c;
   c.name = root.require("name").asString();
   c.piles = static_cast<int>(yaml::boundedInt(root, "piles", c.piles, 1, kMaxDecisionEvalPiles));
@@ -24,6 +24,7 @@ DecisionEvalConfig loadDecisionEvalConfig(const std::string& path, const std::ve
   c.score_threshold = yaml::optionalBoundedDouble(root, "score", 0, 1);
   c.wanted_score = yaml::optionalBoundedDouble(root, "wanted_score", 0, 1);
   c.second_look_below = yaml::optionalBoundedDouble(root, "second_look_below", 0, 1);
+  c.on_target_score = yaml::optionalBoundedDouble(root, "on_target_score", 0, 1);
   c.mask_threshold = yaml::optionalBoundedDouble(root, "mask_threshold", 0.01, 0.99);
   c.seen_threshold = yaml::optionalBoundedDouble(root, "seen_threshold", 0.01, 1);
   c.mask_reach_px = static_cast<int>(yaml::boundedInt(root, "mask_reach_px", c.mask_reach_px, 0, 50));

@@ -258,6 +258,7 @@ EpisodeRecord EpisodeRunner::run(const Scene& start, const std::string& target_c
     for (int attempt = 0;; ++attempt) {
       t = std::chrono::steady_clock::now();
       v.decision = m.decide(v, target, target_class, v.fits, unplannable, out_of_grasps, futile, ways, rng);
+      if (!v.second_look.empty()) v.decision.evidence.insert(v.decision.evidence.begin(), v.second_look);
       s.times.decide += seconds(t);
       const Action& action = v.decision.action;
       // A sweep with the target in sight is a push of what stands in the way, or a drag of it

@@ -343,6 +343,7 @@ std::vector<std::pair<std::string, DecisionTally>> evaluateDecisions(const std::
   job.mask_reach = cfg.mask_reach_px;
   if (cfg.wanted_score) job.wanted_score = static_cast<float>(*cfg.wanted_score);
   if (cfg.second_look_below) job.second_look_below = static_cast<float>(*cfg.second_look_below);
+  if (cfg.on_target_score) job.on_target_score = static_cast<float>(*cfg.on_target_score);
   if (std::any_of(cfg.segmenters.begin(), cfg.segmenters.end(), runsTheNet)) {
     for (const std::string& file : modelFiles(cfg.model.empty() ? kPerceptionModel : cfg.model)) job.model += (job.model.empty() ? "" : ",") + dataFile(file);
     net = perceptionNet(job);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "pilepick/core/error.h"
 #include "pilepick/core/mesh.h"
@@ -136,6 +137,31 @@ Bounds3 recordedBounds(const Perception& p) {
   return b;
 }
 
+// The pass `plain` was decoded from, decoded once more inside the strongest target's box,
+// every class down to `on_target_score`: of the fainter detections, those lying on the
+// target join, and the evidence says which.
+void lookOnTarget(Perception& p, const PerceiveJob& job, const Catalog& catalog, NetSegmenter& net, const NetForward& seen,
+                  const Instances& plain) {
+  const Instance* target = nullptr;
+  for (const Instance& i : p.instances)
+    if (i.class_id == job.wanted_class && (!target || i.score > target->score)) target = &i;
+  if (!target) return;
+  // `plain` may be p.instances itself: both are read before anything joins them.
+  Instances on = faintOnTarget(p.instances, *target, net.fainter(seen, plain, job.on_target_score, target->box),
+                               job.score_threshold, kOnTargetInside, NetDecode{}.mask_nms_iou);
+  if (on.empty()) return;
+  char one[96];
+  std::snprintf(one, sizeof one, "looked on the target down to score %.2f, found", job.on_target_score);
+  std::string line = one;
+  for (const Instance& i : on) {
+    const ObjectClass* c = catalog.findId(i.class_id);
+    std::snprintf(one, sizeof one, "%s %s at %.2f", &i == &on.front() ? "" : ",", c ? c->name.c_str() : "unknown", i.score);
+    line += one;
+  }
+  p.second_look += (p.second_look.empty() ? "" : "; ") + line;
+  for (Instance& i : on) p.instances.push_back(std::move(i));
+}
+
 }  // namespace
 
 Perception perceive(const PerceiveJob& job, const Catalog& catalog) {
@@ -219,6 +245,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
       throw InputError("--rgb", "", "the net's model reads colour and " + p.source + " has none: give the colour image");
     const std::shared_ptr<const NetForward> seen = net.forward(in);
     p.instances = net.decode(*seen, 0);
+    std::optional<Instances> plain;  // the plain decoding, set aside only when the second look replaces it
     const auto wanted = [&](const Instance& i) { return i.class_id == job.wanted_class; };
     const auto surely_wanted = [&](const Instance& i) { return wanted(i) && i.score >= job.second_look_below; };
     if (job.wanted_class > 0 && std::none_of(p.instances.begin(), p.instances.end(), surely_wanted)) {
@@ -237,8 +264,10 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
         std::snprintf(line, sizeof line, "no %s detected at score >= %.2f; looked for alone, one shows at %.2f", what.c_str(),
                       sure, found->score);
       p.second_look = line;
-      if (found != again.end()) p.instances = std::move(again);
+      if (found != again.end()) plain = std::exchange(p.instances, std::move(again));
     }
+    if (job.wanted_class > 0 && job.on_target_score < job.score_threshold)
+      lookOnTarget(p, job, catalog, net, *seen, plain ? *plain : p.instances);
     if (ablation) applyTruth(p, *ablation);
   } else {
     ClusterConfig cfg;

@@ -145,7 +145,14 @@ std::shared_ptr<const NetForward> NetSegmenter::forward(const SegmentInput& in) 
   return f;
 }
 
-Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
+Instances NetSegmenter::decode(const NetForward& f, int wanted_class) { return decodePass(f, wanted_class, nullptr); }
+
+Instances NetSegmenter::fainter(const NetForward& f, const Instances& decoded, float down_to, const PixelBox& region) {
+  const Faint faint{&decoded, down_to, region};
+  return decodePass(f, 0, &faint);
+}
+
+Instances NetSegmenter::decodePass(const NetForward& f, int wanted_class, const Faint* faint) {
   const NetShape& s = shape();
   const NetDecode& d = impl_->decode;
   const int views = d.views;
@@ -166,13 +173,14 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     std::array<float, 4> box;  // input pixels
   };
   std::vector<Candidate> kept;
-  const float lowest = wanted_class > 0 ? std::min(d.score_threshold, d.wanted_score) : d.score_threshold;
+  const float others = faint ? std::min(d.score_threshold, faint->down_to) : d.score_threshold;
+  const float lowest = wanted_class > 0 ? std::min(others, d.wanted_score) : others;
   for (int64_t i = 0; i < k && static_cast<int>(kept.size()) < d.max_instances; ++i) {
     const float score = scores[i].item<float>();
     if (score < lowest) break;
     const int64_t idx = flat[i].item<int64_t>();
     const int cls = static_cast<int>(idx / hw);
-    if (score < d.score_threshold && s.class_ids[cls] != wanted_class) continue;
+    if (score < others && s.class_ids[cls] != wanted_class) continue;
     const int64_t y = (idx % hw) / w, xx = idx % w;
     const torch::Tensor ltrb = torch::exp(boxes.index({torch::indexing::Slice(), y, xx})) * net::kBoxUnit;
     const float cx = (xx + 0.5f) * net::kStride, cy = (y + 0.5f) * net::kStride;
@@ -187,6 +195,26 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     bool duplicate = false;
     for (const Candidate& c : kept) duplicate |= c.k == cls && boxIou(c.box, b) > 0.7f;
     if (!duplicate) kept.push_back({cls, score, b});
+  }
+  const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
+  // A candidate's masks are pasted inside its box: one that misses the region has no pixel there.
+  auto pasted = [&](const Candidate& c) {  // u0, v0, u1, v1: image pixels, the ends excluded
+    return std::array<int, 4>{std::max(0, static_cast<int>(std::floor(c.box[0] * sx))),
+                              std::max(0, static_cast<int>(std::floor(c.box[1] * sy))),
+                              std::min(out_w, static_cast<int>(std::ceil(c.box[2] * sx))),
+                              std::min(out_h, static_cast<int>(std::ceil(c.box[3] * sy)))};
+  };
+  if (faint) {
+    // The stronger candidates are decoded already: only the faint ones meeting the region
+    // get masks.
+    const PixelBox& r = faint->region;
+    kept.erase(std::remove_if(kept.begin(), kept.end(),
+                              [&](const Candidate& c) {
+                                const std::array<int, 4> q = pasted(c);
+                                return c.score >= d.score_threshold || q[0] >= r.x + r.width || q[2] <= r.x ||
+                                       q[1] >= r.y + r.height || q[3] <= r.y;
+                              }),
+               kept.end());
   }
   Instances result;
   if (kept.empty()) return result;
@@ -218,7 +246,6 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
   }
   logits /= views * static_cast<double>(models.size());
   if (seen) seen_logits /= views * static_cast<double>(models.size());
-  const float sx = static_cast<float>(out_w) / s.input_width, sy = static_cast<float>(out_h) / s.input_height;
   for (std::size_t n = 0; n < kept.size(); ++n) {
     const Candidate& c = kept[n];
     Instance inst;
@@ -227,8 +254,8 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     const bool sure = d.sure_threshold > d.mask_threshold;
     // Paste: each image pixel inside the box samples the kRoi x kRoi map bilinearly.
     const float bw = c.box[2] - c.box[0], bh = c.box[3] - c.box[1];
-    const int u0 = std::max(0, static_cast<int>(std::floor(c.box[0] * sx))), u1 = std::min(out_w, static_cast<int>(std::ceil(c.box[2] * sx)));
-    const int v0 = std::max(0, static_cast<int>(std::floor(c.box[1] * sy))), v1 = std::min(out_h, static_cast<int>(std::ceil(c.box[3] * sy)));
+    const std::array<int, 4> q = pasted(c);
+    const int u0 = q[0], v0 = q[1], u1 = q[2], v1 = q[3];
     auto paste = [&](const torch::Tensor& map, const std::vector<std::pair<Mask*, float>>& into) {
       const torch::Tensor prob = torch::sigmoid(map[static_cast<int64_t>(n)][c.k]).contiguous();
       const float* p = prob.data_ptr<float>();
@@ -262,7 +289,14 @@ Instances NetSegmenter::decode(const NetForward& f, int wanted_class) {
     if (inst.box.width > 0) result.push_back(std::move(inst));
   }
   if (wanted_class > 0 && d.wanted_first_below > 0.f) result = wantedFirst(std::move(result), wanted_class, d.wanted_first_below);
-  return withoutRepeats(std::move(result), d.mask_nms_iou);
+  if (!faint) return withoutRepeats(std::move(result), d.mask_nms_iou);
+  // Behind the decoded ones, which repeat none of each other, as one decoding of them all
+  // would order them.
+  Instances all = *faint->decoded;
+  const std::size_t stronger = all.size();
+  for (Instance& i : result) all.push_back(std::move(i));
+  all = withoutRepeats(std::move(all), d.mask_nms_iou);
+  return Instances(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(stronger)), std::make_move_iterator(all.end()));
 }
 
 }  // namespace pilepick

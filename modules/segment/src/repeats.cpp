@@ -1,18 +1,13 @@
 #include <algorithm>
 
+#include "mask_overlap.h"
 #include "pilepick/segment/segmenter.h"
 
 namespace pilepick {
 namespace {
 
-// IoU of two full masks, counted over the overlap of their boxes only.
 float maskIou(const Instance& a, const Instance& b, std::size_t area_a, std::size_t area_b) {
-  const int x0 = std::max(a.box.x, b.box.x), x1 = std::min(a.box.x + a.box.width, b.box.x + b.box.width);
-  const int y0 = std::max(a.box.y, b.box.y), y1 = std::min(a.box.y + a.box.height, b.box.y + b.box.height);
-  if (x0 >= x1 || y0 >= y1) return 0.f;
-  std::size_t inter = 0;
-  for (int v = y0; v < y1; ++v)
-    for (int u = x0; u < x1; ++u) inter += a.full.at(u, v) && b.full.at(u, v);
+  const std::size_t inter = fullMaskOverlap(a, b);
   const std::size_t uni = area_a + area_b - inter;
   return uni ? static_cast<float>(inter) / static_cast<float>(uni) : 0.f;
 }

@@ -41,6 +41,7 @@ struct DecisionEvalConfig {
   int mask_reach_px = 0;                  ///< PerceiveJob::mask_reach
   std::optional<double> wanted_score;     ///< the net's second look for a target it missed
   std::optional<double> second_look_below;  ///< the second look runs when no target scores this
+  std::optional<double> on_target_score;    ///< detections on the found target are kept down to this
   /// \brief Learned blocking judges by segmenter (relative paths: to the data folder); a
   /// segmenter without one is judged by the thresholds of BlockingParams.
   std::map<std::string, std::string> blocking_models;

@@ -44,6 +44,10 @@ struct PerceiveJob {
   /// or below score_threshold: no other effect); its wanted-class detections then go before
   /// the other classes' below it (NetDecode::wanted_first_below).
   float second_look_below = kSecondLookBelow;
+  /// Net only, with a wanted class found: detections of any class whose full mask lies on
+  /// the target's are kept down to this score (faintOnTarget); at or above score_threshold,
+  /// none are.
+  float on_target_score = kOnTargetScore;
 };
 
 /// \brief One perceived view: the inputs as used and all that fusion made of them.
@@ -57,7 +61,7 @@ struct Perception {
   std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
   Instances instances;
   std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
-  std::string second_look;        ///< what looking again for the wanted class found; empty when it did not look
+  std::string second_look;        ///< what looking again for the wanted class, or on it, found; empty when it did not look
   std::optional<SupportPlane> support;  ///< recorded frames without a pose: the plane "up" was estimated from
   std::string input_note;         ///< recorded frames: how the organized frame was made
   Fusion fusion;

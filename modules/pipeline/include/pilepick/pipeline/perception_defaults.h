@@ -26,4 +26,12 @@ constexpr float kPerceptionScoreThreshold = 0.2f;
 /// \brief The second look for the target runs when no detection of its class scores this.
 constexpr float kSecondLookBelow = 0.3f;
 
+/// \brief Once the target is found, detections of any class lying on its full mask are kept
+/// down to this score: what lies on the target is what a pick of it meets (at or above
+/// kPerceptionScoreThreshold: no lower than elsewhere; the choice on the tuning piles:
+/// docs/decision-maker-log.md).
+constexpr float kOnTargetScore = 0.1f;
+/// \brief How much of such a detection's full mask lies within the target's.
+constexpr float kOnTargetInside = 0.8f;
+
 }  // namespace pilepick

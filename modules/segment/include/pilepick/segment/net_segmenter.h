@@ -88,10 +88,21 @@ public:
   /// \brief The instances of a forward pass of this segmenter, those of `wanted_class` (> 0)
   /// kept down to NetDecode::wanted_score; the same as segment() on the pass's input.
   Instances decode(const NetForward& forward, int wanted_class);
+  /// \brief What decoding the pass with every class down to `down_to` adds to `decoded`
+  /// (decode(forward, 0)) inside `region` (image pixels): the detections scoring below
+  /// NetDecode::score_threshold whose masks meet the region and repeat neither a decoded
+  /// instance nor a stronger one of them, strongest first. Only they get masks.
+  Instances fainter(const NetForward& forward, const Instances& decoded, float down_to, const PixelBox& region);
   std::string name() const override { return "net"; }
   const NetShape& shape() const;
 
 private:
+  struct Faint {
+    const Instances* decoded;
+    float down_to;
+    PixelBox region;
+  };
+  Instances decodePass(const NetForward& forward, int wanted_class, const Faint* faint);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -46,4 +46,11 @@ Instances withoutRepeats(Instances strongest_first, float max_iou);
 /// withoutRepeats keeps the wanted one where the net is unsure what it sees.
 Instances wantedFirst(Instances strongest_first, int wanted_class, float below);
 
+/// \brief The detections of `fainter` that score below `below`, whose full mask lies at
+/// least `min_inside` of it within `target`'s and overlaps none of `kept` by an IoU above
+/// `max_iou`: what may stand in or lie on the target, too faint to keep anywhere else. A
+/// pick that misses it meets it unseen: a cup left in the bowl the hand lifts.
+Instances faintOnTarget(const Instances& kept, const Instance& target, Instances fainter, float below, float min_inside,
+                        float max_iou);
+
 }  // namespace pilepick
