@@ -17,7 +17,8 @@
 # (tools/run-demo.sh builds it). About an hour and a half on two cores the first time (more
 # with --train or --oracle-judge), most of it dropping piles; the piles are saved under
 # WORK/piles (default out/train-model/piles), one file per pile named by its index, and read
-# back by later runs and by any part of a run that covers piles already dropped.
+# back by later runs and by any part of a run that covers piles already dropped. A run
+# started again with the same arguments skips the parts that ended before (see decide()).
 set -euo pipefail
 
 usage() {
@@ -63,26 +64,50 @@ run=$work/$name
 piles=$work/piles
 mkdir -p "$run" "$piles"
 
+# What a part's records depend on: the program, the config, the piles and the files its
+# arguments name (the model, a judge given as net=FILE).
+stamp() {
+  local a f
+  sha256sum "$P" "$1" | cut -d' ' -f1
+  shift
+  echo "$*"
+  for a in "$@"; do
+    f=${a#*=}
+    [[ -f $f ]] && sha256sum "$f" | cut -d' ' -f1
+  done
+  return 0
+}
+
 # eval-decisions on piles FIRST..FIRST+COUNT-1 of a config (PART is FIRST:COUNT): dropped
 # and saved the first time (the drop is most of a run's time), read back once every pile of
 # the part is saved, which gives the same records byte for byte. A config's piles are kept
 # in one folder, each file named by the pile's index, so parts that overlap (the oracle's
-# two of 1800 and the network's four of 900) drop each pile once.
+# two of 1800 and the network's four of 900) drop each pile once. A part that ended is
+# marked with the stamp of what it ran: a run stopped half-way (each part takes from minutes
+# to half an hour) goes on from the first part not done, and a part whose program, model or
+# judge changed runs again.
 decide() {
-  local config=$1 part=$2 out=$3 saved first count k
+  local config=$1 part=$2 out=$3 saved first count k done_stamp
   shift 3
   first=${part%:*} count=${part#*:}
   saved=$piles/$(basename "$config" .yaml)
+  done_stamp=$(stamp "$config" "$part" "$@")
+  if [[ -f $out/part.done && $(cat "$out/part.done") == "$done_stamp" ]]; then
+    echo "train-model.sh: $out is done already"
+    return
+  fi
+  rm -rf "$out"
+  local from=(--piles-from "$saved")
   for ((k = first; k < first + count; ++k)); do
-    if [[ ! -f $(printf '%s/piles/pile_%03d.yaml' "$saved" "$k") ]]; then
-      "$P" eval-decisions --config "$config" --first-pile "$first" --piles "$count" --scenes --out "$out" "$@"
-      mkdir -p "$saved/piles"
-      find "$out/piles" -maxdepth 1 -name 'pile_*.yaml' -exec mv -f -t "$saved/piles" {} +
-      rmdir "$out/piles"
-      return
-    fi
+    [[ -f $(printf '%s/piles/pile_%03d.yaml' "$saved" "$k") ]] || { from=(--scenes); break; }
   done
-  "$P" eval-decisions --config "$config" --first-pile "$first" --piles "$count" --piles-from "$saved" --out "$out" "$@"
+  "$P" eval-decisions --config "$config" --first-pile "$first" --piles "$count" "${from[@]}" --out "$out" "$@"
+  if [[ ${from[0]} == --scenes ]]; then
+    mkdir -p "$saved/piles"
+    find "$out/piles" -maxdepth 1 -name 'pile_*.yaml' -exec mv -f -t "$saved/piles" {} +
+    rmdir "$out/piles"
+  fi
+  echo "$done_stamp" > "$out/part.done"
 }
 
 # The output folder of a part: PREFIX/blocking-train-FIRST-COUNT.
