@@ -11,7 +11,6 @@ Instances faintOnTarget(const Instances& kept, const Instance& target, Instances
   Instances out;
   for (Instance& f : fainter) {
     if (!(f.score < below)) continue;
-    if (f.box.width <= 0) f.box = boundingBox(f.full);
     const std::size_t area = countPixels(f.full);
     if (area == 0 || target_area == 0) continue;
     if (static_cast<double>(fullMaskOverlap(f, target)) < min_inside * static_cast<double>(area)) continue;
