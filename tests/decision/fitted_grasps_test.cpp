@@ -82,7 +82,7 @@ TEST(FittedGrasps, APickTooWideOnItsPointsIsGraspedOnItsFittedShape) {
   fits.fits = {fit};
   fits.heights = {shapeHeights(fit.mesh)};
 
-  const std::vector<GraspCandidate> c = graspsOnFittedShape(estimator, segs, 0, fits, 0.004, nullptr);
+  const std::vector<GraspCandidate> c = graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr);
   const GraspCandidate* best = bestGrasp(c);
   ASSERT_NE(best, nullptr) << rejectionSummary(c);
   EXPECT_NEAR(best->width, 0.05, 0.005);  // the height grid's cells are 4 mm
@@ -90,9 +90,22 @@ TEST(FittedGrasps, APickTooWideOnItsPointsIsGraspedOnItsFittedShape) {
   EXPECT_EQ(best->segment, 0);
   EXPECT_EQ(best->on_fitted_shapes, "holds");
 
-  // A fit that explains the seen points worse than the limit is not planned on, nor no fit.
-  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, 0.002, nullptr).empty());
+  // A fit that explains the seen points worse than the limit is not planned on, nor no fit,
+  // unless most of them lie on it and fit it within the limit among themselves.
+  fits.fits[0].residual = 0.006;
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr).empty());
+  fits.fits[0].inlier_share = FitAcceptance{}.min_inlier_share + 0.05;
+  fits.fits[0].inlier_residual = 0.002;
+  const std::vector<GraspCandidate> on_most = graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr);
+  EXPECT_NE(bestGrasp(on_most), nullptr);
+  fits.fits[0].inlier_share = FitAcceptance{}.min_inlier_share - 0.05;
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr).empty());
+  fits.fits[0].inlier_share = 1;
+  fits.fits[0].inlier_residual = 0.005;
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr).empty());
+  fits.fits[0].residual = 0.003;
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.002}, nullptr).empty());
   fits.fits[0].fitted = false;
-  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, 0.004, nullptr).empty());
-  EXPECT_THROW(graspsOnFittedShape(estimator, segs, 1, fits, 0.004, nullptr), std::out_of_range);
+  EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr).empty());
+  EXPECT_THROW(graspsOnFittedShape(estimator, segs, 1, fits, FitAcceptance{0.004}, nullptr), std::out_of_range);
 }

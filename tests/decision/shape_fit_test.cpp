@@ -130,6 +130,30 @@ TEST(ShapeFit, ABoxLyingAcrossAHalfHiddenCanIsFoundOnTopOfIt) {
   EXPECT_EQ(directBlockers({transformed(canMesh(), can), transformed(boxMesh(), box)})[0], std::vector<int>{1});
 }
 
+// The can's segment also took the seen top of a box lying beside it: those points lie far
+// off the can and swell the residual, while the can's own points still lie on its fit.
+TEST(ShapeFit, ANeighboursPointsInASegmentAreNotItsFitsInliers) {
+  const Eigen::Isometry3d can = lyingCan({0.0, 0.0}, 0.0);
+  const Eigen::Isometry3d box = pose({0.0, 0.085, 0.0105});
+  const Seen s = look({{kCan, bodyAt(canMesh(), can, 1)}, {kBox, bodyAt(boxMesh(), box, 2)}});
+  Segment both = s.segments[0];
+  const std::size_t own = both.points.size();
+  const std::size_t taken = own / 4;  // a fifth of the segment is the box's
+  for (std::size_t k = 0; k < taken; ++k) both.points.push_back(s.segments[1].points[k * s.segments[1].points.size() / taken]);
+  const BinGeometry floor;
+  const ShapeFit clean = fitter().fit(s.segments[0], {&s.camera, &s.frame.depth}, &floor);
+  const ShapeFit f = fitter().fit(both, {&s.camera, &s.frame.depth}, &floor);
+  ASSERT_TRUE(clean.fitted);
+  ASSERT_TRUE(f.fitted);
+  EXPECT_GT(clean.inlier_share, 0.98);
+  EXPECT_LT(clean.inlier_residual, 0.001);
+  EXPECT_GT(f.residual, 0.004);
+  EXPECT_LT(shapeError(transformed(canMesh(), can), transformed(canMesh(), f.pose)), 0.004);
+  const double own_share = static_cast<double>(own) / static_cast<double>(both.points.size());
+  EXPECT_NEAR(f.inlier_share, own_share, 0.05);
+  EXPECT_LT(f.inlier_residual, 0.002);
+}
+
 TEST(ShapeFit, WithoutTheFullMaskOrTheDepthItStillFitsWhatItSees) {
   const Eigen::Isometry3d truth = lyingCan({-0.04, 0.03}, -0.8);
   Seen s = look({{kCan, bodyAt(canMesh(), truth, 1)}});
@@ -183,5 +207,8 @@ TEST(ShapeFit, ParametersThatCannotWorkAreRejected) {
   EXPECT_THROW(ShapeFitter({{kCan, canMesh()}}, p), std::invalid_argument);
   p = {};
   p.reach = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ShapeFitter({{kCan, canMesh()}}, p), std::invalid_argument);
+  p = {};
+  p.inlier_distance = 0;
   EXPECT_THROW(ShapeFitter({{kCan, canMesh()}}, p), std::invalid_argument);
 }

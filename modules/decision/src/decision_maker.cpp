@@ -288,9 +288,9 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
     // the jaws lean only where the seen points leave no top-down grasp.
     const bool leaned_misses = best && best->tool == Tool::Jaws && leanFromDown(*best) > kLevelTilt &&
                                !best->on_fitted_shapes.empty() && best->on_fitted_shapes != "holds";
-    if ((!best || leaned_misses) && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp_max_residual > 0) {
+    if ((!best || leaned_misses) && !unplannable(c.segment) && blocking.shape_fits && params_.fitted_grasp.max_residual > 0) {
       std::vector<GraspCandidate> shaped = graspsOnFittedShape(grasps_, segments, c.segment, *blocking.shape_fits,
-                                                               params_.fitted_grasp_max_residual, occupancy);
+                                                               params_.fitted_grasp, occupancy);
       if (bestGrasp(shaped)) {
         d.evidence.push_back(text::segment(segments, c.segment) +
                              (leaned_misses ? " has its best grasp leaned, and it misses its fitted shape (" + best->on_fitted_shapes

@@ -37,11 +37,18 @@ void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates,
                         [](const GraspCandidate& c) { return c.on_fitted_shapes == "holds"; });
 }
 
-bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, double max_residual, Segment& out) {
+bool fitGoodEnough(const ShapeFit& fit, const FitAcceptance& accept) {
+  if (!fit.fitted) return false;
+  if (fit.residual <= accept.max_residual) return true;
+  return fit.inlier_share >= accept.min_inlier_share && fit.inlier_residual <= accept.max_residual;
+}
+
+bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, const FitAcceptance& accept,
+                        Segment& out) {
   if (segment < 0 || segment >= static_cast<int>(fits.fits.size()) || segment >= static_cast<int>(segments.size()))
     throw std::out_of_range("fittedShapeSegment: segment " + std::to_string(segment) + " has no fit");
   const ShapeFit& fit = fits.fits[segment];
-  if (!fit.fitted || !(fit.residual <= max_residual) || segment >= static_cast<int>(fits.heights.size())) return false;
+  if (!fitGoodEnough(fit, accept) || segment >= static_cast<int>(fits.heights.size())) return false;
   const ShapeHeights& h = fits.heights[segment];
   if (h.empty()) return false;
   Segment s = segments[segment];
@@ -69,10 +76,10 @@ bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& 
 }
 
 std::vector<GraspCandidate> graspsOnFittedShape(const GraspEstimator& estimator, const Segments& segments, int segment,
-                                                const ShapeFits& fits, double max_residual,
+                                                const ShapeFits& fits, const FitAcceptance& accept,
                                                 const OccupancyQuery* occupancy) {
   Segment shaped;
-  if (!fittedShapeSegment(segments, segment, fits, max_residual, shaped)) return {};
+  if (!fittedShapeSegment(segments, segment, fits, accept, shaped)) return {};
   std::vector<GraspCandidate> candidates = estimator.estimate(shaped, segment, occupancy);
   preferGraspsThatHoldOnFittedShapes(candidates, segment, fits, estimator.gripper());
   return candidates;

@@ -225,6 +225,7 @@ private:
 // What one pose makes of the view, for the model's check samples.
 struct ViewCheck {
   double in_front = 0, outside_mask = 0, below_floor = 0;
+  double inlier_share = 0, inlier_rms = 0;  // of the seen points within ShapeFitParams::inlier_distance
 };
 
 }  // namespace
@@ -234,7 +235,7 @@ ShapeFitter::ShapeFitter(const std::map<int, TriangleMesh>& class_meshes, const 
   const ShapeFitParams& p = params_;
   if (!(p.spacing > 0) || !(p.cell > 0) || !(p.reach > 0) || p.yaw_steps < 1 || p.coarse_iterations < 0 ||
       p.fine_iterations < 0 || p.kept < 1 || !(p.free_margin >= 0) || !(p.push_reach >= 0) || !(p.mask_weight >= 0) ||
-      p.mask_reach_px < 0 || p.min_points < 3 || p.max_points < 3 || p.max_checks < 1)
+      p.mask_reach_px < 0 || p.min_points < 3 || p.max_points < 3 || p.max_checks < 1 || !(p.inlier_distance > 0))
     throw std::invalid_argument("shape fit: a parameter is negative, zero where it must not be, or not a number");
   for (const auto& [id, mesh] : class_meshes)
     if (!mesh.triangles.empty()) models_.emplace(id, std::make_unique<Lazy>(mesh));
@@ -291,7 +292,8 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
     PlaneRows rows;
     rows.centre = centroid;
     const Eigen::Isometry3d inv = pose.inverse();
-    double sum = 0;
+    double sum = 0, inlier_sum = 0;
+    std::size_t inliers = 0;
     for (const auto& s : seen) {
       const int k = model.closest(inv * s);
       double d = p.reach;
@@ -310,9 +312,15 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
         }
       }
       sum += d * d;
+      if (d <= p.inlier_distance) {
+        ++inliers;
+        inlier_sum += d * d;
+      }
     }
     rms = std::sqrt(sum / static_cast<double>(seen.size()));
     check = {};
+    check.inlier_share = static_cast<double>(inliers) / static_cast<double>(seen.size());
+    check.inlier_rms = inliers ? std::sqrt(inlier_sum / static_cast<double>(inliers)) : 0.0;
     // The view's constraints weigh as much, together, as the seen points at most.
     const double weight = static_cast<double>(seen.size()) / static_cast<double>(model.checks.size());
     const Vector3d up = bin ? Vector3d(bin->pose.linear() * Vector3d::UnitZ()) : Vector3d::UnitZ();
@@ -426,6 +434,8 @@ ShapeFit ShapeFitter::fit(const Segment& segment, const CameraView& view, const 
   out.in_front = s.check.in_front;
   out.outside_mask = s.check.outside_mask;
   out.below_floor = s.check.below_floor;
+  out.inlier_share = s.check.inlier_share;
+  out.inlier_residual = s.check.inlier_rms;
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include "pilepick/core/segments.h"
 #include "pilepick/decision/bin_geometry.h"
 #include "pilepick/decision/blocking.h"
+#include "pilepick/decision/fitted_grasps.h"
 #include "pilepick/decision/grasp_estimator.h"
 #include "pilepick/decision/sweep_estimator.h"
 
@@ -42,8 +43,8 @@ struct DecisionParams {
   /// detection seen far less than the chosen one is more often a false one, or a sliver.
   double other_target_min_rank_share = 0.25;
   /// \brief With fitted shapes: a pick whose seen points allow no grasp is planned again on
-  /// its fitted shape when the fit's residual is at most this (m); 0 never.
-  double fitted_grasp_max_residual = 0.004;
+  /// its fitted shape when the fit is good enough by this; a `max_residual` of 0: never.
+  FitAcceptance fitted_grasp;
   /// \brief Segments the motion planner found no path to in this frame: their grasps are
   /// not tried again, and the decision goes on down its ranking.
   std::vector<int> unplannable;

@@ -23,18 +23,31 @@ class OccupancyQuery;
 void preferGraspsThatHoldOnFittedShapes(std::vector<GraspCandidate>& candidates, int segment, const ShapeFits& fits,
                                         const GripperModel& gripper);
 
+/// \brief When a fit explains the seen points well enough to plan a grasp on it: all of
+/// them within `max_residual` (RMS), or, since a segment that holds a neighbour's points
+/// is the case grasps on the shape are for, at least `min_inlier_share` of them lying on
+/// the shape (ShapeFit::inlier_share) within `max_residual` among themselves.
+struct FitAcceptance {
+  double max_residual = 0.004;     ///< m
+  double min_inlier_share = 0.75;  ///< above 1: never
+};
+
+/// \brief Whether `fit` is good enough by `accept`.
+bool fitGoodEnough(const ShapeFit& fit, const FitAcceptance& accept);
+
 /// \brief Segment `segment` as its fitted shape shows it from above: the shape's top over
 /// its height grid as the seen points, nothing hidden. What a segment holds of its
 /// neighbours widens the jaws its own points need; its class's shape does not.
-/// Returns false, leaving `out` alone, when the segment has no fit, or one whose residual
-/// exceeds `max_residual` (m). Throws std::out_of_range when `segment` has no entry in `fits`.
-bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, double max_residual, Segment& out);
+/// Returns false, leaving `out` alone, when the segment has no fit, or one not good enough
+/// (fitGoodEnough). Throws std::out_of_range when `segment` has no entry in `fits`.
+bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, const FitAcceptance& accept,
+                        Segment& out);
 
 /// \brief Top-down grasps planned on segment `segment`'s fitted shape (fittedShapeSegment),
 /// checked against the occupancy like any other, and those that hold on the fitted shapes
 /// first (preferGraspsThatHoldOnFittedShapes). Empty when the segment has no fit good enough.
 std::vector<GraspCandidate> graspsOnFittedShape(const GraspEstimator& estimator, const Segments& segments, int segment,
-                                                const ShapeFits& fits, double max_residual,
+                                                const ShapeFits& fits, const FitAcceptance& accept,
                                                 const OccupancyQuery* occupancy);
 
 }  // namespace pilepick

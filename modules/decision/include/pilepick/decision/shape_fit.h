@@ -41,6 +41,7 @@ struct ShapeFitParams {
   int min_points = 15;          ///< segments with fewer seen points are not fitted
   int max_points = 300;         ///< seen points used, evenly picked
   int max_checks = 300;         ///< model samples checked against the view per step, evenly picked
+  double inlier_distance = 0.005;  ///< seen points at most this far from the shape are its inliers (m)
 };
 
 /// \brief One segment's fitted shape.
@@ -51,6 +52,8 @@ struct ShapeFit {
   double in_front = 0;      ///< share of the shape in front of a surface the camera saw
   double outside_mask = 0;  ///< share of the shape that projects outside the segment's full mask
   double below_floor = 0;   ///< share of the shape below the bin floor
+  double inlier_share = 0;     ///< share of the seen points within `inlier_distance` of the shape
+  double inlier_residual = 0;  ///< their RMS distance (m): the fit's misfit without the points it does not explain
   TriangleMesh mesh;        ///< the class mesh at `pose` (world); empty when not fitted
 };
 
