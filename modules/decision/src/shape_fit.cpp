@@ -222,10 +222,11 @@ private:
   std::vector<int> near_;  // image index of the nearest inside pixel
 };
 
-// What one pose makes of the view, for the model's check samples.
+// What one pose makes of the view, for the model's check samples, and how many seen points
+// it explains (within ShapeFitParams::inlier_distance) and how well.
 struct ViewCheck {
   double in_front = 0, outside_mask = 0, below_floor = 0;
-  double inlier_share = 0, inlier_rms = 0;  // of the seen points within ShapeFitParams::inlier_distance
+  double inlier_share = 0, inlier_rms = 0;
 };
 
 }  // namespace
