@@ -27,7 +27,7 @@ $pilepick paste extract --photos out/paste/in/photos --out out/paste/objects
 $pilepick paste generate --objects out/paste/objects --backgrounds out/paste/in/backgrounds --images 4 --per-image 6 \
   --seed 1 --out out/paste/data
 $pilepick segment datasets/scenes/demo.yaml --out out/segment
-$pilepick perceive datasets/scenes/demo.yaml --segmenter net --out out/perceive
+$pilepick perceive datasets/scenes/demo.yaml --segmenter net --target bowl --out out/perceive
 $pilepick decide --perception out/perceive --target bowl --out out/decide
 $pilepick plan --perception out/perceive --target bowl --out out/plan
 $pilepick view out/perceive/occupancy.ot out/plan/plan.json --out out/view/view.png --html out/view/view.html

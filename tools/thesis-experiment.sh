@@ -25,8 +25,7 @@ $pilepick train --config configs/train/pick.yaml --resume
 $pilepick segment data/thesis-test --model datasets/models/pick.pt --out data/eval-pick
 $pilepick eval --pred data/eval-pick/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick
 # pick.pt's seen head, on 3000 crowded piles pick.pt never saw, then the seen head that also
-# looks at the pixels: the model perception runs. Its seen masks are scored against the
-# visible truth too.
+# looks at the pixels. Its seen masks are scored against the visible truth too.
 $pilepick dataset generate --config configs/datagen/crowded-train-3.yaml --out data/crowded-train-3 --resume
 $pilepick train --config configs/train/pick-seen.yaml --resume
 $pilepick train --config configs/train/pick-seen-px.yaml --resume
@@ -34,9 +33,17 @@ $pilepick segment data/thesis-test --model datasets/models/pick-seen-px.pt --out
 $pilepick eval --pred data/eval-pick-seen-px/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick-seen-px
 $pilepick eval --pred data/eval-pick-seen-px/predictions.json --gt data/thesis-test/coco_test.json \
   --annotation visible --out data/eval-pick-seen-px-visible
+# The model perception runs: that model tuned whole on piles as people leave them, half of
+# them through noisy depth.
+$pilepick dataset generate --config configs/datagen/arranged-train.yaml --out data/arranged-train --resume
+$pilepick train --config configs/train/pick-arranged.yaml --resume
+$pilepick segment data/thesis-test --model datasets/models/pick-arranged.pt --out data/eval-pick-arranged
+$pilepick eval --pred data/eval-pick-arranged/predictions.json --gt data/thesis-test/coco_test.json --out data/eval-pick-arranged
+$pilepick eval --pred data/eval-pick-arranged/predictions.json --gt data/thesis-test/coco_test.json \
+  --annotation visible --out data/eval-pick-arranged-visible
 # The learned blocking judges, one per segmenter, from the true shapes of 3600 simulated
 # piles: the oracle's a perceptron, the network's (on its own masks) boosted trees with a
 # pick ranker. Then the decision-maker on thesis-test.
 tools/train-model.sh --oracle-judge datasets/models/blocking-oracle.json --work data/train-model \
-  datasets/models/pick-seen-px.pt datasets/models/blocking-net.json
+  datasets/models/pick-arranged.pt datasets/models/blocking-net.json
 $pilepick eval-decisions --config configs/eval/thesis-test.yaml --out data/decisions-test

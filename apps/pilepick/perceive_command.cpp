@@ -1,9 +1,10 @@
 // pilepick perceive SCENE.yaml | --cloud X.pcd | --depth D.png [--rgb C.png] | --bop DIR --scene N --image M
-//                  [--camera cam.yaml|scene_camera.json] [--masks M] --segmenter S --out DIR
+//                  [--camera cam.yaml|scene_camera.json] [--masks M] --segmenter S [--target CLASS] --out DIR
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "pilepick/pipeline/decide_job.h"
 #include "pilepick/pipeline/perceive_job.h"
 
 namespace pilepick::cli {
@@ -42,9 +43,14 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--mask-margin", job->mask_margin,
                   "Pixels shaved off full masks before the occlusion vote (default: 3 for net, 0 otherwise)")
       ->check(CLI::Range(0, 50));
+  auto target = std::make_shared<std::string>();
+  cmd->add_option("--target", *target,
+                  "Class the robot came for: net only, the net looks again for it and keeps the faint detections "
+                  "lying on it, as decide does");
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder")->required();
-  cmd->callback([job] {
+  cmd->callback([job, target] {
+    if (!target->empty()) job->wanted_class = targetOf(Catalog::load(job->catalog), *target).class_id;
     const int n = runPerceiveJob(*job);
     std::cout << "perceived " << n << " segments -> " << job->out << "/segments.json\n";
   });

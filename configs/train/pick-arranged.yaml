@@ -16,5 +16,5 @@ seed: 6
 seen_head: true
 seen_pixels: true
 init: datasets/models/pick-seen-px.pt
-model: data/models/pick-arranged.pt
+model: datasets/models/pick-arranged.pt
 checkpoint: data/checkpoints/pick-arranged.pt

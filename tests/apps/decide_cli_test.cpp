@@ -91,37 +91,32 @@ TEST(DecideCli, AHiddenTargetGivesASweepInsideTheBin) {
   }
 }
 
-// The demo pile holds no spray bottle, but a standing shampoo bottle shows the camera a cap
-// like one: looked for alone, below the usual score, its faint sign is what the robot goes
-// for, and the evidence says at what score it showed.
+// The cup standing in the bowl scores under the usual score: looked for alone, its faint sign
+// is what the robot goes for, and the evidence says at what score it showed.
 TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainAtALowerScore) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  const CliResult r = runPilepick("decide " + kDemo + " --segmenter net --target spray_bottle --out " + out.string(), dir);
+  const CliResult r = runPilepick("decide " + kDemo + " --segmenter net --target cup --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json d = load(out / "decision.json");
   ASSERT_FALSE(d["evidence"].empty());
   const std::string said = d["evidence"][0];
-  const std::string lead = "no spray_bottle detected at score >= 0.30; looked for alone, one shows at ";
+  const std::string lead = "no cup detected at score >= 0.30; looked for alone, one shows at ";
   ASSERT_EQ(said.substr(0, lead.size()), lead);
   const double score = std::stod(said.substr(lead.size()));
   EXPECT_GE(score, 0.05);
   EXPECT_LT(score, 0.30);
   ASSERT_EQ(d["target_instances"].size(), 1u);
   EXPECT_NEAR(d["target_instances"][0]["score"].get<double>(), score, 0.005);
+  EXPECT_EQ(d["next_action"]["grasp"]["class"], "cup");
 }
 
-// Without the shampoo bottle nothing looks like a spray bottle even when looked for alone:
-// the robot sweeps, and says how far down it looked.
+// Nothing in the demo pile looks like a spray bottle even when looked for alone: the robot
+// sweeps, and says how far down it looked.
 TEST(DecideCli, ATargetNotSeenEvenWhenLookedForAloneIsSweptFor) {
   const TempDir dir;
-  std::string demo = readAll(kDemo);
-  const std::size_t bottle = demo.find("  - class: shampoo_bottle");
-  ASSERT_NE(bottle, std::string::npos);
-  demo.erase(bottle, demo.find("  - class:", bottle + 1) - bottle);
-  const std::string scene = dir.write("no-shampoo.yaml", demo);
   const fs::path out = dir.path() / "out";
-  const CliResult r = runPilepick("decide " + scene + " --segmenter net --target spray_bottle --out " + out.string(), dir);
+  const CliResult r = runPilepick("decide " + kDemo + " --segmenter net --target spray_bottle --out " + out.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json d = load(out / "decision.json");
   EXPECT_EQ(d["next_action"]["kind"], "sweep");

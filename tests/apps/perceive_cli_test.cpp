@@ -1,4 +1,5 @@
 // pilepick perceive: on the default scene, on a recorded frame and its bad variants.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -188,5 +189,49 @@ TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
                                     dir);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--mask-reach"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+}
+
+// The cup standing in the bowl scores under the score perception keeps; perceived for the
+// bowl, the net keeps what lies on it, so the folder holds the cup and a decision read from
+// it takes the cup out first, with the evidence of how it was found.
+TEST(PerceiveCli, PerceivedForTheBowlTheFolderHoldsTheCupStandingInIt) {
+  const TempDir dir;
+  auto classes = [&](const std::string& name, const std::string& extra) {
+    const fs::path out = dir.path() / name;
+    const CliResult r =
+        runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net" + extra + " --out " + out.string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out / "segments.json");
+    const json s = json::parse(in);
+    std::vector<std::string> names;
+    for (const auto& seg : s["segments"]) names.push_back(seg["class"]);
+    return std::make_pair(names, s);
+  };
+  const auto count = [](const std::vector<std::string>& names, const char* c) { return std::count(names.begin(), names.end(), c); };
+  const auto [plain, plain_json] = classes("plain", "");
+  EXPECT_EQ(count(plain, "cup"), 0);
+  EXPECT_FALSE(plain_json.contains("target"));
+  const auto [looked, looked_json] = classes("bowl", " --target bowl");
+  EXPECT_EQ(count(looked, "cup"), 1);
+  EXPECT_EQ(looked.size(), plain.size() + 1);
+  EXPECT_EQ(looked_json["target"], "bowl");
+  const std::string second_look = looked_json.value("second_look", "");
+  EXPECT_NE(second_look.find("cup"), std::string::npos) << second_look;
+
+  const fs::path decided = dir.path() / "decided";
+  const CliResult d = runPilepick("decide --perception " + (dir.path() / "bowl").string() + " --target bowl --out " + decided.string(), dir);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  std::ifstream in(decided / "decision.json");
+  const json decision = json::parse(in);
+  EXPECT_EQ(decision["next_action"]["grasp"]["class"], "cup");
+  ASSERT_FALSE(decision["evidence"].empty());
+  EXPECT_EQ(decision["evidence"][0], second_look);
+
+  const CliResult bad = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --target plate --out " +
+                                        (dir.path() / "bad").string(),
+                                    dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown class 'plate'"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir.path() / "bad"));
 }

@@ -23,7 +23,7 @@ namespace {
 
 const char* kModel = PILEPICK_SOURCE_DIR "/datasets/models/full.pt";
 // The model perception runs: its seen head, which also looks at the pixels, adds a mask per detection.
-const char* kSeenModel = PILEPICK_SOURCE_DIR "/datasets/models/pick-seen-px.pt";
+const char* kSeenModel = PILEPICK_SOURCE_DIR "/datasets/models/pick-arranged.pt";
 
 const Frame& frame() {
   static const Frame f = [] {

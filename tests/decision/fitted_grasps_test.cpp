@@ -109,3 +109,18 @@ TEST(FittedGrasps, APickTooWideOnItsPointsIsGraspedOnItsFittedShape) {
   EXPECT_TRUE(graspsOnFittedShape(estimator, segs, 0, fits, FitAcceptance{0.004}, nullptr).empty());
   EXPECT_THROW(graspsOnFittedShape(estimator, segs, 1, fits, FitAcceptance{0.004}, nullptr), std::out_of_range);
 }
+
+// The evidence says why a pick was not planned on its fitted shape, with the figures that
+// refused it against the ones it needed.
+TEST(FittedGrasps, ARefusedFitSaysWhy) {
+  ShapeFit fit;
+  EXPECT_EQ(fitRefusal(fit, FitAcceptance{}), "it has none");
+  fit.fitted = true;
+  fit.residual = 0.0062;
+  fit.inlier_share = 0.61;
+  fit.inlier_residual = 0.0031;
+  EXPECT_EQ(fitRefusal(fit, FitAcceptance{}),
+            "the fit misses its seen points (RMS 6.2 mm, 61 % of them on the shape at 3.1 mm; it needs 4.0 mm, or 75 % at 4.0 mm)");
+  fit.inlier_share = 0.8;
+  EXPECT_EQ(fitRefusal(fit, FitAcceptance{}), "its shape shows no top from above");
+}

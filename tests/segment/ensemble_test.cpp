@@ -24,9 +24,9 @@ Frame demoFrame() {
   return renderScene(loadScene(pilepick::testing::sourcePath("datasets/scenes/demo.yaml"), catalog), catalog);
 }
 
-// The model perception runs (kPerceptionModel): how an ensemble of one trained model at two
-// scales behaves is a property of a model that finds objects surely.
-std::string perceptionModel() { return pilepick::testing::sourcePath("datasets/models/pick-seen-px.pt"); }
+// How an ensemble of one trained model at two scales behaves is a property of a model that
+// finds objects surely: the committed seen-head model kPerceptionModel was tuned from.
+std::string sureModel() { return pilepick::testing::sourcePath("datasets/models/pick-seen-px.pt"); }
 
 // A model's weights behind another input size: the network is fully convolutional, so this
 // is a model that sees the same image at another scale.
@@ -71,7 +71,7 @@ TEST(NetEnsemble, AModelTwiceIsThatModel) {
 TEST(NetEnsemble, ModelsOfDifferentInputSizesAgreeWhicheverComesFirst) {
   TempDir dir;
   const Frame f = demoFrame();
-  const std::string small = perceptionModel(), large = modelAt(small, dir, 480, 360);
+  const std::string small = sureModel(), large = modelAt(small, dir, 480, 360);
   const Instances ab = NetSegmenter(small + "," + large).segment({&f.rgb, &f.depth, 0});
   const Instances ba = NetSegmenter(large + "," + small).segment({&f.rgb, &f.depth, 0});
   const Instances alone = NetSegmenter(large).segment({&f.rgb, &f.depth, 0});

@@ -299,6 +299,10 @@ void DecisionMaker::takeMostLikely(Decision& d, const Segments& segments, const 
         candidates = std::move(shaped);
         best = bestGrasp(candidates);
         on_shape = true;
+      } else {
+        d.evidence.push_back(text::segment(segments, c.segment) + " is not grasped on its fitted shape: " +
+                             (shaped.empty() ? fitRefusal(blocking.shape_fits->fits[c.segment], params_.fitted_grasp)
+                                             : "no grasp there either (" + rejectionSummary(shaped) + ")"));
       }
     }
     if (!best) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +42,18 @@ bool fitGoodEnough(const ShapeFit& fit, const FitAcceptance& accept) {
   if (!fit.fitted) return false;
   if (fit.residual <= accept.max_residual) return true;
   return fit.inlier_share >= accept.min_inlier_share && fit.inlier_residual <= accept.max_residual;
+}
+
+std::string fitRefusal(const ShapeFit& fit, const FitAcceptance& accept) {
+  if (!fit.fitted) return "it has none";
+  if (fitGoodEnough(fit, accept)) return "its shape shows no top from above";
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "the fit misses its seen points (RMS %.1f mm, %.0f %% of them on the shape at %.1f mm; it needs %.1f mm, "
+                "or %.0f %% at %.1f mm)",
+                fit.residual * 1000, fit.inlier_share * 100, fit.inlier_residual * 1000, accept.max_residual * 1000,
+                accept.min_inlier_share * 100, accept.max_residual * 1000);
+  return line;
 }
 
 bool fittedShapeSegment(const Segments& segments, int segment, const ShapeFits& fits, const FitAcceptance& accept,

@@ -158,6 +158,7 @@ DecidedView perceiveView(const DecideJob& job, const Catalog& catalog) {
       if (!folder.bin) folder.bin = scene.bin;
     }
     v.segmenter = folder.segmenter;
+    if (folder.target == target.class_name) v.second_look = folder.second_look;
     v.camera = folder.camera;
     v.bin = folder.bin;
     v.segments = std::move(folder.segments);

@@ -216,6 +216,7 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   const std::optional<TruthAblation> ablation = truthAblationOf(segmenter);
   const bool learned = runsTheNet(segmenter);
   const int W = p.cloud.width, H = p.cloud.height;
+  if (const ObjectClass* c = job.wanted_class > 0 ? catalog.findId(job.wanted_class) : nullptr) p.wanted = c->name;
   if (segmenter == "oracle") {
     if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
     // Full masks only: who owns each overlap is fusion's to find out, as with any segmenter.

@@ -51,6 +51,8 @@ PerceptionFolder readFolder(const std::string& dir_name) {
   if (out.camera.width <= 0 || out.camera.height <= 0 || out.camera.width > 8192 || out.camera.height > 8192)
     throw InputError(seg_path.string(), "camera.width", "image size must be in 1..8192");
   if (s.contains("segmenter") && s["segmenter"].is_string()) out.segmenter = s["segmenter"].get<std::string>();
+  if (s.contains("target") && s["target"].is_string()) out.target = s["target"].get<std::string>();
+  if (s.contains("second_look") && s["second_look"].is_string()) out.second_look = s["second_look"].get<std::string>();
   if (s.contains("bin") && !s["bin"].is_null()) {
     const json& b = s["bin"];
     Bin bin;

@@ -98,6 +98,8 @@ std::string encodeSegmentsJson(const Perception& p) {
               {"bin", p.bin ? binJson(*p.bin) : json(nullptr)},
               {"segments", segs}};
   if (!p.input_note.empty()) out["input"] = p.input_note;
+  if (!p.wanted.empty()) out["target"] = p.wanted;
+  if (!p.second_look.empty()) out["second_look"] = p.second_look;
   if (p.support) {
     const SupportPlane& s = *p.support;
     out["camera_pose_estimate"] = {{"from", "support plane"},

@@ -3,6 +3,7 @@
 /// \brief Grasps tried on the fitted shapes before the robot tries them: what the camera
 /// saw of an object is not all of it, and a grasp planned on the seen points alone may close
 /// on a neighbour's points or land a finger on a hidden part.
+#include <string>
 #include <vector>
 
 #include "pilepick/core/action.h"
@@ -34,6 +35,11 @@ struct FitAcceptance {
 
 /// \brief Whether `fit` is good enough by `accept`.
 bool fitGoodEnough(const ShapeFit& fit, const FitAcceptance& accept);
+
+/// \brief Why no grasp can be planned on `fit`'s shape, for the evidence: no fit, one that
+/// misses the seen points by `accept` (its figures against the needed ones), or one that
+/// shows no top from above.
+std::string fitRefusal(const ShapeFit& fit, const FitAcceptance& accept);
 
 /// \brief Segment `segment` as its fitted shape shows it from above: the shape's top over
 /// its height grid as the seen points, nothing hidden. What a segment holds of its

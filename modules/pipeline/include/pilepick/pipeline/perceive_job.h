@@ -61,6 +61,7 @@ struct Perception {
   std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
   Instances instances;
   std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
+  std::string wanted;             ///< the wanted class's name (PerceiveJob::wanted_class); empty: none
   std::string second_look;        ///< what looking again for the wanted class, or on it, found; empty when it did not look
   std::optional<SupportPlane> support;  ///< recorded frames without a pose: the plane "up" was estimated from
   std::string input_note;         ///< recorded frames: how the organized frame was made

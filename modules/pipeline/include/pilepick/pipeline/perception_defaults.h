@@ -7,7 +7,7 @@ namespace pilepick {
 
 /// \brief The model perception runs, relative to the data folder (dataFolder): `pick.pt` with a seen head
 /// that also looks at the pixels.
-constexpr const char* kPerceptionModel = "datasets/models/pick-seen-px.pt";
+constexpr const char* kPerceptionModel = "datasets/models/pick-arranged.pt";
 
 /// \brief Pixels shaved off predicted full masks before the occlusion vote (see
 /// OcclusionConfig::mask_margin_px); ground truth and clusters need none.

@@ -17,6 +17,8 @@ namespace pilepick {
 /// \brief What a perception folder holds.
 struct PerceptionFolder {
   std::string segmenter;  ///< what made the masks (oracle, net, cluster); empty when not recorded
+  std::string target;       ///< the class perception looked for (`perceive --target`); empty: none
+  std::string second_look;  ///< what looking for it found (Perception::second_look)
   CameraModel camera;
   std::optional<Bin> bin;
   Segments segments;
