@@ -106,8 +106,10 @@ TEST(DecideCli, ATargetTheNetworkMissesIsLookedForAgainAtALowerScore) {
   const double score = std::stod(said.substr(lead.size()));
   EXPECT_GE(score, 0.05);
   EXPECT_LT(score, 0.30);
-  ASSERT_EQ(d["target_instances"].size(), 1u);
+  // Looked for alone, a fainter second sign of a cup shows too; the strongest is the one named.
+  ASSERT_GE(d["target_instances"].size(), 1u);
   EXPECT_NEAR(d["target_instances"][0]["score"].get<double>(), score, 0.005);
+  for (const auto& t : d["target_instances"]) EXPECT_LE(t["score"].get<double>(), score + 0.005);  // said to 2 places
   EXPECT_EQ(d["next_action"]["grasp"]["class"], "cup");
 }
 

@@ -5,8 +5,8 @@
 
 namespace pilepick {
 
-/// \brief The model perception runs, relative to the data folder (dataFolder): `pick.pt` with a seen head
-/// that also looks at the pixels.
+/// \brief The model perception runs, relative to the data folder (dataFolder): `pick-seen-px.pt`
+/// tuned on piles as people leave them, half of them through noisy depth.
 constexpr const char* kPerceptionModel = "datasets/models/pick-arranged.pt";
 
 /// \brief Pixels shaved off predicted full masks before the occlusion vote (see
