@@ -50,8 +50,9 @@ void addPerceive(CLI::App& app) {
   cmd->add_option("--catalog", job->catalog, "Object catalog (YAML)")->capture_default_str();
   cmd->add_option("--out", job->out, "Output folder")->required();
   cmd->callback([job, target] {
-    if (!target->empty()) job->wanted_class = targetOf(Catalog::load(job->catalog), *target).class_id;
-    const int n = runPerceiveJob(*job);
+    const Catalog catalog = Catalog::load(job->catalog);
+    if (!target->empty()) job->wanted_class = targetOf(catalog, *target).class_id;
+    const int n = runPerceiveJob(*job, catalog);
     std::cout << "perceived " << n << " segments -> " << job->out << "/segments.json\n";
   });
 }

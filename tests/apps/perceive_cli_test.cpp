@@ -197,10 +197,9 @@ TEST(PerceiveCli, AMaskReachGrowsTheNetsMasksByWhatTheyOwn) {
 // it takes the cup out first, with the evidence of how it was found.
 TEST(PerceiveCli, PerceivedForTheBowlTheFolderHoldsTheCupStandingInIt) {
   const TempDir dir;
-  auto classes = [&](const std::string& name, const std::string& extra) {
+  auto classes = [&](const std::string& name, const std::string& args) {
     const fs::path out = dir.path() / name;
-    const CliResult r =
-        runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net" + extra + " --out " + out.string(), dir);
+    const CliResult r = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + args + " --out " + out.string(), dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     std::ifstream in(out / "segments.json");
     const json s = json::parse(in);
@@ -209,10 +208,12 @@ TEST(PerceiveCli, PerceivedForTheBowlTheFolderHoldsTheCupStandingInIt) {
     return std::make_pair(names, s);
   };
   const auto count = [](const std::vector<std::string>& names, const char* c) { return std::count(names.begin(), names.end(), c); };
-  const auto [plain, plain_json] = classes("plain", "");
+  // The true masks look for nothing: their folder names no target.
+  EXPECT_FALSE(classes("oracle", " --segmenter oracle --target bowl").second.contains("target"));
+  const auto [plain, plain_json] = classes("plain", " --segmenter net");
   EXPECT_EQ(count(plain, "cup"), 0);
   EXPECT_FALSE(plain_json.contains("target"));
-  const auto [looked, looked_json] = classes("bowl", " --target bowl");
+  const auto [looked, looked_json] = classes("bowl", " --segmenter net --target bowl");
   EXPECT_EQ(count(looked, "cup"), 1);
   EXPECT_EQ(looked.size(), plain.size() + 1);
   EXPECT_EQ(looked_json["target"], "bowl");
@@ -228,10 +229,6 @@ TEST(PerceiveCli, PerceivedForTheBowlTheFolderHoldsTheCupStandingInIt) {
   ASSERT_FALSE(decision["evidence"].empty());
   EXPECT_EQ(decision["evidence"][0], second_look);
 
-  const CliResult bad = runPilepick("perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --target plate --out " +
-                                        (dir.path() / "bad").string(),
-                                    dir);
-  EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("unknown class 'plate'"), std::string::npos) << bad.err;
-  EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+  expectRejected(dir, "perceive " + sourcePath("datasets/scenes/demo.yaml") + " --segmenter net --target plate", "--target",
+                 "unknown class 'plate'");
 }

@@ -216,7 +216,6 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
   const std::optional<TruthAblation> ablation = truthAblationOf(segmenter);
   const bool learned = runsTheNet(segmenter);
   const int W = p.cloud.width, H = p.cloud.height;
-  if (const ObjectClass* c = job.wanted_class > 0 ? catalog.findId(job.wanted_class) : nullptr) p.wanted = c->name;
   if (segmenter == "oracle") {
     if (!p.frame) throw InputError("--segmenter", "", "the oracle needs a scene: recorded data has no ground truth");
     // Full masks only: who owns each overlap is fusion's to find out, as with any segmenter.
@@ -238,6 +237,8 @@ void segmentAndFuse(Perception& p, const PerceiveJob& job, const Catalog& catalo
     std::unique_ptr<NetSegmenter> own;
     if (!net_in) own = perceptionNet(job);
     NetSegmenter& net = net_in ? *net_in : *own;
+    // Only the net looks for a class: the folder names it only then.
+    if (const ObjectClass* c = job.wanted_class > 0 ? catalog.findId(job.wanted_class) : nullptr) p.wanted = c->name;
     const Image<float> depth = depthOfCloud(p.cloud);
     SegmentInput in;
     in.rgb = p.rgb.empty() ? nullptr : &p.rgb;
@@ -319,8 +320,9 @@ Image<std::uint16_t> visibleOwners(const Segments& segments, const CameraModel& 
   return owners;
 }
 
-int runPerceiveJob(const PerceiveJob& job) {
-  const Catalog catalog = Catalog::load(job.catalog);
+int runPerceiveJob(const PerceiveJob& job) { return runPerceiveJob(job, Catalog::load(job.catalog)); }
+
+int runPerceiveJob(const PerceiveJob& job, const Catalog& catalog) {
   const Perception p = perceive(job, catalog);
   const OccupancyMap occupancy = occupancyOf(p, job.resolution);
   writePerception(p, occupancy, job.out);

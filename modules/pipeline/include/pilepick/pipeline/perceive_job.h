@@ -61,7 +61,7 @@ struct Perception {
   std::optional<Frame> frame;  ///< the rendered frame, for scenes: ground truth for scoring
   Instances instances;
   std::vector<int> frame_object;  ///< oracle only: the frame object each instance shows
-  std::string wanted;             ///< the wanted class's name (PerceiveJob::wanted_class); empty: none
+  std::string wanted;             ///< net only: the wanted class's name (PerceiveJob::wanted_class); empty: none
   std::string second_look;        ///< what looking again for the wanted class, or on it, found; empty when it did not look
   std::optional<SupportPlane> support;  ///< recorded frames without a pose: the plane "up" was estimated from
   std::string input_note;         ///< recorded frames: how the organized frame was made
@@ -100,6 +100,8 @@ Image<std::uint16_t> visibleOwners(const Segments& segments, const CameraModel& 
 void writePerception(const Perception& perception, const OccupancyMap& occupancy, const std::string& out);
 
 /// \brief perceive + occupancyOf + writePerception; returns the number of segments.
+int runPerceiveJob(const PerceiveJob& job, const Catalog& catalog);
+/// \brief The same with the catalog of `job.catalog`.
 int runPerceiveJob(const PerceiveJob& job);
 
 }  // namespace pilepick
