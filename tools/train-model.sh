@@ -14,7 +14,7 @@
 #       datasets/models/pick-seen-px.pt datasets/models/blocking-net.json
 #
 # Paths are relative to the top of the source tree; pilepick must be built
-# (tools/run-demo.sh builds it). About an hour and a half on two cores the first time (more
+# (tools/run-demo.sh builds it). About two hours on two cores the first time (more
 # with --train or --oracle-judge), most of it dropping piles; the piles are saved under
 # WORK/piles (default out/train-model/piles), one file per pile named by its index, and read
 # back by later runs and by any part of a run that covers piles already dropped. A run
@@ -44,14 +44,15 @@ cd "$(dirname "$0")/.."
 P=build/release/apps/pilepick/pilepick
 [[ -x $P ]] || { echo "train-model.sh: $P is not built (tools/run-demo.sh builds it)" >&2; exit 1; }
 
-# The judge's piles: piles 0..3599 of configs/eval/blocking-train.yaml, another seed than the
-# tuning piles (decisions-val*) and thesis-test, in four parts of 900 (FIRST:COUNT, given to
-# eval-decisions as --first-pile and --piles). Piles 0..1799 (half a) and 1800..3599 (half b)
-# are the halves for the ranker. The config also decides with the true masks; only the
-# `net` rows of its tables and records are read here.
-judge_config=configs/eval/blocking-train.yaml
-half_a=(0:900 900:900)
-half_b=(1800:900 2700:900)
+# The judge's piles, as NAME:FIRST:COUNT (configs/eval/NAME.yaml, given to eval-decisions as
+# --first-pile and --piles): piles 0..3599 of blocking-train, dropped and noise-free, in four
+# parts of 900, and piles 0..1199 of blocking-train-arranged, objects as people leave them
+# seen through depth noise, in two of 600; both have seeds of their own, not the tuning
+# piles' (decisions-val*, decisions-tune-arranged) nor thesis-test's. The halves for the
+# ranker each take half of both. The configs also decide with the true masks; only the
+# `net` rows of their tables and records are read here.
+half_a=(blocking-train:0:900 blocking-train:900:900 blocking-train-arranged:0:600)
+half_b=(blocking-train:1800:900 blocking-train:2700:900 blocking-train-arranged:600:600)
 # The committed recipes. The judge: 1500 boosted trees, and only the pairs whose two segments
 # both score 0.5 or more, since in most pairs with a doubtful segment that segment is no true
 # object, and those pairs teach the detector's mistakes rather than how objects lie. The
@@ -78,20 +79,21 @@ stamp() {
   return 0
 }
 
-# eval-decisions on piles FIRST..FIRST+COUNT-1 of a config (PART is FIRST:COUNT): dropped
-# and saved the first time (the drop is most of a run's time), read back once every pile of
-# the part is saved, which gives the same records byte for byte. A config's piles are kept
-# in one folder, each file named by the pile's index, so parts that overlap (the oracle's
-# two of 1800 and the network's four of 900) drop each pile once. A part that ended is
-# marked with the stamp of what it ran: a run stopped half-way (each part takes from minutes
-# to half an hour) goes on from the first part not done, and a part whose program, model or
-# judge changed runs again.
+# eval-decisions on piles FIRST..FIRST+COUNT-1 of configs/eval/NAME.yaml (PART is
+# NAME:FIRST:COUNT): dropped and saved the first time (the drop is most of a run's time),
+# read back once every pile of the part is saved, which gives the same records byte for
+# byte. A config's piles are kept in one folder, each file named by the pile's index, so
+# parts that overlap (the oracle's two of 1800 and the network's four of 900) drop each pile
+# once. A part that ended is marked with the stamp of what it ran: a run stopped half-way
+# (each part takes from minutes to half an hour) goes on from the first part not done, and a
+# part whose program, model or judge changed runs again.
 decide() {
-  local config=$1 part=$2 out=$3 saved first count k done_stamp
-  shift 3
-  first=${part%:*} count=${part#*:}
+  local part=$1 out=$2 config piles_part saved first count k done_stamp
+  shift 2
+  config=configs/eval/${part%%:*}.yaml piles_part=${part#*:}
+  first=${piles_part%:*} count=${piles_part#*:}
   saved=$piles/$(basename "$config" .yaml)
-  done_stamp=$(stamp "$config" "$part" "$@")
+  done_stamp=$(stamp "$config" "$piles_part" "$@")
   if [[ -f $out/part.done && $(cat "$out/part.done") == "$done_stamp" ]]; then
     echo "train-model.sh: $out is done already"
     return
@@ -110,8 +112,8 @@ decide() {
   echo "$done_stamp" > "$out/part.done"
 }
 
-# The output folder of a part: PREFIX/blocking-train-FIRST-COUNT.
-part_dir() { echo "$1/$(basename "$judge_config" .yaml)-${2%:*}-${2#*:}"; }
+# The output folder of a part NAME:FIRST:COUNT: PREFIX/NAME-FIRST-COUNT.
+part_dir() { local name=${2%%:*} piles=${2#*:}; echo "$1/$name-${piles%:*}-${piles#*:}"; }
 
 # 1. The network, when a training config is given. --resume: training takes hours, and a
 #    run that was stopped goes on from its last epoch.
@@ -126,31 +128,31 @@ fi
 [[ -f $model ]] || { echo "train-model.sh: no model file $model" >&2; exit 2; }
 
 # 2. The true masks' judge, when asked: a perceptron of 16 tanh units on the oracle's pairs
-#    of the same 3600 piles, in two parts of 1800 as the committed judge learned them. It
+#    of blocking-train's 3600 piles, in two parts of 1800 as the committed judge learned them. It
 #    does not depend on the network, but the config also runs the default network, whose
 #    pairs go unused here.
 if [[ -n $oracle_judge ]]; then
   oracle_tables=()
-  for part in 0:1800 1800:1800; do
-    decide "$judge_config" "$part" "$(part_dir "$work/oracle" "$part")" --pairs
+  for part in blocking-train:0:1800 blocking-train:1800:1800; do
+    decide "$part" "$(part_dir "$work/oracle" "$part")" --pairs
     oracle_tables+=("$(part_dir "$work/oracle" "$part")/blocking_pairs.csv")
   done
   "$P" train-blocking --segmenter oracle --out "$oracle_judge" --pairs "${oracle_tables[@]}"
 fi
 
-# 3. Every candidate blocking pair of the 3600 piles, seen with this network's masks, with
+# 3. Every candidate blocking pair of the judge's 4800 piles, seen with this network's masks, with
 #    whether the true meshes agree.
 tables_a=() tables_b=()
 for part in "${half_a[@]}"; do
-  decide "$judge_config" "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
+  decide "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
   tables_a+=("$(part_dir "$run/pairs" "$part")/blocking_pairs.csv")
 done
 for part in "${half_b[@]}"; do
-  decide "$judge_config" "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
+  decide "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
   tables_b+=("$(part_dir "$run/pairs" "$part")/blocking_pairs.csv")
 done
 
-# 4. The judge of all 3600 piles, and one judge per half. The ranker must learn from picks
+# 4. The judge of all 4800 piles, and one judge per half. The ranker must learn from picks
 #    made by a judge that had not seen the piles, as in use: picks decided in-sample are
 #    surer than any the robot will meet.
 "$P" train-blocking --pairs "${tables_a[@]}" "${tables_b[@]}" "${judge_recipe[@]}" --out "$run/judge.json"
@@ -161,16 +163,16 @@ done
 #    whether taking it would have been right.
 records=()
 for part in "${half_a[@]}"; do
-  decide "$judge_config" "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-b.json"
+  decide "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-b.json"
   records+=("$(part_dir "$run/picks" "$part")/decisions_piles.jsonl")
 done
 for part in "${half_b[@]}"; do
-  decide "$judge_config" "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-a.json"
+  decide "$part" "$(part_dir "$run/picks" "$part")" --model "$model" --blocking-model "net=$run/judge-a.json"
   records+=("$(part_dir "$run/picks" "$part")/decisions_piles.jsonl")
 done
 
 # 6. The pick ranker, fitted on both halves' candidates (the records' net rows) and written
-#    into the judge of all 3600 piles; only then is JUDGE replaced, so a run that fails
+#    into the judge of all 4800 piles; only then is JUDGE replaced, so a run that fails
 #    half-way leaves it as it was.
 "$P" train-picks --records "${records[@]}" --judge "$run/judge.json" "${ranker_recipe[@]}" --out "$run/judge.json"
 mkdir -p "$(dirname "$judge")"
@@ -179,6 +181,6 @@ cp "$run/judge.json" "$judge"
 # 7. The model and its judge on the tuning piles, which neither has seen. thesis-test stays
 #    for the figures reported once a model is adopted:
 #    pilepick eval-decisions --config configs/eval/thesis-test.yaml --model MODEL --blocking-model net=JUDGE --out DIR
-#    0:300 is the config's own piles.
-decide configs/eval/decisions-val-300.yaml 0:300 "$run/decisions-val-300" --model "$model" --blocking-model "net=$judge"
+#    decisions-val-300:0:300 is the config's own piles.
+decide decisions-val-300:0:300 "$run/decisions-val-300" --model "$model" --blocking-model "net=$judge"
 echo "judge: $judge; decisions on decisions-val-300: $run/decisions-val-300/decisions_eval.md"
