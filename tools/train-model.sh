@@ -92,7 +92,7 @@ decide() {
   shift 2
   config=configs/eval/${part%%:*}.yaml piles_part=${part#*:}
   first=${piles_part%:*} count=${piles_part#*:}
-  saved=$piles/$(basename "$config" .yaml)
+  saved=$piles/${part%%:*}
   done_stamp=$(stamp "$config" "$piles_part" "$@")
   if [[ -f $out/part.done && $(cat "$out/part.done") == "$done_stamp" ]]; then
     echo "train-model.sh: $out is done already"
@@ -113,7 +113,7 @@ decide() {
 }
 
 # The output folder of a part NAME:FIRST:COUNT: PREFIX/NAME-FIRST-COUNT.
-part_dir() { local name=${2%%:*} piles=${2#*:}; echo "$1/$name-${piles%:*}-${piles#*:}"; }
+part_dir() { echo "$1/${2//:/-}"; }
 
 # 1. The network, when a training config is given. --resume: training takes hours, and a
 #    run that was stopped goes on from its last epoch.
@@ -128,9 +128,9 @@ fi
 [[ -f $model ]] || { echo "train-model.sh: no model file $model" >&2; exit 2; }
 
 # 2. The true masks' judge, when asked: a perceptron of 16 tanh units on the oracle's pairs
-#    of blocking-train's 3600 piles, in two parts of 1800 as the committed judge learned them. It
-#    does not depend on the network, but the config also runs the default network, whose
-#    pairs go unused here.
+#    of blocking-train's 3600 piles, in two parts of 1800 as the committed judge learned
+#    them. It does not depend on the network, but the config also runs the default network,
+#    whose pairs go unused here.
 if [[ -n $oracle_judge ]]; then
   oracle_tables=()
   for part in blocking-train:0:1800 blocking-train:1800:1800; do
@@ -140,8 +140,8 @@ if [[ -n $oracle_judge ]]; then
   "$P" train-blocking --segmenter oracle --out "$oracle_judge" --pairs "${oracle_tables[@]}"
 fi
 
-# 3. Every candidate blocking pair of the judge's 4800 piles, seen with this network's masks, with
-#    whether the true meshes agree.
+# 3. Every candidate blocking pair of the judge's 4800 piles, seen with this network's masks,
+#    with whether the true meshes agree.
 tables_a=() tables_b=()
 for part in "${half_a[@]}"; do
   decide "$part" "$(part_dir "$run/pairs" "$part")" --pairs --model "$model"
